@@ -1,0 +1,68 @@
+/* emu.h - the contract inside nx100emu between the job side (loader and
+ * interpreter: emu_lex/emu_parse/emu_vm) and the cell side (virtual time,
+ * IO, motion, press brake, gripper, part, report: emu_cell and friends).
+ *
+ * Run loop (emu_run.c):
+ *     emu_cell_init(cell, cfg);  emu_vm_init(vm, job, cell);
+ *     for (;;) {
+ *         int r = emu_vm_step(vm, cell);      zero-time instructions until blocked
+ *         if (r != EMU_VM_BLOCKED) break;      END, ALARM or PAUSE
+ *         emu_cell_tick(cell);                 advance one interpolation period
+ *         if (emu_cell_alarmed(cell)) break;
+ *     }
+ * Only the cell side advances time. The VM never reads the wall clock.
+ */
+#ifndef CADOLP_EMU_H
+#define CADOLP_EMU_H
+
+#include <stddef.h>   /* size_t */
+#include "cell.h"     /* cell_t, robot_conf_t */
+#include "diag.h"     /* diag_t */
+#include "jbi.h"      /* jbi_profile_t */
+
+/* ---------- a motion target, as the VM hands it to the cell ---------- */
+typedef enum { EMU_POS_PULSE = 0, EMU_POS_ROBOT, EMU_POS_BASE, EMU_POS_USER, EMU_POS_TOOL } emu_postype_t;
+typedef struct {
+    emu_postype_t type;     /* ROBOT (= BASE for the HP6) is what cadolp writes */
+    int rectan;             /* 1: v is x,y,z,rx,ry,rz; 0: pulses */
+    double v[6];
+    robot_conf_t conf;      /* RCONF of the position (rectan only) */
+    int tool;               /* ///TOOL number of the position */
+} emu_target_t;
+
+/* ---------- what the VM is blocked on (for the time breakdown) ---------- */
+typedef enum {
+    EMU_ACT_NONE = 0,
+    EMU_ACT_MOTION,         /* a move is running */
+    EMU_ACT_WAIT,           /* WAIT on an input: arg = input number (IN#) */
+    EMU_ACT_TIMER,          /* TIMER: arg unused */
+} emu_act_t;
+
+/* ---------- cell side (emu_cell.c and friends) ---------- */
+typedef struct emu_cell emu_cell_t;     /* defined in emu_cell.h */
+
+double emu_cell_time(const emu_cell_t *c);             /* virtual seconds */
+int  emu_cell_in(const emu_cell_t *c, int n);           /* IN#(n), 0/1 */
+int  emu_cell_out_get(const emu_cell_t *c, int n);      /* OT#(n), 0/1 */
+void emu_cell_out(emu_cell_t *c, int n, int on, int line);   /* DOUT / PULSE edges */
+/* Start a move; returns 0, or -1 after raising an alarm (unreachable...). */
+int  emu_cell_movj(emu_cell_t *c, const emu_target_t *t, double vj, int acc, int dec, int line);
+int  emu_cell_movl(emu_cell_t *c, const emu_target_t *t, double v, int acc, int dec, int line);
+/* MOVC: the arc through the current position (or the previous MOVC point),
+ * mid and end; the VM gathers the three MOVC points. */
+int  emu_cell_movc(emu_cell_t *c, const emu_target_t *mid, const emu_target_t *end,
+                   double v, int line);
+int  emu_cell_busy(const emu_cell_t *c);                /* a move is still running */
+void emu_cell_activity(emu_cell_t *c, emu_act_t a, int arg, int line);
+void emu_cell_comment(emu_cell_t *c, const char *text, int line);   /* step banners */
+void emu_cell_msg(emu_cell_t *c, const char *text, int line);       /* MSG */
+/* Raise an alarm: latches, the run stops. code like "A_WAIT_TIMEOUT". */
+void emu_cell_alarm(emu_cell_t *c, int line, const char *code, const char *fmt, ...)
+    __attribute__((format(printf, 4, 5)));
+int  emu_cell_alarmed(const emu_cell_t *c);
+void emu_cell_tick(emu_cell_t *c);                      /* advance one period */
+
+/* ---------- job side (emu_parse.c, emu_vm.c) ---------- */
+enum { EMU_VM_BLOCKED = 0, EMU_VM_END = 1, EMU_VM_ALARM = 2, EMU_VM_PAUSE = 3 };
+
+#endif

@@ -1,0 +1,143 @@
+/* cell.h - the cell description shared by cadolp and nx100emu (DESIGN 3).
+ *
+ * One cell_t holds every parameter of the bending cell. cell_defaults()
+ * fills the sample cell; a cell file (or the "cell" object embedded in a
+ * frames export) replaces only the fields it gives. An explicit value, even
+ * an empty list, replaces the default.
+ *
+ * Units: lengths mm, angles degrees, times seconds, speeds mm/s or deg/s.
+ * Poses are [x,y,z,rx,ry,rz] in the assembly frame A (Yaskawa angles), or
+ * the name of a frame of the export, resolved by cell_resolve().
+ *
+ * Geometry conventions (written down in README "Cell conventions"):
+ *  - press frame: x along the bending line, y from the die toward the
+ *    robot, z up. The real bending line is the press frame's x axis moved
+ *    to z = ladder.pbh: the top of the die, where the lower face of the
+ *    sheet lies. Virtual line n (1..nl) is at pbh + n*dbl.
+ *  - the gripper holds the sheet on its upper face: at a grip the TCP is on
+ *    the sheet's upper face with the tool z axis into the sheet.
+ *  - stack, station and pallet poses are the frame of the top face of the
+ *    support (where the lower face of a part lies), z up.
+ */
+#ifndef CADOLP_CELL_H
+#define CADOLP_CELL_H
+
+#include "config.h"   /* NAME_MAX_LEN, CELL_MAX_* */
+#include "diag.h"     /* diag_t */
+#include "robot.h"    /* robot_model_t */
+
+/* A pose given as numbers or as the name of an export frame. */
+typedef struct {
+    double v[6];               /* [x,y,z,rx,ry,rz], valid when frame[0]==0 */
+    char frame[NAME_MAX_LEN];  /* frame name (lower case) until resolved */
+} cell_pose_t;
+
+/* An IO signal such as OT#(2) or IN#(1). */
+typedef enum { CELL_SIG_IN = 0, CELL_SIG_OT = 1 } cell_sig_kind_t;
+typedef struct { cell_sig_kind_t kind; int n; } cell_sig_t;
+
+typedef struct {
+    char name[NAME_MAX_LEN];
+    double x[2];               /* x range on the bending line, press frame */
+} cell_station_t;
+
+typedef struct {
+    char name[NAME_MAX_LEN];
+    double size[3];            /* box edge lengths */
+    double pose[6];            /* box centre pose in A */
+} cell_obstacle_t;
+
+/* One bend of the part, in bending order (bend m of step_mA/step_mB). */
+typedef struct {
+    double pos;                /* bend line: distance from the blank's x=0 edge */
+    double angle;              /* included angle after forming, 180 = flat */
+    int follow;                /* 1: the robot follows the flange (bend following) */
+} cell_bend_t;
+
+typedef struct {
+    /* robot */
+    robot_model_t model;       /* geometry, limits and speeds (overridable) */
+    cell_pose_t base;          /* ROBOT frame in A ("robot_base") */
+    double tool[6];            /* TCP in the flange frame */
+    int tool_no;
+    double home[6];            /* joints, deg */
+    double link_radius[8];     /* capsule radii for collisions, mm */
+
+    /* press brake */
+    cell_pose_t press_frame;   /* "press_brake" */
+    double pbh, dbl, lwa, uwa; /* ladder (DESIGN 2.4) */
+    int nl;
+    cell_station_t stations[CELL_MAX_STATIONS];
+    int nstations;
+    double die_v;              /* die opening V */
+    double udp_open;           /* punch tip above the die top at UDP */
+    double mute;               /* mute point: punch tip above the sheet */
+    double fast_speed;         /* closing speed above the mute point */
+    double work_speed;         /* slow closing and forming, <= 10 mm/s */
+    double return_speed;       /* opening speed */
+    double decompress_time;
+    double gauge_time;         /* back gauge move after change step */
+
+    /* IO map (DESIGN 6.3) */
+    cell_sig_t sig_gripper, sig_beam_down, sig_beam_up, sig_reset_cp,
+               sig_reset_eob, sig_change_step;                /* outputs */
+    cell_sig_t sig_clamped, sig_vacuum_ok, sig_press_auto, sig_udp,
+               sig_end_bend, sig_gauge_ok;                   /* inputs */
+
+    /* gripper */
+    double grip_time;          /* vacuum build-up until vacuum OK */
+    double release_time;       /* vacuum release */
+    double grip_reach;         /* max TCP distance from the part surface */
+
+    /* part */
+    double thickness;
+    double blank[2];           /* length (part x), width (part y) */
+    int batch;                 /* parts per run of the job */
+    cell_bend_t bends[CELL_MAX_BENDS];
+    int nbends;
+
+    /* stack, re-grasp station, pallet */
+    cell_pose_t stack;         /* top face of the empty stack table */
+    int stack_count;           /* sheets on the stack at start */
+    cell_pose_t regrasp;       /* top face of the re-grasp station */
+    cell_pose_t pallet;        /* top face of the output pallet */
+    int pallet_rows, pallet_cols, pallet_layers;
+    double pallet_pitch[3];    /* row (x), column (y), layer (z) steps in A */
+
+    /* process */
+    char job[16];              /* job name */
+    char comment[40];          /* ///COMM */
+    char handshake[16];        /* "default" or "paper" */
+    double approach;           /* approach/retract distance along press y */
+    double clear;              /* move up clear of the rising flange */
+    double lift;               /* pick/place/re-grasp approach height */
+    double vj;                 /* MOVJ speed, % */
+    double v_fast;             /* MOVL speed in free space, mm/s */
+    double v_slow;             /* MOVL speed near the press/part, mm/s */
+    int pl;                    /* PL of via moves */
+    double wait_timeout;       /* T= of every handshake WAIT */
+    int p_first;               /* first P variable number used */
+    int p_max;                 /* highest P variable number allowed */
+
+    /* obstacles for collision checks */
+    cell_obstacle_t obstacles[CELL_MAX_OBSTACLES];
+    int nobstacles;
+} cell_t;
+
+/* Fill c with the sample cell (every field has a default). */
+void cell_defaults(cell_t *c);
+
+/* Apply the JSON object in buf[off..end) to c. Locations are reported
+ * relative to the start of buf (so an embedded "cell" object reports the
+ * export's own lines). Returns 0, or -1 with errors in d. */
+int cell_load_json(cell_t *c, const char *buf, size_t off, size_t end,
+                   const char *file, diag_t *d);
+
+/* Parse "OT#(2)" / "IN#(1)"; 0 ok, -1 bad syntax. */
+int cell_sig_parse(const char *s, cell_sig_t *out);
+
+/* Check the consistency of a loaded cell (ladder band wider than dbl,
+ * station ranges, positive times and speeds...). 0 or -1 with errors. */
+int cell_check(const cell_t *c, const char *file, diag_t *d);
+
+#endif

@@ -1,0 +1,53 @@
+/* frames.h - the CAD frame export (DESIGN 2.1, 2.2): JSON or CSV in, a
+ * table of named rigid frames in mm out.
+ */
+#ifndef CADOLP_FRAMES_H
+#define CADOLP_FRAMES_H
+
+#include <stddef.h>   /* size_t */
+#include "cell.h"     /* cell_t */
+#include "config.h"   /* NAME_MAX_LEN */
+#include "diag.h"     /* diag_t */
+#include "vmath.h"    /* xform_t */
+
+typedef struct {
+    char name[NAME_MAX_LEN];   /* lower case, ":<n>" suffix stripped */
+    char raw[NAME_MAX_LEN];    /* the name as written in the export */
+    xform_t xf;                /* placement in A, translation in mm (work point applied) */
+    int line, col;             /* where the frame is defined in the input */
+} frame_t;
+
+typedef enum { FRAMES_AUTO = 0, FRAMES_JSON, FRAMES_CSV } frames_format_t;
+
+typedef struct {
+    frame_t *f;                /* caller-owned storage */
+    int n, cap;
+    double unit;               /* mm per input unit */
+    char source[NAME_MAX_LEN * 2];
+    size_t cell_off, cell_end; /* byte range of an embedded "cell" object, or 0,0 */
+} frames_t;
+
+/* Parse an export in buf (len bytes; need not be NUL-terminated) named file.
+ * fr->f and fr->cap must be set by the caller; a frame beyond cap is an
+ * error. All frames are kept (filtering is the generator's job). Returns 0
+ * or -1 with every error found in d. */
+int frames_load(frames_t *fr, const char *buf, size_t len, frames_format_t fmt,
+                const char *file, diag_t *d);
+
+/* The frame called name (case-insensitive, suffix-free), or NULL. */
+const frame_t *frames_find(const frames_t *fr, const char *name);
+
+/* Replace every frame-name pose of c by the pose of that frame; an unknown
+ * name is an error naming the cell field. */
+int cell_resolve(cell_t *c, const frames_t *fr, const char *file, diag_t *d);
+
+/* Read a whole file into a NUL-terminated heap buffer (free() it). NULL
+ * with an error in d when it cannot be read. "-" is standard input. */
+char *frames_read_file(const char *path, size_t *len, diag_t *d);
+
+/* Load a cell for the emulator: defaults, then the file at path, which is
+ * either a cell file or a frames export with an embedded "cell" (its frames
+ * resolve frame names). path NULL: defaults only. 0 or -1. */
+int cell_load_file(cell_t *c, const char *path, diag_t *d);
+
+#endif

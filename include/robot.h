@@ -1,0 +1,61 @@
+/* robot.h - robot model table and analytic kinematics of ortho-parallel
+ * 6R arms with a spherical wrist (opw form), the Motoman HP6 among them.
+ *
+ * Joint vectors are Yaskawa S,L,U,R,B,T in degrees. Cartesian poses are in
+ * the Yaskawa ROBOT frame (origin on the S axis at L-axis height, z up), mm.
+ * Another arm of the same class is data in the model table, not code.
+ */
+#ifndef CADOLP_ROBOT_H
+#define CADOLP_ROBOT_H
+
+#include "config.h"   /* ROBOT_IK_MAX */
+#include "vmath.h"    /* xform_t */
+
+#define ROBOT_NJ 6
+
+typedef struct {
+    char model[16];
+    double a1, a2, b, c1, c2, c3, c4;   /* opw geometry, mm */
+    double offset[ROBOT_NJ];            /* joint offsets, deg */
+    int sign[ROBOT_NJ];                 /* sign corrections */
+    double lim_lo[ROBOT_NJ], lim_hi[ROBOT_NJ];   /* joint limits, deg */
+    double vmax[ROBOT_NJ];              /* max joint speeds, deg/s */
+    double amax[ROBOT_NJ];              /* max joint accelerations, deg/s^2 */
+} robot_model_t;
+
+/* RCONF flags in NX100 order: l no-flip, m lower arm, n rear, o R>=180,
+ * p T>=180, q S>=180 (DESIGN section 4). */
+typedef struct { int f[6]; } robot_conf_t;
+
+/* Copy of the built-in model called name (case-insensitive), or -1. */
+int robot_model_get(const char *name, robot_model_t *out);
+
+/* Flange pose for joints q. */
+void robot_fk(const robot_model_t *m, const double q[ROBOT_NJ], xform_t *flange);
+/* TCP pose = flange * tool. */
+void robot_fk_tcp(const robot_model_t *m, const double q[ROBOT_NJ],
+                  const xform_t *tool, xform_t *tcp);
+
+/* Every joint solution for the flange pose inside the joint limits,
+ * 360-degree equivalents included; returns the count (0: unreachable). */
+int robot_ik(const robot_model_t *m, const xform_t *flange,
+             double sols[ROBOT_IK_MAX][ROBOT_NJ]);
+
+/* RCONF flags of a joint vector. */
+void robot_conf(const robot_model_t *m, const double q[ROBOT_NJ], robot_conf_t *c);
+
+/* The solution with configuration c nearest qref (qref may be NULL);
+ * 0 found, -1 none. */
+int robot_ik_conf(const robot_model_t *m, const xform_t *flange,
+                  const robot_conf_t *c, const double qref[ROBOT_NJ],
+                  double q[ROBOT_NJ]);
+
+/* The solution nearest qref (max joint distance weighted by 1/vmax, i.e.
+ * the shortest joint move in time); 0 found, -1 none. */
+int robot_ik_nearest(const robot_model_t *m, const xform_t *flange,
+                     const double qref[ROBOT_NJ], double q[ROBOT_NJ]);
+
+/* Index of the first joint outside its limits, or -1 when all are inside. */
+int robot_limit_violation(const robot_model_t *m, const double q[ROBOT_NJ]);
+
+#endif

@@ -1,0 +1,80 @@
+/* diag.c - collecting and printing GCC-style diagnostics. */
+#include "diag.h"
+
+#include <stdarg.h>   /* va_list */
+#include <string.h>   /* memset */
+
+/* Reset d to no messages. */
+void diag_init(diag_t *d)
+{
+    memset(d, 0, sizeof *d);
+}
+
+/* Format one message with its location prefix into the next slot. */
+static void put(diag_t *d, const char *sev, const char *file, int line, int col,
+                const char *fmt, va_list ap)
+{
+    if (d->n >= DIAG_MAX) {
+        d->dropped++;
+        return;
+    }
+    char *s = d->msg[d->n++];
+    size_t cap = DIAG_MSG_LEN;
+    int k;
+    if (!file)
+        file = "<input>";
+    if (line > 0 && col > 0)
+        k = snprintf(s, cap, "%s:%d:%d: %s: ", file, line, col, sev);
+    else if (line > 0)
+        k = snprintf(s, cap, "%s:%d: %s: ", file, line, sev);
+    else
+        k = snprintf(s, cap, "%s: %s: ", file, sev);
+    if (k < 0 || (size_t)k >= cap)
+        return;
+    vsnprintf(s + k, cap - (size_t)k, fmt, ap);
+}
+
+/* Record an error; always returns -1. */
+int diag_error(diag_t *d, const char *file, int line, int col, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    put(d, "error", file, line, col, fmt, ap);
+    va_end(ap);
+    d->nerr++;
+    return -1;
+}
+
+/* Record a warning. */
+void diag_warn(diag_t *d, const char *file, int line, int col, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    put(d, "warning", file, line, col, fmt, ap);
+    va_end(ap);
+}
+
+/* Print all stored messages and a count of the dropped ones. */
+void diag_print(const diag_t *d, FILE *f)
+{
+    for (int i = 0; i < d->n; i++)
+        fprintf(f, "%s\n", d->msg[i]);
+    if (d->dropped)
+        fprintf(f, "(%d more messages not shown)\n", d->dropped);
+}
+
+/* Line and column (1-based, bytes) of offset off in buf. */
+void diag_loc_from_offset(const char *buf, size_t off, int *line, int *col)
+{
+    int l = 1, c = 1;
+    for (size_t i = 0; i < off && buf[i]; i++) {
+        if (buf[i] == '\n') {
+            l++;
+            c = 1;
+        } else {
+            c++;
+        }
+    }
+    *line = l;
+    *col = c;
+}
