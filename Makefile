@@ -19,7 +19,8 @@ OPT    = -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit
 endif
 CFLAGS   += -std=c11 $(OPT) $(WARN)
 CPPFLAGS += -D_POSIX_C_SOURCE=200809L -Iinclude -Iemu -I$(BUILD)/gen -MMD -MP
-LDFLAGS  += $(if $(filter 1,$(SAN)),-fsanitize=address,undefined)
+SANFLAGS = -fsanitize=address,undefined
+LDFLAGS  += $(if $(filter 1,$(SAN)),$(SANFLAGS))
 LDLIBS   += -lm
 Q = @
 ifeq ($(V),1)
@@ -42,6 +43,7 @@ TESTS    := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
 BENCHES  := $(BENCH_SRC:tests/%.c=$(BUILD)/tests/%)
 TOOLS    := $(TOOL_SRC:tests/%.c=$(BUILD)/tests/%)
 
+.SECONDARY:
 .PHONY: all test test-plain test-san bench fuzz clean check-globals
 all: $(PROGS) $(TESTS) $(BENCHES) $(TOOLS)
 
@@ -96,3 +98,14 @@ clean:
 	rm -rf build
 
 -include $(LIB_OBJ:.o=.d) $(EMU_OBJ:.o=.d) $(TESTS:=.d) $(BENCHES:=.d) $(TOOLS:=.d) $(BUILD)/src/main_gen.d $(BUILD)/emu/main_emu.d
+
+# The main job on the sample cell: generate, emulate, report, SVG.
+DEMO ?= samples/paper
+demo: all
+	$(Q)mkdir -p $(BUILD)/demo
+	$(Q)$(BUILD)/cadolp -o $(BUILD)/demo/BENDJOB.JBI < $(DEMO)/frames.json
+	$(Q)echo "cadolp: wrote $(BUILD)/demo/BENDJOB.JBI"
+	$(Q)$(BUILD)/nx100emu --cell $(DEMO)/frames.json --trace $(BUILD)/demo/trace.csv \
+	    --svg $(BUILD)/demo/path.svg $(BUILD)/demo/BENDJOB.JBI
+	$(Q)echo "nx100emu: wrote $(BUILD)/demo/trace.csv and $(BUILD)/demo/path.svg"
+.PHONY: demo
