@@ -73,7 +73,7 @@ test-san:
 	$(Q)$(MAKE) --no-print-directory BUILD=build/san SAN=1 all
 	$(Q)ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 sh tests/run.sh build/san
 
-test:
+test: check-globals
 	$(Q)$(MAKE) --no-print-directory all
 	$(Q)$(MAKE) --no-print-directory BUILD=build/san SAN=1 all
 	$(Q)ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 sh tests/run.sh $(BUILD) build/san
@@ -82,10 +82,13 @@ bench: all
 	$(Q)for b in $(BENCHES); do $$b || exit 1; done
 	$(Q)for b in tests/bench_*.sh; do [ -f "$$b" ] && { sh $$b $(BUILD) || exit 1; }; done; true
 
-# No mutable state outside main_*.c (STYLE 2.4).
+# No mutable state outside main_*.c (STYLE 2.4): no object in .data or .bss
+# (pointer tables that are const land in .data.rel.ro and are fine).
 check-globals: all
-	$(Q)bad=$$(for o in $(LIB_OBJ) $(EMU_OBJ); do nm $$o | awk -v o=$$o '$$2 ~ /^[bBdD]$$/ {print o": "$$3}'; done); \
-	if [ -n "$$bad" ]; then echo "$$bad"; echo "check-globals: mutable globals found"; exit 1; fi
+	$(Q)bad=$$(for o in $(LIB_OBJ) $(EMU_OBJ); do objdump -t $$o | \
+	  awk -v o=$$o '$$3 == "O" && ($$4 == ".data" || $$4 == ".bss" || $$4 ~ /^\.(data|bss)\./ && $$4 !~ /rel\.ro/) {print o": "$$NF}'; done); \
+	if [ -n "$$bad" ]; then echo "$$bad"; echo "check-globals: mutable globals found"; exit 1; fi; \
+	echo "check-globals: ok"
 
 FUZZ_SRC := $(wildcard tests/fuzz_*.c)
 fuzz:

@@ -26,6 +26,8 @@
 #include "diag.h"     /* diag_t */
 #include "robot.h"    /* robot_model_t */
 
+#define CELL_NLOC 640      /* key and list-element locations kept per cell */
+
 /* A pose given as numbers or as the name of an export frame. */
 typedef struct {
     double v[6];               /* [x,y,z,rx,ry,rz], valid when frame[0]==0 */
@@ -118,10 +120,19 @@ typedef struct {
     double wait_timeout;       /* T= of every handshake WAIT */
     int p_first;               /* first P variable number used */
     int p_max;                 /* highest P variable number allowed */
+    /* generator process extras (doc/generator.md); 0 selects the default */
+    double approach_z;         /* process.approach_z: approach point above the pose, press z (0) */
+    double paper_beam_wait;    /* process.paper_beam_wait: paper form TIMER after beam down (0: 2.00) */
+    int p_offsets;             /* process.p_offsets: first P of the offset block (0: after the poses) */
 
     /* obstacles for collision checks */
     cell_obstacle_t obstacles[CELL_MAX_OBSTACLES];
     int nobstacles;
+
+    /* where each key was last given (cell_load_json records, cell_check
+     * reports there; line 0: not given). The layout is cell.c's; file
+     * points at the name passed to cell_load_json, which must outlive c. */
+    src_loc_t loc[CELL_NLOC];
 } cell_t;
 
 /* Fill c with the sample cell (every field has a default). */
@@ -129,7 +140,10 @@ void cell_defaults(cell_t *c);
 
 /* Apply the JSON object in buf[off..end) to c. Locations are reported
  * relative to the start of buf (so an embedded "cell" object reports the
- * export's own lines). Returns 0, or -1 with errors in d. */
+ * export's own lines). Checks shapes, unknown keys and the rules of single
+ * keys; rules between keys (ladder band, batch vs stack...) are
+ * cell_check's, once every source has been applied. Returns 0, or -1 with
+ * errors in d. */
 int cell_load_json(cell_t *c, const char *buf, size_t off, size_t end,
                    const char *file, diag_t *d);
 
@@ -137,7 +151,10 @@ int cell_load_json(cell_t *c, const char *buf, size_t off, size_t end,
 int cell_sig_parse(const char *s, cell_sig_t *out);
 
 /* Check the consistency of a loaded cell (ladder band wider than dbl,
- * station ranges, positive times and speeds...). 0 or -1 with errors. */
+ * station ranges, positive times and speeds...): every rule of
+ * doc/cell-file.md, reported at the location where the file gave the key
+ * (c->loc), or as "file: error:" ("cell" when file is NULL) for keys no
+ * file gave. 0 or -1 with errors. */
 int cell_check(const cell_t *c, const char *file, diag_t *d);
 
 #endif

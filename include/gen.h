@@ -1,0 +1,104 @@
+/* gen.h - the cadolp generator: CAD frames + cell in, an NX100 JBI job out
+ * (DESIGN 2.3, 2.4, 4, 5, 6; doc/generator.md).
+ *
+ * Stages (each one pure, no I/O):
+ *   gen_steps_collect  the step grammar over the export's step_* frames
+ *   gen_ladder_map     one pose moved down the ladder to the real line
+ *   gen_job            poses, reach checks, P variables, job text
+ * The job text goes into a caller-owned buffer through gen_w_t, a bounded
+ * line writer that enforces the file-level JBI rules (CRLF, ASCII, no blank
+ * lines, no leading spaces, line length).
+ */
+#ifndef CADOLP_GEN_H
+#define CADOLP_GEN_H
+
+#include <stddef.h>   /* size_t */
+#include <stdio.h>    /* FILE */
+#include "cell.h"     /* cell_t */
+#include "diag.h"     /* diag_t */
+#include "frames.h"   /* frames_t, frame_t */
+#include "jbi.h"      /* jbi_profile_t */
+#include "vmath.h"    /* xform_t */
+
+#define GEN_MAX_STEPS 256          /* step numbers 1..N */
+
+/* ---------- step grammar (DESIGN 2.3) ---------- */
+
+typedef enum {
+    GEN_PICK = 0,                  /* step_1 */
+    GEN_BEND,                      /* step_mA [+ step_mB] */
+    GEN_FREE,                      /* step_gF */
+    GEN_REGRASP,                   /* step_nR + step_nG */
+    GEN_PLACE                      /* step_N */
+} gen_kind_t;
+
+typedef struct {
+    int n;                         /* step number 1..N */
+    gen_kind_t kind;
+    const frame_t *f1;             /* pick, A, F, R or place frame */
+    const frame_t *f2;             /* B or G frame, NULL when absent */
+} gen_step_t;
+
+/* Collect the step_* frames of fr into steps[0..*n) in number order and
+ * check the grammar. Every error names the frames involved, at their input
+ * location in file. Returns 0 or -1 (all errors found are in d). */
+int gen_steps_collect(const frames_t *fr, gen_step_t *steps, int cap, int *n,
+                      const char *file, diag_t *d);
+
+/* ---------- ladder (DESIGN 2.4) ---------- */
+
+/* Map an assembly z to the real bending line: the lowest n in 0..nl with
+ * pbh + lwa < z - n*dbl < pbh + uwa (strict). Returns 0 with *line = n and
+ * *zmapped = z - n*dbl, or -1 when z is on no line's band. */
+int gen_ladder_map(const cell_t *c, double z, int *line, double *zmapped);
+
+/* ---------- frames and poses ---------- */
+
+/* T_R_tcp = inv(T_A_R) * T_A_tool (the paper's frame correlations). */
+xform_t gen_tcp_in_robot(const xform_t *a_r, const xform_t *a_tool);
+
+/* ---------- the job ---------- */
+
+typedef struct {
+    const char *file;              /* input name used in diagnostics */
+    const jbi_profile_t *prof;     /* NULL: NX100 */
+    char date[20];                 /* "YYYY/MM/DD HH:MM" */
+} gen_opts_t;
+
+/* Generate the job for cell c (resolved and checked) and frames fr into
+ * out[0..cap), NUL-terminated, *len bytes without the NUL. Returns 0, -1
+ * on bad input (errors in d), -2 on an internal error (message in d). The
+ * output for the same input is byte-identical. */
+int gen_job(const cell_t *c, const frames_t *fr, const gen_opts_t *o,
+            char *out, size_t cap, size_t *len, diag_t *d);
+
+/* Output capacity that always holds a job within config.h's limits. */
+size_t gen_out_cap(void);
+
+/* Print, one per line on f, the frames of fr that are neither step_* nor
+ * referenced by the (not yet resolved) cell c: "file:line:col: note: ...".
+ * Returns the count. */
+int gen_list_ignored(const frames_t *fr, const cell_t *c, const char *file, FILE *f);
+
+/* Parse "YYYY/MM/DD HH:MM" strictly; 0 ok (copied to out[20]), -1 bad. */
+int gen_date_parse(const char *s, char out[20]);
+/* Format a Unix time (UTC) as "YYYY/MM/DD HH:MM"; 0 ok, -1 out of range. */
+int gen_date_from_epoch(long long t, char out[20]);
+
+/* ---------- bounded job text writer (gen_write.c) ---------- */
+
+typedef struct {
+    char *buf;                     /* caller-owned; NULL: count only */
+    size_t cap, len;
+    int nlines;                    /* lines written */
+    int err;                       /* first problem: 0 none, 1 overflow, 2 bad line */
+    char why[128];                 /* description of err */
+} gen_w_t;
+
+void gen_w_init(gen_w_t *w, char *buf, size_t cap);
+/* Append one line (printf format, no line ending) plus CRLF. A line longer
+ * than JBI_LINE_MAX, non-ASCII, empty or with a leading space sets err and
+ * is not written. Returns 0 or -1 (err stays latched). */
+int gen_w_line(gen_w_t *w, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+#endif

@@ -1,0 +1,354 @@
+/* main_gen.c - the cadolp command: `cadolp [options] [frames] > job.jbi`
+ * (DESIGN 1, 8, 9; doc/generator.md). All I/O of the generator is here:
+ * arguments, reading the export and the cell file, the clock, writing the
+ * job (stdout, or -o FILE through a temporary file renamed on success).
+ * Exit codes: 0 ok, 2 bad input, 3 internal or system error. */
+#include <errno.h>    /* errno */
+#include <stdarg.h>   /* va_list */
+#include <stdio.h>    /* fprintf, fwrite */
+#include <stdlib.h>   /* malloc, free, getenv, strtoll */
+#include <string.h>   /* strcmp, strncmp, strerror */
+#include <time.h>     /* time, localtime_r */
+#include <unistd.h>   /* write, close, unlink, fsync */
+
+#include "cell.h"     /* cell_t, cell_defaults, cell_load_json, cell_check */
+#include "diag.h"     /* diag_t */
+#include "frames.h"   /* frames_load, frames_read_file, cell_resolve */
+#include "gen.h"      /* gen_job */
+#include "jbi.h"      /* jbi_profile */
+#include "kin_cli.h"  /* kin_cli_fk, kin_cli_ik */
+
+#define CADOLP_VERSION "0.1.0"
+
+static const char usage[] =
+    "usage: cadolp [options] [frames.json|frames.csv|-] > job.jbi\n"
+    "  --cell FILE            cell file (overrides the export's embedded \"cell\")\n"
+    "  --format json|csv      input format (default: detected)\n"
+    "  --units mm|cm|m|in     CSV length unit (default mm)\n"
+    "  --handshake default|paper   press handshake form (overrides the cell)\n"
+    "  --date \"YYYY/MM/DD HH:MM\"   ///DATE (default: SOURCE_DATE_EPOCH, else now)\n"
+    "  --profile NX100|DX100  controller profile (default NX100)\n"
+    "  -o FILE                write the job to FILE (only on success)\n"
+    "  -v                     list ignored frames on stderr\n"
+    "  --fk S,L,U,R,B,T       print the pose for joints\n"
+    "  --ik x,y,z,rx,ry,rz    print the joint solutions for a pose\n"
+    "  --tool x,y,z,rx,ry,rz  TCP for --fk/--ik (default: the flange)\n"
+    "  -h, --help             this text\n"
+    "  --version              the version\n";
+
+typedef struct {
+    const char *cell, *format, *units, *handshake, *date, *profile, *out;
+    const char *fk, *ik, *tool, *input;
+    int verbose;
+} opts_t;
+
+/* Command-line error in diag format; returns the exit code 2. */
+static int arg_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+static int arg_error(const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    fprintf(stderr, "cadolp: error: ");
+    vfprintf(stderr, fmt, ap);
+    fprintf(stderr, " (see cadolp --help)\n");
+    va_end(ap);
+    return 2;
+}
+
+/* Value of option name at argv[*i]: "--name=v" or "--name v". NULL: not
+ * this option; *miss set when the value is missing. */
+static const char *optval(int argc, char **argv, int *i, const char *name, int *miss)
+{
+    const char *a = argv[*i];
+    size_t n = strlen(name);
+    if (strncmp(a, name, n) != 0)
+        return NULL;
+    if (a[n] == '=')
+        return a + n + 1;
+    if (a[n] != '\0')
+        return NULL;
+    if (*i + 1 >= argc) {
+        *miss = 1;
+        return NULL;
+    }
+    return argv[++*i];
+}
+
+/* Parse argv into o; returns -1 to continue, else an exit code. */
+static int parse_args(int argc, char **argv, opts_t *o)
+{
+    static const char *const names[] = { "--cell", "--format", "--units", "--handshake",
+                                          "--date", "--profile", "-o", "--fk", "--ik", "--tool" };
+    memset(o, 0, sizeof *o);
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
+            fputs(usage, stdout);
+            return 0;
+        }
+        if (!strcmp(a, "--version")) {
+            printf("cadolp %s\n", CADOLP_VERSION);
+            return 0;
+        }
+        if (!strcmp(a, "-v")) {
+            o->verbose = 1;
+            continue;
+        }
+        if (a[0] != '-' || !strcmp(a, "-")) {
+            if (o->input)
+                return arg_error("more than one input file (\"%s\")", a);
+            o->input = a;
+            continue;
+        }
+        const char **dst[] = { &o->cell, &o->format, &o->units, &o->handshake, &o->date,
+                               &o->profile, &o->out, &o->fk, &o->ik, &o->tool };
+        int done = 0;
+        for (size_t k = 0; k < sizeof names / sizeof names[0] && !done; k++) {
+            int miss = 0;
+            const char *v = optval(argc, argv, &i, names[k], &miss);
+            if (miss)
+                return arg_error("option %s needs a value", names[k]);
+            if (v) {
+                *dst[k] = v;
+                done = 1;
+            }
+        }
+        if (!done)
+            return arg_error("unknown option \"%s\"", a);
+    }
+    if (o->format && strcmp(o->format, "json") && strcmp(o->format, "csv"))
+        return arg_error("--format \"%s\": use json or csv", o->format);
+    if (o->units && strcmp(o->units, "mm") && strcmp(o->units, "cm") && strcmp(o->units, "m") &&
+        strcmp(o->units, "in"))
+        return arg_error("--units \"%s\": use mm, cm, m or in", o->units);
+    if (o->handshake && strcmp(o->handshake, "default") && strcmp(o->handshake, "paper"))
+        return arg_error("--handshake \"%s\": use default or paper", o->handshake);
+    if (o->profile && !jbi_profile(o->profile))
+        return arg_error("--profile \"%s\": use NX100 or DX100", o->profile);
+    if (o->fk && o->ik)
+        return arg_error("%s", "--fk and --ik exclude each other");
+    return -1;
+}
+
+/* The ///DATE text: --date, else SOURCE_DATE_EPOCH (UTC), else now. */
+static int job_date(const opts_t *o, char out[20])
+{
+    if (o->date) {
+        if (gen_date_parse(o->date, out) != 0)
+            return arg_error("--date \"%s\": expected \"YYYY/MM/DD HH:MM\"", o->date);
+        return -1;
+    }
+    const char *e = getenv("SOURCE_DATE_EPOCH");
+    if (e && *e) {
+        char *end;
+        errno = 0;
+        long long t = strtoll(e, &end, 10);
+        if (errno || *end || gen_date_from_epoch(t, out) != 0) {
+            fprintf(stderr, "cadolp: error: SOURCE_DATE_EPOCH \"%s\" is not a Unix time\n", e);
+            return 2;
+        }
+        return -1;
+    }
+    time_t now = time(NULL);
+    struct tm tm;
+    if (now == (time_t)-1 || !localtime_r(&now, &tm)) {
+        fprintf(stderr, "cadolp: error: cannot read the clock\n");
+        return 3;
+    }
+    char tmp[64];
+    snprintf(tmp, sizeof tmp, "%04d/%02d/%02d %02d:%02d", tm.tm_year + 1900, tm.tm_mon + 1,
+             tm.tm_mday, tm.tm_hour, tm.tm_min);
+    if (gen_date_parse(tmp, out) != 0) {
+        fprintf(stderr, "cadolp: error: the clock is out of range\n");
+        return 3;
+    }
+    return -1;
+}
+
+/* Write len bytes to fd; 0 or -1. */
+static int write_all(int fd, const char *p, size_t len)
+{
+    while (len > 0) {
+        ssize_t k = write(fd, p, len);
+        if (k < 0) {
+            if (errno == EINTR)
+                continue;
+            return -1;
+        }
+        p += k;
+        len -= (size_t)k;
+    }
+    return 0;
+}
+
+/* -o FILE: a temporary file in the same directory, renamed on success. */
+static int write_file(const char *path, const char *buf, size_t len)
+{
+    size_t n = strlen(path);
+    char *tmp = malloc(n + 16);
+    if (!tmp) {
+        fprintf(stderr, "cadolp: error: out of memory\n");
+        return 3;
+    }
+    snprintf(tmp, n + 16, "%s.tmpXXXXXX", path);
+    int fd = mkstemp(tmp);
+    if (fd < 0) {
+        fprintf(stderr, "%s: error: cannot create a temporary file: %s\n", path, strerror(errno));
+        free(tmp);
+        return 3;
+    }
+    int bad = write_all(fd, buf, len) != 0;
+    bad |= fsync(fd) != 0;
+    bad |= close(fd) != 0;
+    if (!bad && rename(tmp, path) != 0)
+        bad = 1;
+    if (bad) {
+        fprintf(stderr, "%s: error: cannot write: %s\n", path, strerror(errno));
+        unlink(tmp);
+        free(tmp);
+        return 3;
+    }
+    free(tmp);
+    return 0;
+}
+
+/* Print the diagnostics and return rc. */
+static int finish(const diag_t *d, int rc)
+{
+    diag_print(d, stderr);
+    return rc;
+}
+
+/* Load --cell FILE over c. 0 or an exit code. */
+static int load_cell_file(cell_t *c, const char *path, diag_t *d)
+{
+    size_t len = 0;
+    char *buf = frames_read_file(path, &len, d);
+    if (!buf)
+        return 2;
+    int r = cell_load_json(c, buf, 0, len, path, d);
+    free(buf);
+    return r == 0 ? 0 : 2;
+}
+
+/* cadolp: arguments, input, cell, generator, output (DESIGN 1, 8). */
+int main(int argc, char **argv)
+{
+    opts_t o;
+    int rc = parse_args(argc, argv, &o);
+    if (rc >= 0)
+        return rc;
+    diag_t *d = malloc(sizeof *d);
+    cell_t *c = malloc(sizeof *c);
+    if (!d || !c) {
+        fprintf(stderr, "cadolp: error: out of memory\n");
+        free(d);
+        free(c);
+        return 3;
+    }
+    diag_init(d);
+    memset(c, 0, sizeof *c);
+    cell_defaults(c);
+
+    char *in = NULL, *out = NULL;
+    frame_t *fbuf = NULL;
+    const char *file = o.input && strcmp(o.input, "-") ? o.input : "<stdin>";
+
+    /* --fk / --ik (DESIGN 9): the robot of --cell, nothing else is read;
+     * kin_cli prints the result or its own error and gives the code */
+    if (o.fk || o.ik) {
+        rc = o.cell ? load_cell_file(c, o.cell, d) : 0;
+        if (rc == 0 && o.cell && cell_check(c, o.cell, d) != 0)
+            rc = 2;
+        if (rc != 0) {
+            rc = finish(d, rc);
+            goto out;
+        }
+        rc = o.fk ? kin_cli_fk(c, o.fk, o.tool, stdout, stderr)
+                  : kin_cli_ik(c, o.ik, o.tool, stdout, stderr);
+        goto out;
+    }
+
+    gen_opts_t go;
+    memset(&go, 0, sizeof go);
+    go.file = file;
+    go.prof = jbi_profile(o.profile ? o.profile : "NX100");
+    rc = job_date(&o, go.date);
+    if (rc >= 0)
+        goto out;
+
+    size_t len = 0;
+    in = frames_read_file(o.input ? o.input : "-", &len, d);
+    if (!in) {
+        rc = finish(d, 2);
+        goto out;
+    }
+    frames_t fr;
+    memset(&fr, 0, sizeof fr);
+    fbuf = calloc(FRAMES_DEFAULT_CAP, sizeof *fbuf);
+    if (!fbuf) {
+        fprintf(stderr, "cadolp: error: out of memory\n");
+        rc = 3;
+        goto out;
+    }
+    fr.f = fbuf;
+    fr.cap = FRAMES_DEFAULT_CAP;
+    if (o.units)
+        fr.unit = !strcmp(o.units, "cm") ? 10.0 : !strcmp(o.units, "m") ? 1000.0
+                : !strcmp(o.units, "in") ? 25.4 : 1.0;
+    frames_format_t fmt = !o.format ? FRAMES_AUTO : !strcmp(o.format, "json") ? FRAMES_JSON : FRAMES_CSV;
+    if (frames_load(&fr, in, len, fmt, file, d) != 0) {
+        rc = finish(d, 2);
+        goto out;
+    }
+    /* cell: defaults, then the embedded "cell", then --cell (the file wins
+     * field by field: a shop keeps one cell file for every part it
+     * exports), then --handshake; checked and resolved last, once every
+     * source has been applied */
+    if (fr.cell_end > fr.cell_off && cell_load_json(c, in, fr.cell_off, fr.cell_end, file, d) != 0) {
+        rc = finish(d, 2);
+        goto out;
+    }
+    if (o.cell && (rc = load_cell_file(c, o.cell, d)) != 0) {
+        rc = finish(d, rc);
+        goto out;
+    }
+    if (o.handshake)
+        snprintf(c->handshake, sizeof c->handshake, "%s", o.handshake);
+    if (o.verbose)
+        gen_list_ignored(&fr, c, file, stderr);
+    const char *cfile = o.cell ? o.cell : file;
+    if (cell_check(c, cfile, d) != 0 || cell_resolve(c, &fr, cfile, d) != 0) {
+        rc = finish(d, 2);
+        goto out;
+    }
+    size_t cap = gen_out_cap(), olen = 0;
+    out = malloc(cap);
+    if (!out) {
+        fprintf(stderr, "cadolp: error: out of memory\n");
+        rc = 3;
+        goto out;
+    }
+    /* the whole job is built in memory first: nothing reaches stdout or
+     * the -o file unless every check passed (DESIGN 8) */
+    int g = gen_job(c, &fr, &go, out, cap, &olen, d);
+    if (g != 0) {
+        rc = finish(d, g == -2 ? 3 : 2);
+        goto out;
+    }
+    diag_print(d, stderr);                                /* warnings, if any */
+    if (o.out) {
+        rc = write_file(o.out, out, olen);
+    } else {
+        rc = fwrite(out, 1, olen, stdout) == olen && fflush(stdout) == 0 ? 0 : 3;
+        if (rc)
+            fprintf(stderr, "cadolp: error: cannot write the job to standard output\n");
+    }
+out:
+    free(out);
+    free(fbuf);
+    free(in);
+    free(c);
+    free(d);
+    return rc;
+}

@@ -1,0 +1,93 @@
+#!/bin/sh
+# t_gen_cli.sh - the cadolp command line: exit codes, nothing on stdout on
+# error, -o atomicity, --date and SOURCE_DATE_EPOCH, determinism, -v.
+. "$(dirname "$0")/lib.sh"
+C="$B/cadolp"
+unset SOURCE_DATE_EPOCH
+
+# A small export: robot at the origin, press in front (press y = -x), a
+# pick, one bend on ladder line 1 (pbh 400, dbl 200) and the place.
+cat > "$T/f.json" <<'J'
+{
+  "format": "cadolp-frames/1",
+  "units": "mm",
+  "source": "t.iam",
+  "frames": [
+    {"name": "robot_base", "matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0]},
+    {"name": "press_brake", "matrix": [0,-1,0,800, 1,0,0,0, 0,0,1,0]},
+    {"name": "stack", "matrix": [1,0,0,500, 0,1,0,-400, 0,0,1,-20]},
+    {"name": "pallet", "matrix": [1,0,0,300, 0,1,0,500, 0,0,1,80]},
+    {"name": "fixture_7", "matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0]},
+    {"name": "step_1:1", "matrix": [1,0,0,500, 0,-1,0,-400, 0,0,-1,0]},
+    {"name": "step_2A:1", "matrix": [1,0,0,700, 0,-1,0,0, 0,0,-1,600]},
+    {"name": "step_2B:1", "matrix": [1,0,0,690, 0,-1,0,0, 0,0,-1,615]},
+    {"name": "step_3:1", "matrix": [1,0,0,300, 0,-1,0,500, 0,0,-1,100]}
+  ],
+  "cell": {"press": {"ladder": {"pbh": 400.0, "dbl": 200.0, "nl": 3, "lwa": -80.0, "uwa": 80.0}}}
+}
+J
+sed 's/"step_2A:1"/"step_2X:1"/' "$T/f.json" > "$T/bad_step.json"
+printf '{"format": "cadolp-frames/1", "units": "mm", "frames": [ {x: 1} ]}\n' > "$T/bad.json"
+
+# success: a job on stdout, CRLF to the last line
+"$C" --date "2026/12/12 10:30" < "$T/f.json" > "$T/a.jbi" 2> "$T/a.err"
+t_check "good export exits 0" $?
+t_check "job ends with END CRLF" "$(tail -c 5 "$T/a.jbi" | od -An -c | tr -d ' \n' | grep -qx 'END\\r\\n'; echo $?)"
+t_check "no bare LF" "$(tr -d '\r' < "$T/a.jbi" | cmp -s - "$T/a.jbi"; [ $? -ne 0 ]; echo $?)"
+ok "--date is ///DATE" grep -q '^///DATE 2026/12/12 10:30' "$T/a.jbi"
+"$C" --date "2026/12/12 10:30" < "$T/f.json" > "$T/b.jbi" 2>/dev/null
+ok "two runs are byte-identical" cmp -s "$T/a.jbi" "$T/b.jbi"
+"$C" --date "2026/12/12 10:30" "$T/f.json" > "$T/c.jbi" 2>/dev/null
+ok "file argument = stdin" cmp -s "$T/a.jbi" "$T/c.jbi"
+
+# SOURCE_DATE_EPOCH, and --date over it
+SOURCE_DATE_EPOCH=0 "$C" < "$T/f.json" > "$T/e.jbi" 2>/dev/null
+ok "SOURCE_DATE_EPOCH=0" grep -q '^///DATE 1970/01/01 00:00' "$T/e.jbi"
+SOURCE_DATE_EPOCH=86460 "$C" --date "2026/12/12 10:30" < "$T/f.json" > "$T/e.jbi" 2>/dev/null
+ok "--date wins over SOURCE_DATE_EPOCH" cmp -s "$T/a.jbi" "$T/e.jbi"
+SOURCE_DATE_EPOCH=abc "$C" < "$T/f.json" > "$T/e.jbi" 2>/dev/null
+t_check "bad SOURCE_DATE_EPOCH exits 2" "$([ $? -eq 2 ] && [ ! -s "$T/e.jbi" ]; echo $?)"
+"$C" --date "2026/12/12" < "$T/f.json" > "$T/e.jbi" 2> "$T/e.err"
+t_check "bad --date exits 2, empty stdout" "$([ $? -eq 2 ] && [ ! -s "$T/e.jbi" ]; echo $?)"
+ok "bad --date message" grep -q '^cadolp: error: --date "2026/12/12": expected "YYYY/MM/DD HH:MM"' "$T/e.err"
+
+# errors: exit 2, nothing on stdout, diag format on stderr
+"$C" --bogus < "$T/f.json" > "$T/o" 2> "$T/e"
+t_check "unknown option exits 2" "$([ $? -eq 2 ] && [ ! -s "$T/o" ]; echo $?)"
+ok "unknown option message" grep -q '^cadolp: error: unknown option "--bogus"' "$T/e"
+"$C" < "$T/bad.json" > "$T/o" 2> "$T/e"
+t_check "malformed JSON exits 2, empty stdout" "$([ $? -eq 2 ] && [ ! -s "$T/o" ]; echo $?)"
+ok "malformed JSON has a location" grep -q '^<stdin>:1:[0-9]*: error: ' "$T/e"
+"$C" "$T/bad_step.json" > "$T/o" 2> "$T/e"
+t_check "bad step exits 2, empty stdout" "$([ $? -eq 2 ] && [ ! -s "$T/o" ]; echo $?)"
+ok "bad step message" grep -q "bad_step.json:12:5: error: step_2X:1: unknown step letter \"x\" (use A, B, F, R or G)" "$T/e"
+"$C" "$T/missing.json" > "$T/o" 2> "$T/e"
+t_check "missing input exits 2" "$([ $? -eq 2 ] && [ ! -s "$T/o" ]; echo $?)"
+"$C" --format xml < "$T/f.json" > "$T/o" 2>/dev/null
+t_check "bad --format exits 2" "$([ $? -eq 2 ] && [ ! -s "$T/o" ]; echo $?)"
+
+# -o: written only on success, through a temporary file
+mkdir -p "$T/out"
+"$C" --date "2026/12/12 10:30" -o "$T/out/job.jbi" < "$T/f.json" > "$T/o" 2>/dev/null
+t_check "-o exits 0, nothing on stdout" "$([ $? -eq 0 ] && [ ! -s "$T/o" ]; echo $?)"
+ok "-o file = stdout job" cmp -s "$T/a.jbi" "$T/out/job.jbi"
+printf 'keep\n' > "$T/out/job.jbi"
+"$C" -o "$T/out/job.jbi" "$T/bad_step.json" > "$T/o" 2>/dev/null
+t_check "-o on error exits 2" "$([ $? -eq 2 ] && [ ! -s "$T/o" ]; echo $?)"
+ok "-o on error keeps the old file" grep -qx keep "$T/out/job.jbi"
+"$C" -o "$T/out/new.jbi" "$T/bad_step.json" 2>/dev/null
+t_check "-o on error leaves no file" "$([ ! -e "$T/out/new.jbi" ]; echo $?)"
+t_check "-o leaves no temporary file" "$([ "$(ls "$T/out")" = job.jbi ]; echo $?)"
+"$C" --date "2026/12/12 10:30" -o "$T/nodir/job.jbi" < "$T/f.json" 2> "$T/e"
+t_check "-o into a missing directory exits 3" "$([ $? -eq 3 ]; echo $?)"
+
+# -v, --handshake, --help, --version
+"$C" -v --date "2026/12/12 10:30" < "$T/f.json" > /dev/null 2> "$T/e"
+ok "-v lists the ignored frame" grep -q '^<stdin>:10:5: note: frame "fixture_7" ignored' "$T/e"
+"$C" --handshake paper --date "2026/12/12 10:30" < "$T/f.json" > "$T/p.jbi" 2>/dev/null
+ok "--handshake paper" grep -q "^'+++ON/OFF++++" "$T/p.jbi"
+"$C" --help > "$T/o" 2>&1
+t_check "--help exits 0" "$([ $? -eq 0 ] && grep -q '^usage: cadolp' "$T/o"; echo $?)"
+"$C" --version > "$T/o" 2>&1
+t_check "--version exits 0" "$([ $? -eq 0 ] && grep -q '^cadolp ' "$T/o"; echo $?)"
+t_end
