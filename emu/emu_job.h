@@ -1,0 +1,272 @@
+/* emu_job.h - the job side of nx100emu: the loaded job model, the loader
+ * (emu_parse.c, with the tokenizer in emu_lex.c) and the interpreter
+ * (emu_vm.c). The cell side is reached only through emu.h.
+ *
+ * Use:
+ *     emu_prog_t *prog;  diag_t d;  diag_init(&d);
+ *     if (emu_job_load(&prog, "job.jbi", jbi_profile("NX100"), &d) != 0) {
+ *         diag_print(&d, stderr);  exit 2;           every problem, file:line:col
+ *     }
+ *     emu_vm_t vm;  emu_vm_init(&vm, prog, NULL);     P variables from //POS
+ *     ... run loop of emu.h with emu_vm_step(&vm, cell) ...
+ *     emu_job_free(prog);                             (vm owns no memory)
+ *
+ * The loader applies the controller's checks to the whole job (and to every
+ * job it calls, found next to it) before anything runs; a job that loads
+ * cannot fail on syntax at run time. Runtime errors (division by zero, an
+ * indirect index out of range, a WAIT timeout) are alarms via
+ * emu_cell_alarm() with the job line.
+ *
+ * Conventions towards the cell (emu.h):
+ *  - emu_cell_movl/movc get v > 0 for V= (mm/s) and v < 0 for VR= (|v|
+ *    deg/s); acc/dec are 100 when the tags are absent; PL is not passed.
+ *  - MOVC: the first point of an arc is reached with emu_cell_movl, then
+ *    emu_cell_movc(mid, end, v of the mid point) runs the arc.
+ *  - emu_cell_activity(EMU_ACT_WAIT, arg): arg = n for IN#(n), -n for OT#(n).
+ *  - PULSE offs are emu_cell_out(n, 0, line of the PULSE).
+ *  - alarm codes: A_WAIT_TIMEOUT A_DIV_ZERO A_INDEX A_RANGE A_UNDEF_POS
+ *    A_POS_TYPE A_SHIFT A_CALL_DEPTH A_PULSE_TABLE A_LOOP A_TYPE; inside a
+ *    called job the message starts with "JOB:NAME: ".
+ * Details and the exact load messages: doc/emulator-jobs.md.
+ */
+#ifndef CADOLP_EMU_JOB_H
+#define CADOLP_EMU_JOB_H
+
+#include <stddef.h>   /* size_t */
+#include "diag.h"     /* diag_t */
+#include "emu.h"      /* emu_target_t, emu_cell_t, EMU_VM_* */
+#include "jbi.h"      /* jbi_profile_t */
+
+/* ---------- capacities ---------- */
+#define EMU_MAX_JOBS      16     /* the main job plus the jobs it calls */
+#define EMU_CALL_DEPTH    8      /* CALL nesting at run time */
+#define EMU_NVAR          100    /* B/I/D/R/S 000..099 */
+#define EMU_NPVAR         128    /* P000..P127 (profile p_max may be lower) */
+#define EMU_MAX_CPOS      1000   /* C00000..C00999 teaching points per job */
+#define EMU_MAX_PULSES    16     /* pending PULSE offs */
+#define EMU_STR_LEN       16     /* S variable characters (HSES: 16 bytes) */
+#define EMU_MAX_ERRORS    50     /* load errors stored per job (the rest are counted) */
+#define EMU_STEP_BUDGET   100000 /* zero-time instructions per step before A_LOOP */
+
+/* ---------- instructions ---------- */
+typedef enum {
+    EMU_OP_NOP = 0, EMU_OP_END, EMU_OP_COMMENT, EMU_OP_LABEL,
+    EMU_OP_MOVJ, EMU_OP_MOVL, EMU_OP_MOVC,
+    EMU_OP_DOUT, EMU_OP_PULSE, EMU_OP_WAIT, EMU_OP_TIMER,
+    EMU_OP_JUMP, EMU_OP_CALL, EMU_OP_RET, EMU_OP_PAUSE, EMU_OP_MSG,
+    EMU_OP_SET, EMU_OP_ADD, EMU_OP_SUB, EMU_OP_MUL, EMU_OP_DIV,
+    EMU_OP_INC, EMU_OP_DEC, EMU_OP_SFTON, EMU_OP_SFTOF,
+    EMU_OP_COUNT
+} emu_op_t;
+
+/* Operand kinds. */
+typedef enum {
+    EMU_ARG_NONE = 0,
+    EMU_ARG_NUM,        /* constant: num */
+    EMU_ARG_STR,        /* string constant: text offset in the job's pool */
+    EMU_ARG_VAR,        /* variable vtype[index] (or vtype[var ixvar] when ixtype) */
+    EMU_ARG_IO,         /* IN#(n) / OT#(n): vtype EMU_IO_*, index n (or B var when ixtype) */
+    EMU_ARG_ONOFF,      /* ON / OFF: num 1 / 0 */
+    EMU_ARG_POS         /* C point: index into the job's C table */
+} emu_argkind_t;
+
+typedef enum { EMU_V_B = 0, EMU_V_I, EMU_V_D, EMU_V_R, EMU_V_S, EMU_V_P, EMU_V_COUNT } emu_vtype_t;
+typedef enum { EMU_IO_IN = 0, EMU_IO_OT } emu_iokind_t;
+
+typedef struct {
+    unsigned char kind;     /* emu_argkind_t */
+    unsigned char vtype;    /* emu_vtype_t or emu_iokind_t */
+    unsigned char ixtype;   /* 0 direct; else 1 + emu_vtype_t of the index variable */
+    int index;              /* variable/IO/C number, or the index variable number */
+    double num;             /* constant value */
+} emu_arg_t;
+
+typedef enum { EMU_CMP_NONE = 0, EMU_CMP_EQ, EMU_CMP_NE, EMU_CMP_LT, EMU_CMP_GT,
+               EMU_CMP_LE, EMU_CMP_GE } emu_cmp_t;
+
+typedef struct {
+    int cmp;                /* emu_cmp_t; EMU_CMP_NONE: no IF */
+    emu_arg_t lhs, rhs;
+} emu_cond_t;
+
+typedef struct {
+    unsigned char op;       /* emu_op_t */
+    int line;               /* 1-based line in the job file */
+    emu_arg_t a[2];         /* op operands: destination/source, position, IO... */
+    emu_cond_t cond;        /* IF of JUMP/CALL/RET; the condition of WAIT */
+    double speed;           /* VJ= (MOVJ, %) or V=/VR= (MOVL/MOVC) */
+    int speed_vr;           /* 1 when the speed is VR= (deg/s) */
+    int pl, acc, dec;       /* -1 when absent */
+    int fpt;                /* MOVC ... FPT */
+    double t;               /* T= seconds; < 0 when absent */
+    int target;             /* JUMP: instruction index of the label; CALL: job index */
+    int movc;               /* MOVC role: 1 first point (reached linearly), 2 arc
+                               mid point, 3 arc end point */
+    int text;               /* COMMENT/MSG/LABEL: offset in the job's string pool */
+} emu_insn_t;
+
+/* ---------- one job ---------- */
+typedef struct {
+    int defined;            /* the //POS lines gave a value */
+    emu_target_t t;         /* type, rectan, values, RCONF, tool */
+    int line;               /* //POS line that defined it */
+} emu_pos_t;
+
+typedef struct {
+    char name[40];          /* //NAME */
+    char file[256];         /* path as given or found */
+    emu_pos_t *cpos;        /* C points, EMU_MAX_CPOS entries (heap) */
+    emu_pos_t ppos[EMU_NPVAR];  /* P variables initialised by //POS */
+    emu_insn_t *insn;       /* NOP first, END last (heap) */
+    int ninsn;
+    char *pool;             /* NUL-separated strings (heap) */
+    size_t npool, cappool;
+} emu_job_t;
+
+/* A loaded program: jobs[0] is the job given; the others are the jobs it
+ * calls (directly or not), each once. */
+typedef struct {
+    const jbi_profile_t *prof;
+    emu_job_t *jobs[EMU_MAX_JOBS];
+    int njobs;
+} emu_prog_t;
+
+/* Load path and every job it calls with the profile's checks (prof NULL:
+ * NX100). On success *out is a new program (free with emu_job_free) and
+ * 0 is returned. On a rejected job returns -1 with every problem in d as
+ * "file:line:col: error: ..." (at most EMU_MAX_ERRORS per job; the diag_t
+ * counts the rest) and *out is NULL. Called jobs are looked up as
+ * <NAME>.JBI in the directory of path (file name case-insensitive).
+ * Returns -2 (*out NULL, one message in d) when path cannot be read or
+ * memory runs out: exit 3 for memory, 2 for an unreadable file. */
+int emu_job_load(emu_prog_t **out, const char *path, const jbi_profile_t *prof, diag_t *d);
+
+/* The same from a buffer; file is the name used in messages; dir is where
+ * called jobs are searched (NULL: no called jobs can be found, so a CALL
+ * is a load error). */
+int emu_job_load_buf(emu_prog_t **out, const char *file, const char *buf, size_t len,
+                     const char *dir, const jbi_profile_t *prof, diag_t *d);
+
+/* Free a program from emu_job_load (NULL is fine). */
+void emu_job_free(emu_prog_t *prog);
+
+/* Name of an opcode ("MOVJ"); "?" for an unknown one. */
+const char *emu_job_op_name(int op);
+
+/* ---------- tokenizer (emu_lex.c), used by the loader ---------- */
+typedef struct {
+    const char *s;          /* line text without its line end */
+    int len;
+    int line;               /* 1-based */
+} emu_lex_line_t;
+
+typedef struct {
+    const char *buf;
+    size_t len, pos;
+    int line;
+    int lf_seen, cr_seen;   /* LF-only / bare CR already reported */
+} emu_lex_t;
+
+/* Start splitting buf[0..len) into lines. */
+void emu_lex_init(emu_lex_t *lx, const char *buf, size_t len);
+/* The next line into *ln: 1, or 0 at the end of the buffer. Line-end
+ * problems (LF only, bare CR, no CRLF after the last line, NUL, control
+ * or non-ASCII bytes, overlong lines) are errors in d, named by file. */
+int emu_lex_next(emu_lex_t *lx, emu_lex_line_t *ln, const char *file, diag_t *d);
+
+typedef enum { EMU_TOK_WORD = 1, EMU_TOK_STR, EMU_TOK_PUNCT, EMU_TOK_CMP } emu_tokkind_t;
+typedef struct {
+    int kind;               /* emu_tokkind_t */
+    const char *s;          /* text (STR: without the quotes) */
+    int len;
+    int col;                /* 1-based column of the first character */
+    int cmp;                /* EMU_TOK_CMP: emu_cmp_t */
+} emu_tok_t;
+#define EMU_MAX_TOKS 48
+
+/* Split one instruction line into tokens: words ([A-Za-z0-9_#$.+-]...),
+ * "strings", comparison operators (= <> < > <= >=) and single punctuation
+ * characters. An inline comment ("//" after a space) ends the line.
+ * Returns the token count, or -1 with *bad_col set (unterminated string,
+ * a character no token takes, more than max tokens). */
+int emu_lex_tokens(const char *s, int len, emu_tok_t *t, int max, int *bad_col);
+
+/* 1 when the token's text equals word (case-sensitive). */
+int emu_lex_is(const emu_tok_t *t, const char *word);
+
+/* ---------- interpreter ---------- */
+typedef enum { EMU_WAIT_TIMEOUT_ALARM = 0, EMU_WAIT_TIMEOUT_CONTINUE = 1 } emu_wait_mode_t;
+
+typedef struct {
+    int wait_mode;          /* emu_wait_mode_t: WAIT ... T= expiry raises
+                               A_WAIT_TIMEOUT (default) or continues with
+                               the next line as the controller does */
+    double pulse_default;   /* PULSE without T=, s (0.3) */
+} emu_vm_opts_t;
+
+typedef struct {
+    char s[EMU_STR_LEN + 1];
+} emu_str_t;
+
+typedef struct {
+    int job, pc;            /* return address */
+} emu_frame_t;
+
+typedef struct {
+    int n;                  /* OT#(n) */
+    double t_off;           /* virtual time of the OFF */
+    int line;               /* PULSE line */
+} emu_pulse_t;
+
+typedef struct {
+    const emu_prog_t *prog;
+    emu_vm_opts_t opt;
+    int job, pc;            /* current job index and instruction */
+    int state;              /* internal: running, blocked kind, ended, alarmed */
+    double until;           /* TIMER end / WAIT deadline (virtual s) */
+    int paused;             /* PAUSE executed, waiting for emu_vm_resume */
+    emu_frame_t stack[EMU_CALL_DEPTH];
+    int depth;
+    emu_pulse_t pulses[EMU_MAX_PULSES];
+    int npulses;
+    int shift_on;           /* SFTON active */
+    double shift[6];        /* shift amount (P variable at SFTON) */
+    /* variables (global, shared by every job as on the controller) */
+    unsigned char b[EMU_NVAR];
+    short i[EMU_NVAR];
+    int d[EMU_NVAR];
+    float r[EMU_NVAR];
+    emu_str_t s[EMU_NVAR];
+    emu_pos_t p[EMU_NPVAR];
+} emu_vm_t;
+
+/* Default options: alarm on WAIT timeout, PULSE 0.3 s. */
+void emu_vm_opts_default(emu_vm_opts_t *o);
+
+/* Prepare vm to run prog from its first job's NOP: variables zero, P
+ * variables from every loaded job's //POS (the called jobs' first, the
+ * main job's last, so the main job wins on a shared number). opt NULL:
+ * defaults. prog must outlive vm. */
+void emu_vm_init(emu_vm_t *vm, const emu_prog_t *prog, const emu_vm_opts_t *opt);
+
+/* Run zero-time instructions until one blocks. Returns EMU_VM_BLOCKED (tick
+ * the cell and call again), EMU_VM_END (the main job's END; later calls
+ * keep turning pending PULSE outputs off and return END), EMU_VM_ALARM (an
+ * alarm was raised, by the VM via emu_cell_alarm or by the cell), or
+ * EMU_VM_PAUSE (PAUSE executed; call emu_vm_resume to go on). Every return
+ * of BLOCKED reports the activity via emu_cell_activity. */
+int emu_vm_step(emu_vm_t *vm, emu_cell_t *cell);
+
+/* Continue after EMU_VM_PAUSE (no effect otherwise). */
+void emu_vm_resume(emu_vm_t *vm);
+
+/* Line of the current instruction in its job file (for traces, alarms),
+ * its file name and job name. */
+int emu_vm_line(const emu_vm_t *vm);
+const char *emu_vm_file(const emu_vm_t *vm);
+const char *emu_vm_job_name(const emu_vm_t *vm);
+
+/* PULSE outputs still waiting for their OFF edge. */
+int emu_vm_pending(const emu_vm_t *vm);
+
+#endif

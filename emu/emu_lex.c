@@ -1,0 +1,188 @@
+/* emu_lex.c - splitting a JBI job into CRLF lines and instruction lines
+ * into tokens (DESIGN 7 "Load", jbi-corpus/NOTES.md sections 1 and 4).
+ *
+ * The controller needs CRLF on every line (ERROR 3200 otherwise), ASCII
+ * text and no stray carriage returns; those checks live here so that the
+ * parser only ever sees clean line text.
+ */
+#include "emu_job.h"
+
+#include <string.h>   /* strlen, memcmp */
+
+/* ==== lines ==== */
+
+/* Reset the line splitter to the start of buf. */
+void emu_lex_init(emu_lex_t *lx, const char *buf, size_t len)
+{
+    memset(lx, 0, sizeof *lx);
+    lx->buf = buf;
+    lx->len = len;
+}
+
+/* Check the bytes of one line: control characters, NUL and non-ASCII. */
+static void check_bytes(const emu_lex_line_t *ln, const char *file, diag_t *d)
+{
+    for (int i = 0; i < ln->len; i++) {
+        unsigned char c = (unsigned char)ln->s[i];
+        if (c >= 0x80) {
+            diag_error(d, file, ln->line, i + 1,
+                       "non-ASCII byte 0x%02X; the job must be plain ASCII", c);
+            return;                                 /* [one per line] */
+        }
+        if (c == 0) {
+            diag_error(d, file, ln->line, i + 1, "NUL byte in a job line");
+            return;
+        }
+        if (c < 0x20 && c != '\t' && c != '\r') {
+            diag_error(d, file, ln->line, i + 1, "control character 0x%02X in a job line", c);
+            return;
+        }
+    }
+}
+
+/* lines -> { text CRLF } ; anything else is reported and repaired so that
+ * the parser can go on and find every other problem too. */
+int emu_lex_next(emu_lex_t *lx, emu_lex_line_t *ln, const char *file, diag_t *d)
+{
+    if (lx->pos >= lx->len)
+        return 0;
+    size_t start = lx->pos, i = start;
+    lx->line++;
+    ln->s = lx->buf + start;
+    ln->line = lx->line;
+    for (;;) {
+        if (i >= lx->len) {
+            /* [no line end after the last line] */
+            ln->len = (int)(i - start);
+            diag_error(d, file, ln->line, ln->len + 1,
+                       "last line has no CRLF; the controller needs CRLF after every line "
+                       "including END");
+            lx->pos = i;
+            break;
+        }
+        char c = lx->buf[i];
+        if (c == '\n') {
+            /* [LF without CR] reported once per file: the whole file is LF */
+            ln->len = (int)(i - start);
+            if (!lx->lf_seen)
+                diag_error(d, file, ln->line, ln->len + 1,
+                           "line ends with LF only; the controller needs CRLF (ERROR 3200); "
+                           "convert with unix2dos");
+            lx->lf_seen = 1;
+            lx->pos = i + 1;
+            break;
+        }
+        if (c == '\r') {
+            if (i + 1 < lx->len && lx->buf[i + 1] == '\n') {
+                ln->len = (int)(i - start);
+                lx->pos = i + 2;
+                break;
+            }
+            /* [bare CR]: a stray CR before CRLF (END\r\r\n) belongs to this
+             * line; otherwise it ends the line (CR-only files). */
+            ln->len = (int)(i - start);
+            if (!lx->cr_seen)
+                diag_error(d, file, ln->line, ln->len + 1,
+                           "stray CR (carriage return without line feed); lines must end "
+                           "with CRLF");
+            lx->cr_seen = 1;
+            if (i + 2 < lx->len && lx->buf[i + 1] == '\r' && lx->buf[i + 2] == '\n')
+                lx->pos = i + 3;
+            else
+                lx->pos = i + 1;
+            break;
+        }
+        i++;
+    }
+    if (ln->len > JBI_LINE_MAX)
+        diag_error(d, file, ln->line, JBI_LINE_MAX + 1,
+                   "line is longer than %d characters", JBI_LINE_MAX);
+    check_bytes(ln, file, d);
+    return 1;
+}
+
+/* ==== tokens ==== */
+
+/* 1 for a character that can be part of a word token. */
+static int word_char(char c)
+{
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
+           c == '_' || c == '#' || c == '$' || c == '.' || c == '-' || c == '+';
+}
+
+/* tokens -> { word | "string" | cmp | punct } [ // comment ] */
+int emu_lex_tokens(const char *s, int len, emu_tok_t *t, int max, int *bad_col)
+{
+    int n = 0, i = 0;
+    *bad_col = 0;
+    while (i < len) {
+        char c = s[i];
+        if (c == ' ' || c == '\t') {
+            i++;
+            continue;
+        }
+        if (c == '/' && i + 1 < len && s[i + 1] == '/' && (i == 0 || s[i - 1] == ' '))
+            break;                                  /* inline comment */
+        if (n >= max) {
+            *bad_col = i + 1;
+            return -1;                              /* [too many tokens] */
+        }
+        emu_tok_t *k = &t[n];
+        k->col = i + 1;
+        k->cmp = EMU_CMP_NONE;
+        if (c == '"') {
+            int j = i + 1;
+            while (j < len && s[j] != '"')
+                j++;
+            if (j >= len) {
+                *bad_col = i + 1;
+                return -1;                          /* [unterminated string] */
+            }
+            k->kind = EMU_TOK_STR;
+            k->s = s + i + 1;
+            k->len = j - i - 1;
+            i = j + 1;
+        } else if (c == '=' || c == '<' || c == '>') {
+            k->kind = EMU_TOK_CMP;
+            k->s = s + i;
+            k->len = 1;
+            if (c == '=')
+                k->cmp = EMU_CMP_EQ;
+            else if (c == '<' && i + 1 < len && s[i + 1] == '>')
+                k->cmp = EMU_CMP_NE, k->len = 2;
+            else if (c == '<' && i + 1 < len && s[i + 1] == '=')
+                k->cmp = EMU_CMP_LE, k->len = 2;
+            else if (c == '>' && i + 1 < len && s[i + 1] == '=')
+                k->cmp = EMU_CMP_GE, k->len = 2;
+            else
+                k->cmp = c == '<' ? EMU_CMP_LT : EMU_CMP_GT;
+            i += k->len;
+        } else if (word_char(c)) {
+            int j = i;
+            while (j < len && word_char(s[j]))
+                j++;
+            k->kind = EMU_TOK_WORD;
+            k->s = s + i;
+            k->len = j - i;
+            i = j;
+        } else if (c == '(' || c == ')' || c == ',' || c == '*' || c == ':' || c == '[' ||
+                   c == ']' || c == '\'') {
+            k->kind = EMU_TOK_PUNCT;
+            k->s = s + i;
+            k->len = 1;
+            i++;
+        } else {
+            *bad_col = i + 1;
+            return -1;                              /* [no token takes it] */
+        }
+        n++;
+    }
+    return n;
+}
+
+/* Token text comparison. */
+int emu_lex_is(const emu_tok_t *t, const char *word)
+{
+    size_t n = strlen(word);
+    return t->len == (int)n && memcmp(t->s, word, n) == 0;
+}

@@ -1,0 +1,688 @@
+/* emu_vm.c - the job interpreter of nx100emu (DESIGN 7 "Run").
+ *
+ * emu_vm_step() runs zero-time instructions in one switch on the opcode
+ * until one blocks on the cell (a move, a TIMER, a WAIT), the job ends,
+ * PAUSE is reached or an alarm is raised. Only the cell advances time;
+ * the VM reads it through emu_cell_time() and never reads the wall clock.
+ */
+#include "emu_job.h"
+
+#include <math.h>     /* floor */
+#include <stdio.h>    /* snprintf */
+#include <string.h>   /* memset, memcpy, strcmp */
+
+/* Internal states of vm->state. ST_RUN executes; the three blocked states
+ * wait for the cell (a move), for the clock (TIMER) or for a condition
+ * (WAIT); ST_END and ST_ALARM latch, as the controller's alarm state
+ * locks out further instructions (STYLE 2.6). */
+/* Internal states of vm->state. */
+enum { ST_RUN = 0, ST_MOTION, ST_TIMER, ST_WAIT, ST_END, ST_ALARM };
+
+/* Virtual time is a sum of 4 ms ticks: a deadline of 0.5 s is reached at
+ * 0.5 - 1e-15 or so; comparisons allow for that rounding. */
+#define T_EPS 1e-9    /* virtual-time comparisons */
+
+/* ==== setup ==== */
+
+void emu_vm_opts_default(emu_vm_opts_t *o)
+{
+    o->wait_mode = EMU_WAIT_TIMEOUT_ALARM;
+    o->pulse_default = 0.3;
+}
+
+/* All variables start at zero (a fresh controller); P variables start from
+ * the //POS lines, which is what loading a job does to the global values
+ * in this emulator (NOTES 2.4 leaves the controller's behaviour open). */
+void emu_vm_init(emu_vm_t *vm, const emu_prog_t *prog, const emu_vm_opts_t *opt)
+{
+    memset(vm, 0, sizeof *vm);
+    vm->prog = prog;
+    if (opt)
+        vm->opt = *opt;
+    else
+        emu_vm_opts_default(&vm->opt);
+    /* P variables are global: called jobs first, the main job last wins */
+    for (int j = prog->njobs - 1; j >= 0; j--)
+        for (int i = 0; i < EMU_NPVAR; i++)
+            if (prog->jobs[j]->ppos[i].defined)
+                vm->p[i] = prog->jobs[j]->ppos[i];
+}
+
+/* ==== accessors ==== */
+
+/* The current job, NULL when the program is empty. */
+static const emu_job_t *cur_job(const emu_vm_t *vm)
+{
+    if (!vm->prog || vm->job < 0 || vm->job >= vm->prog->njobs)
+        return NULL;
+    return vm->prog->jobs[vm->job];
+}
+
+int emu_vm_line(const emu_vm_t *vm)
+{
+    const emu_job_t *j = cur_job(vm);
+    if (!j || j->ninsn == 0)
+        return 0;
+    int pc = vm->pc < j->ninsn ? vm->pc : j->ninsn - 1;
+    return j->insn[pc].line;
+}
+
+const char *emu_vm_file(const emu_vm_t *vm)
+{
+    const emu_job_t *j = cur_job(vm);
+    return j ? j->file : "";
+}
+
+const char *emu_vm_job_name(const emu_vm_t *vm)
+{
+    const emu_job_t *j = cur_job(vm);
+    return j ? j->name : "";
+}
+
+int emu_vm_pending(const emu_vm_t *vm)
+{
+    return vm->npulses;
+}
+
+void emu_vm_resume(emu_vm_t *vm)
+{
+    vm->paused = 0;
+}
+
+/* ==== alarms ==== */
+
+/* Raise an alarm at the current line: latches the VM. Inside a called job
+ * the message names the job (the line is then in that job's file). */
+static int raise_alarm(emu_vm_t *vm, emu_cell_t *cell, const char *code, const char *msg)
+{
+    int line = emu_vm_line(vm);
+    if (vm->depth > 0)
+        emu_cell_alarm(cell, line, code, "JOB:%s: %s", emu_vm_job_name(vm), msg);
+    else
+        emu_cell_alarm(cell, line, code, "%s", msg);
+    vm->state = ST_ALARM;
+    return EMU_VM_ALARM;
+}
+
+/* ==== operands ==== */
+
+/* Indirect indexes are only known at run time: the loader checked the
+ * index variable, the VM checks its value against the variable range. */
+/* Resolve the index of a variable operand (direct or X[var]); -1 when an
+ * indirect index is out of range. */
+static int var_index(const emu_vm_t *vm, const emu_arg_t *a, int vt)
+{
+    if (!a->ixtype)
+        return a->index;
+    long ix;
+    switch (a->ixtype - 1) {
+    case EMU_V_B: ix = vm->b[a->index]; break;
+    case EMU_V_I: ix = vm->i[a->index]; break;
+    default: ix = vm->d[a->index]; break;
+    }
+    long max = vt == EMU_V_P ? vm->prog->prof->p_max : EMU_NVAR - 1;
+    long min = vt == EMU_V_P ? vm->prog->prof->p_min : 0;
+    if (max >= EMU_NPVAR)
+        max = EMU_NPVAR - 1;
+    return ix < min || ix > max ? -1 : (int)ix;
+}
+
+/* Signal number of an IO operand; -1 when an indirect number is out of range. */
+static int io_number(const emu_vm_t *vm, const emu_arg_t *a)
+{
+    int n = a->index;
+    if (a->ixtype) {
+        switch (a->ixtype - 1) {
+        case EMU_V_B: n = vm->b[a->index]; break;
+        case EMU_V_I: n = vm->i[a->index]; break;
+        default: n = vm->d[a->index]; break;
+        }
+    }
+    return n >= 1 && n <= vm->prog->prof->io_max ? n : -1;
+}
+
+/* Numeric value of an operand into *v; 0, or -1 (alarm raised). */
+static int num_value(emu_vm_t *vm, emu_cell_t *cell, const emu_arg_t *a, double *v)
+{
+    if (a->kind == EMU_ARG_NUM || a->kind == EMU_ARG_ONOFF) {
+        *v = a->num;
+        return 0;
+    }
+    if (a->kind == EMU_ARG_IO) {
+        int n = io_number(vm, a);
+        if (n < 0)
+            return raise_alarm(vm, cell, "A_INDEX", "signal number out of range (indirect)"), -1;
+        *v = a->vtype == EMU_IO_IN ? emu_cell_in(cell, n) : emu_cell_out_get(cell, n);
+        return 0;
+    }
+    int ix = var_index(vm, a, a->vtype);
+    if (ix < 0)
+        return raise_alarm(vm, cell, "A_INDEX", "variable index out of range (indirect)"), -1;
+    switch (a->vtype) {
+    case EMU_V_B: *v = vm->b[ix]; break;
+    case EMU_V_I: *v = vm->i[ix]; break;
+    case EMU_V_D: *v = vm->d[ix]; break;
+    case EMU_V_R: *v = (double)vm->r[ix]; break;
+    default: return raise_alarm(vm, cell, "A_TYPE", "not a number"), -1;
+    }
+    return 0;
+}
+
+/* The variable sizes of HSES (NOTES 4.5): B 1 byte unsigned, I 2 bytes,
+ * D 4 bytes, R float. An overflow is an alarm rather than a silent wrap:
+ * a counter that wraps in an emulated job would hide the same bug the
+ * real controller has. */
+/* Store a number into a B/I/D/R variable; out-of-range is an alarm. */
+static int num_store(emu_vm_t *vm, emu_cell_t *cell, const emu_arg_t *a, double v)
+{
+    int ix = var_index(vm, a, a->vtype);
+    if (ix < 0)
+        return raise_alarm(vm, cell, "A_INDEX", "variable index out of range (indirect)"), -1;
+    if (a->vtype != EMU_V_R)
+        v = v < 0 ? -floor(-v) : floor(v);          /* integers truncate toward zero */
+    switch (a->vtype) {
+    case EMU_V_B:
+        if (v < 0 || v > 255)
+            return raise_alarm(vm, cell, "A_RANGE", "B variable out of range 0..255"), -1;
+        vm->b[ix] = (unsigned char)v;
+        return 0;
+    case EMU_V_I:
+        if (v < -32768 || v > 32767)
+            return raise_alarm(vm, cell, "A_RANGE", "I variable out of range -32768..32767"), -1;
+        vm->i[ix] = (short)v;
+        return 0;
+    case EMU_V_D:
+        if (v < -2147483648.0 || v > 2147483647.0)
+            return raise_alarm(vm, cell, "A_RANGE", "D variable out of range"), -1;
+        vm->d[ix] = (int)v;
+        return 0;
+    case EMU_V_R:
+        vm->r[ix] = (float)v;
+        return 0;
+    default:
+        return raise_alarm(vm, cell, "A_TYPE", "not a numeric variable"), -1;
+    }
+}
+
+/* The string of an S operand or string constant. */
+static const char *str_value(const emu_vm_t *vm, const emu_arg_t *a, int *bad)
+{
+    *bad = 0;
+    if (a->kind == EMU_ARG_STR)
+        return cur_job(vm)->pool + a->index;
+    int ix = var_index(vm, a, EMU_V_S);
+    if (ix < 0) {
+        *bad = 1;
+        return "";
+    }
+    return vm->s[ix].s;
+}
+
+/* The P variable of an operand, NULL (alarm raised) when out of range. */
+static emu_pos_t *pvar(emu_vm_t *vm, emu_cell_t *cell, const emu_arg_t *a)
+{
+    int ix = var_index(vm, a, EMU_V_P);
+    if (ix < 0) {
+        raise_alarm(vm, cell, "A_INDEX", "P variable index out of range (indirect)");
+        return NULL;
+    }
+    return &vm->p[ix];
+}
+
+/* Evaluate an IF / WAIT condition: 1 true, 0 false, -1 alarm raised. */
+static int cond_true(emu_vm_t *vm, emu_cell_t *cell, const emu_cond_t *c)
+{
+    if (c->cmp == EMU_CMP_NONE)
+        return 1;
+    int lhs_s = c->lhs.kind == EMU_ARG_VAR && c->lhs.vtype == EMU_V_S;
+    if (lhs_s) {
+        int b1, b2;
+        const char *a = str_value(vm, &c->lhs, &b1), *b = str_value(vm, &c->rhs, &b2);
+        if (b1 || b2)
+            return raise_alarm(vm, cell, "A_INDEX", "S variable index out of range (indirect)"), -1;
+        int eq = strcmp(a, b) == 0;
+        return c->cmp == EMU_CMP_EQ ? eq : !eq;
+    }
+    double l, r;
+    if (num_value(vm, cell, &c->lhs, &l) || num_value(vm, cell, &c->rhs, &r))
+        return -1;
+    switch (c->cmp) {
+    case EMU_CMP_EQ: return l == r;
+    case EMU_CMP_NE: return l != r;
+    case EMU_CMP_LT: return l < r;
+    case EMU_CMP_GT: return l > r;
+    case EMU_CMP_LE: return l <= r;
+    default: return l >= r;
+    }
+}
+
+/* ==== motion ==== */
+
+/* SFTON is a parallel shift: the shift amount is added to the Cartesian
+ * target element by element (x, y, z and the three angles), which is how
+ * the paper's generated code uses P arithmetic for approach poses. */
+/* The target of a move operand, with the active shift; 0 or -1 (alarm). */
+static int target(emu_vm_t *vm, emu_cell_t *cell, const emu_arg_t *a, emu_target_t *t)
+{
+    const emu_job_t *j = cur_job(vm);
+    if (a->kind == EMU_ARG_POS) {
+        *t = j->cpos[a->index].t;
+    } else {
+        emu_pos_t *p = pvar(vm, cell, a);
+        if (!p)
+            return -1;
+        if (!p->defined)
+            return raise_alarm(vm, cell, "A_UNDEF_POS", "P variable has no value"), -1;
+        *t = p->t;
+    }
+    if (vm->shift_on) {
+        if (!t->rectan)
+            return raise_alarm(vm, cell, "A_SHIFT", "SFTON cannot shift a pulse position"), -1;
+        for (int k = 0; k < 6; k++)
+            t->v[k] += vm->shift[k];
+    }
+    return 0;
+}
+
+/* ACC/DEC default to 100 %. The cell's movl takes one speed: V= in mm/s,
+ * or VR= as a negative value (|v| deg/s, the posture speed). PL is not
+ * passed: PL>0 is emulated as an exact stop (doc/conventions.md). */
+/* Start the move of instruction in; returns 0 when a move runs (or none
+ * was needed), -1 on an alarm. MOVC: a first point is reached linearly;
+ * a mid point starts the arc to the following end point. */
+static int start_move(emu_vm_t *vm, emu_cell_t *cell, const emu_insn_t *in)
+{
+    emu_target_t t;
+    int acc = in->acc > 0 ? in->acc : 100, dec = in->dec > 0 ? in->dec : 100;
+    double v = in->speed_vr ? -in->speed : in->speed;   /* v < 0: VR= deg/s */
+    if (target(vm, cell, &in->a[0], &t))
+        return -1;
+    int r;
+    if (in->op == EMU_OP_MOVJ) {
+        r = emu_cell_movj(cell, &t, in->speed, acc, dec, in->line);
+    } else if (in->op == EMU_OP_MOVL || in->movc != 2) {
+        r = emu_cell_movl(cell, &t, v, acc, dec, in->line);
+    } else {
+        /* mid point: the end is the next MOVC (the loader checked it) */
+        emu_target_t e;
+        const emu_insn_t *end = in + 1;
+        if (target(vm, cell, &end->a[0], &e))
+            return -1;
+        r = emu_cell_movc(cell, &t, &e, v, in->line);
+    }
+    if (r != 0 || emu_cell_alarmed(cell)) {
+        vm->state = ST_ALARM;
+        return -1;
+    }
+    return 0;
+}
+
+/* ==== PULSE outputs ==== */
+
+/* PULSE does not block the job (the controller goes on at once); the OFF
+ * edge is kept in a small table and emitted by the first step at or after
+ * its time, with the PULSE line so that the IO timeline names it. */
+/* Turn off the PULSE outputs whose time has come. */
+static void service_pulses(emu_vm_t *vm, emu_cell_t *cell)
+{
+    double now = emu_cell_time(cell);
+    for (int i = 0; i < vm->npulses;) {
+        if (vm->pulses[i].t_off <= now + T_EPS) {
+            emu_cell_out(cell, vm->pulses[i].n, 0, vm->pulses[i].line);
+            vm->pulses[i] = vm->pulses[--vm->npulses];
+        } else {
+            i++;
+        }
+    }
+}
+
+/* A DOUT on an output with a pending PULSE off wins: the later OFF would
+ * otherwise undo what the job set explicitly. */
+/* Forget a pending PULSE off of output n (DOUT takes over). */
+static void cancel_pulse(emu_vm_t *vm, int n)
+{
+    for (int i = 0; i < vm->npulses; i++)
+        if (vm->pulses[i].n == n) {
+            vm->pulses[i] = vm->pulses[--vm->npulses];
+            return;
+        }
+}
+
+/* ==== arithmetic ==== */
+
+/* The loader fixed the operand types (emu_parse.c parse_arith); here only
+ * the values can fail: indirect indexes, undefined P variables, mixed
+ * pulse/Cartesian P arithmetic, division by zero, overflow. */
+/* SET/ADD/SUB/MUL/DIV/INC/DEC; 0 or -1 (alarm). */
+static int arith(emu_vm_t *vm, emu_cell_t *cell, const emu_insn_t *in)
+{
+    const emu_arg_t *d = &in->a[0], *s = &in->a[1];
+    if (d->vtype == EMU_V_S) {
+        int b1, b2;
+        int ix = var_index(vm, d, EMU_V_S);
+        const char *src = str_value(vm, s, &b2);
+        b1 = ix < 0;
+        if (b1 || b2)
+            return raise_alarm(vm, cell, "A_INDEX", "S variable index out of range (indirect)"), -1;
+        size_t n = strlen(src);
+        if (n > EMU_STR_LEN)
+            n = EMU_STR_LEN;
+        memmove(vm->s[ix].s, src, n);
+        vm->s[ix].s[n] = '\0';
+        return 0;
+    }
+    if (d->vtype == EMU_V_P) {
+        emu_pos_t *p = pvar(vm, cell, d);
+        if (!p)
+            return -1;
+        if (in->op == EMU_OP_SET) {
+            emu_pos_t *q = pvar(vm, cell, s);
+            if (!q)
+                return -1;
+            if (!q->defined)
+                return raise_alarm(vm, cell, "A_UNDEF_POS",
+                                   "SET from a P variable with no value"), -1;
+            *p = *q;
+            return 0;
+        }
+        if (!p->defined)
+            return raise_alarm(vm, cell, "A_UNDEF_POS",
+                               "arithmetic on a P variable with no value"), -1;
+        if (in->op == EMU_OP_ADD || in->op == EMU_OP_SUB) {
+            emu_pos_t *q = pvar(vm, cell, s);
+            if (!q)
+                return -1;
+            if (!q->defined)
+                return raise_alarm(vm, cell, "A_UNDEF_POS", "P variable with no value"), -1;
+            if (q->t.rectan != p->t.rectan)
+                return raise_alarm(vm, cell, "A_POS_TYPE", "P arithmetic mixes pulse and Cartesian "
+                             "positions"), -1;
+            double sg = in->op == EMU_OP_ADD ? 1.0 : -1.0;
+            for (int k = 0; k < 6; k++)
+                p->t.v[k] += sg * q->t.v[k];
+            return 0;
+        }
+        double f;
+        if (num_value(vm, cell, s, &f))
+            return -1;
+        if (in->op == EMU_OP_DIV && f == 0.0)
+            return raise_alarm(vm, cell, "A_DIV_ZERO", "division by zero"), -1;
+        for (int k = 0; k < 6; k++)
+            p->t.v[k] = in->op == EMU_OP_MUL ? p->t.v[k] * f : p->t.v[k] / f;
+        return 0;
+    }
+    double a = 0, b = 1;
+    if (in->op != EMU_OP_SET && num_value(vm, cell, d, &a))
+        return -1;
+    if (in->op != EMU_OP_INC && in->op != EMU_OP_DEC && num_value(vm, cell, s, &b))
+        return -1;
+    double r;
+    switch (in->op) {
+    case EMU_OP_SET: r = b; break;
+    case EMU_OP_ADD: r = a + b; break;
+    case EMU_OP_SUB: r = a - b; break;
+    case EMU_OP_MUL: r = a * b; break;
+    case EMU_OP_DIV:
+        if (b == 0.0)
+            return raise_alarm(vm, cell, "A_DIV_ZERO", "division by zero"), -1;
+        r = a / b;
+        break;
+    case EMU_OP_INC: r = a + 1; break;
+    default: r = a - 1; break;
+    }
+    return num_store(vm, cell, d, r);
+}
+
+/* ==== the step ==== */
+
+/* Report what the VM is blocked on and return EMU_VM_BLOCKED. */
+static int blocked(emu_vm_t *vm, emu_cell_t *cell, emu_act_t act, int arg)
+{
+    emu_cell_activity(cell, act, arg, emu_vm_line(vm));
+    return EMU_VM_BLOCKED;
+}
+
+/* Activity argument of a WAIT: IN#(n) gives n, OT#(n) gives -n. */
+static int wait_arg(const emu_vm_t *vm, const emu_insn_t *in)
+{
+    int n = io_number(vm, &in->cond.lhs);
+    return in->cond.lhs.vtype == EMU_IO_OT ? -n : n;
+}
+
+/* A WAIT checks its condition before its timeout, so a signal that comes
+ * on the very tick of the deadline satisfies it. On a timeout the default
+ * is the alarm (the handshake failed: nothing may move on a missing
+ * signal); EMU_WAIT_TIMEOUT_CONTINUE gives the controller's behaviour,
+ * where the next line runs and the job tests the signal itself. */
+/* Continue a blocked instruction: 1 still blocked, 0 done, -1 alarm. */
+static int check_block(emu_vm_t *vm, emu_cell_t *cell, const emu_insn_t *in)
+{
+    double now = emu_cell_time(cell);
+    switch (vm->state) {
+    case ST_MOTION:
+        if (emu_cell_busy(cell))
+            return 1;
+        if (in->op == EMU_OP_MOVC && in->movc == 2)
+            vm->pc++;                               /* the arc also reached its end point */
+        return 0;
+    case ST_TIMER:
+        return now + T_EPS < vm->until ? 1 : 0;
+    case ST_WAIT: {
+        int r = cond_true(vm, cell, &in->cond);
+        if (r < 0)
+            return -1;
+        if (r)
+            return 0;
+        if (in->t >= 0 && now + T_EPS >= vm->until) {
+            if (vm->opt.wait_mode == EMU_WAIT_TIMEOUT_CONTINUE)
+                return 0;
+            char msg[96];
+            snprintf(msg, sizeof msg, "WAIT %s#(%d)=%s timed out after %.2f s",
+                     in->cond.lhs.vtype == EMU_IO_IN ? "IN" : "OT", io_number(vm, &in->cond.lhs),
+                     in->cond.rhs.num != 0 ? "ON" : "OFF", in->t);
+            raise_alarm(vm, cell, "A_WAIT_TIMEOUT", msg);
+            return -1;
+        }
+        return 1;
+    }
+    default:
+        return 0;
+    }
+}
+
+/* One step: service PULSE offs, honour latched states, finish a blocked
+ * instruction if the cell lets it, then run zero-time instructions in one
+ * switch (vmdispatch style) until one blocks. EMU_STEP_BUDGET bounds a
+ * step so that a JUMP loop without a move or wait cannot hang the run. */
+int emu_vm_step(emu_vm_t *vm, emu_cell_t *cell)
+{
+    service_pulses(vm, cell);
+    if (vm->state == ST_END)
+        return EMU_VM_END;
+    if (vm->state == ST_ALARM || emu_cell_alarmed(cell)) {
+        vm->state = ST_ALARM;
+        return EMU_VM_ALARM;
+    }
+    if (vm->paused)
+        return EMU_VM_PAUSE;
+    const emu_job_t *j = cur_job(vm);
+    if (!j || j->ninsn == 0) {
+        vm->state = ST_END;
+        return EMU_VM_END;
+    }
+    if (vm->state != ST_RUN) {
+        const emu_insn_t *in = &j->insn[vm->pc];
+        int r = check_block(vm, cell, in);
+        if (r < 0)
+            return EMU_VM_ALARM;
+        if (r > 0) {
+            if (vm->state == ST_MOTION)
+                return blocked(vm, cell, EMU_ACT_MOTION, 0);
+            if (vm->state == ST_TIMER)
+                return blocked(vm, cell, EMU_ACT_TIMER, 0);
+            return blocked(vm, cell, EMU_ACT_WAIT, wait_arg(vm, in));
+        }
+        vm->state = ST_RUN;
+        vm->pc++;
+    }
+    for (int budget = 0; budget < EMU_STEP_BUDGET; budget++) {
+        j = cur_job(vm);
+        if (vm->pc >= j->ninsn) {
+            vm->state = ST_END;                     /* [loader guarantees END] */
+            return EMU_VM_END;
+        }
+        const emu_insn_t *in = &j->insn[vm->pc];
+        double now = emu_cell_time(cell);
+        int c;
+        switch (in->op) {
+        case EMU_OP_NOP:
+        case EMU_OP_LABEL:
+            vm->pc++;
+            break;
+        case EMU_OP_COMMENT:
+            emu_cell_comment(cell, j->pool + in->text, in->line);
+            vm->pc++;
+            break;
+        case EMU_OP_MSG:
+            emu_cell_msg(cell, j->pool + in->text, in->line);
+            vm->pc++;
+            break;
+        /* END of a called job returns like RET; of the main job it ends */
+        case EMU_OP_END:
+        case EMU_OP_RET:
+            if (in->op == EMU_OP_RET) {
+                c = cond_true(vm, cell, &in->cond);
+                if (c < 0)
+                    return EMU_VM_ALARM;
+                if (!c) {
+                    vm->pc++;
+                    break;
+                }
+            }
+            if (vm->depth == 0) {
+                vm->state = ST_END;                 /* END (or RET) of the main job */
+                return EMU_VM_END;
+            }
+            vm->depth--;
+            vm->job = vm->stack[vm->depth].job;
+            vm->pc = vm->stack[vm->depth].pc;
+            break;
+        case EMU_OP_CALL:
+            c = cond_true(vm, cell, &in->cond);
+            if (c < 0)
+                return EMU_VM_ALARM;
+            if (!c) {
+                vm->pc++;
+                break;
+            }
+            if (vm->depth >= EMU_CALL_DEPTH)
+                return raise_alarm(vm, cell, "A_CALL_DEPTH", "CALL nesting deeper than 8 jobs");
+            vm->stack[vm->depth].job = vm->job;
+            vm->stack[vm->depth].pc = vm->pc + 1;
+            vm->depth++;
+            vm->job = in->target;
+            vm->pc = 0;
+            break;
+        case EMU_OP_JUMP:
+            c = cond_true(vm, cell, &in->cond);
+            if (c < 0)
+                return EMU_VM_ALARM;
+            vm->pc = c ? in->target : vm->pc + 1;
+            break;
+        case EMU_OP_PAUSE:
+            c = cond_true(vm, cell, &in->cond);
+            if (c < 0)
+                return EMU_VM_ALARM;
+            vm->pc++;
+            if (c) {
+                vm->paused = 1;
+                return EMU_VM_PAUSE;
+            }
+            break;
+        case EMU_OP_DOUT: {
+            int n = io_number(vm, &in->a[0]);
+            if (n < 0)
+                return raise_alarm(vm, cell, "A_INDEX", "signal number out of range (indirect)");
+            cancel_pulse(vm, n);
+            emu_cell_out(cell, n, in->a[1].num != 0, in->line);
+            vm->pc++;
+            break;
+        }
+        case EMU_OP_PULSE: {
+            int n = io_number(vm, &in->a[0]);
+            if (n < 0)
+                return raise_alarm(vm, cell, "A_INDEX", "signal number out of range (indirect)");
+            cancel_pulse(vm, n);
+            if (vm->npulses >= EMU_MAX_PULSES)
+                return raise_alarm(vm, cell, "A_PULSE_TABLE", "more than 16 PULSE outputs pending");
+            emu_cell_out(cell, n, 1, in->line);
+            vm->pulses[vm->npulses].n = n;
+            vm->pulses[vm->npulses].t_off = now + (in->t >= 0 ? in->t : vm->opt.pulse_default);
+            vm->pulses[vm->npulses].line = in->line;
+            vm->npulses++;
+            vm->pc++;
+            break;
+        }
+        case EMU_OP_TIMER:
+            vm->until = now + in->t;
+            vm->state = ST_TIMER;
+            return blocked(vm, cell, EMU_ACT_TIMER, 0);
+        case EMU_OP_WAIT:
+            c = cond_true(vm, cell, &in->cond);
+            if (c < 0)
+                return EMU_VM_ALARM;
+            if (c) {
+                vm->pc++;
+                break;
+            }
+            vm->until = now + (in->t >= 0 ? in->t : 0);
+            vm->state = ST_WAIT;
+            if (in->t >= 0 && in->t <= T_EPS) {
+                c = check_block(vm, cell, in);
+                if (c < 0)
+                    return EMU_VM_ALARM;
+            }
+            return blocked(vm, cell, EMU_ACT_WAIT, wait_arg(vm, in));
+        /* a move blocks while the cell is busy; a MOVC mid point also
+         * consumes the arc's end point (the next instruction) */
+        case EMU_OP_MOVJ:
+        case EMU_OP_MOVL:
+        case EMU_OP_MOVC:
+            if (start_move(vm, cell, in))
+                return EMU_VM_ALARM;
+            vm->state = ST_MOTION;
+            if (emu_cell_busy(cell))
+                return blocked(vm, cell, EMU_ACT_MOTION, 0);
+            vm->state = ST_RUN;
+            if (in->op == EMU_OP_MOVC && in->movc == 2)
+                vm->pc++;
+            vm->pc++;
+            break;
+        case EMU_OP_SFTON: {
+            emu_pos_t *p = pvar(vm, cell, &in->a[0]);
+            if (!p)
+                return EMU_VM_ALARM;
+            if (!p->defined)
+                return raise_alarm(vm, cell, "A_UNDEF_POS",
+                                   "SFTON with a P variable with no value");
+            if (!p->t.rectan)
+                return raise_alarm(vm, cell, "A_SHIFT", "SFTON needs a Cartesian P variable");
+            memcpy(vm->shift, p->t.v, sizeof vm->shift);
+            vm->shift_on = 1;
+            vm->pc++;
+            break;
+        }
+        case EMU_OP_SFTOF:
+            vm->shift_on = 0;
+            vm->pc++;
+            break;
+        default:
+            if (arith(vm, cell, in))
+                return EMU_VM_ALARM;
+            vm->pc++;
+            break;
+        }
+    }
+    return raise_alarm(vm, cell, "A_LOOP", "more than 100000 instructions without a move, WAIT "
+                 "or TIMER (endless loop?)");
+}

@@ -1,0 +1,612 @@
+/* test_emu_parse.c - the job loader of nx100emu: the tokenizer, the bad-job
+ * fixtures with their exact messages, the good fixtures, every file of the
+ * JBI corpus (expected outcome per file), and hostile input (truncations
+ * and seeded byte flips of every corpus file). */
+#include "emu_job.h"
+#include "test.h"
+
+#include <dirent.h>   /* opendir */
+#include <stdlib.h>   /* malloc, free */
+#include <string.h>   /* strcmp, strstr */
+
+#define CORPUS "../shared/jbi-corpus/"
+#define FIXT "tests/fixtures/jbi/"
+
+/* ==== helpers ==== */
+
+/* Read a file into a new NUL-terminated buffer (NULL when missing). */
+static char *slurp(const char *path, size_t *len)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return NULL;
+    size_t cap = 1 << 16, n = 0;
+    char *b = malloc(cap + 1);
+    while (b) {
+        size_t k = fread(b + n, 1, cap - n, f);
+        n += k;
+        if (n < cap)
+            break;
+        char *nb = realloc(b, cap * 2 + 1);
+        if (!nb) {
+            free(b);
+            b = NULL;
+            break;
+        }
+        b = nb;
+        cap *= 2;
+    }
+    fclose(f);
+    if (b) {
+        b[n] = '\0';
+        *len = n;
+    }
+    return b;
+}
+
+/* LF -> CRLF where the LF has no CR before it (the corpus blobs are LF). */
+static char *to_crlf(const char *b, size_t n, size_t *out)
+{
+    char *o = malloc(2 * n + 1);
+    size_t m = 0;
+    if (!o)
+        return NULL;
+    for (size_t i = 0; i < n; i++) {
+        if (b[i] == '\n' && (i == 0 || b[i - 1] != '\r'))
+            o[m++] = '\r';
+        o[m++] = b[i];
+    }
+    o[m] = '\0';
+    *out = m;
+    return o;
+}
+
+/* Line number and message text of diagnostic k ("f:L:C: error: msg"). */
+static int diag_line(const diag_t *d, int k, const char **msg)
+{
+    const char *s = d->msg[k];
+    const char *e = strstr(s, ": error: ");
+    *msg = e ? e + 9 : s;
+    if (!e)
+        return 0;
+    /* "f:L:C" or "f:L": the colons before ": error: " */
+    const char *c1 = NULL, *c2 = NULL;
+    for (const char *p = s; p < e; p++)
+        if (*p == ':') {
+            c2 = c1;
+            c1 = p;
+        }
+    if (c2)
+        return atoi(c2 + 1);
+    return c1 ? atoi(c1 + 1) : 0;
+}
+
+/* 1 when some diagnostic is at line and contains text. */
+static int has_error(const diag_t *d, int line, const char *text)
+{
+    for (int k = 0; k < d->n; k++) {
+        const char *m;
+        if (diag_line(d, k, &m) == line && strstr(d->msg[k], text))
+            return 1;
+    }
+    return 0;
+}
+
+/* ==== tokenizer ==== */
+
+static int test_lex_tokens(void)
+{
+    emu_tok_t t[EMU_MAX_TOKS];
+    int bad;
+    const char *s = "JUMP *L1 IF IN#(3)<>ON";
+    int n = emu_lex_tokens(s, (int)strlen(s), t, EMU_MAX_TOKS, &bad);
+    CHECK(n == 10);
+    CHECK(emu_lex_is(&t[0], "JUMP") && t[0].col == 1);
+    CHECK(t[1].kind == EMU_TOK_PUNCT && t[1].s[0] == '*');
+    CHECK(emu_lex_is(&t[2], "L1") && t[2].col == 7);
+    CHECK(emu_lex_is(&t[4], "IN#") && t[5].s[0] == '(' && emu_lex_is(&t[6], "3"));
+    CHECK(t[7].kind == EMU_TOK_PUNCT && t[8].kind == EMU_TOK_CMP && t[8].cmp == EMU_CMP_NE);
+    CHECK(t[9].kind == EMU_TOK_WORD && emu_lex_is(&t[9], "ON"));
+    s = "MOVJ P0120 VJ=10.00  //Positie boven sensor";
+    n = emu_lex_tokens(s, (int)strlen(s), t, EMU_MAX_TOKS, &bad);
+    CHECK(n == 5);                                  /* the inline comment is dropped */
+    CHECK(t[3].kind == EMU_TOK_CMP && t[3].cmp == EMU_CMP_EQ && emu_lex_is(&t[4], "10.00"));
+    s = "MSG \"open";
+    CHECK(emu_lex_tokens(s, (int)strlen(s), t, EMU_MAX_TOKS, &bad) == -1 && bad == 5);
+    s = "A<=B>=C<D";
+    n = emu_lex_tokens(s, (int)strlen(s), t, EMU_MAX_TOKS, &bad);
+    CHECK(n == 7 && t[1].cmp == EMU_CMP_LE && t[3].cmp == EMU_CMP_GE && t[5].cmp == EMU_CMP_LT);
+    return 0;
+}
+
+static int test_lex_lines(void)
+{
+    static const char buf[] = "/JOB\r\nA\rB\r\r\nC\nD";
+    emu_lex_t lx;
+    emu_lex_line_t ln;
+    diag_t d;
+    diag_init(&d);
+    emu_lex_init(&lx, buf, sizeof buf - 1);
+    CHECK(emu_lex_next(&lx, &ln, "x.jbi", &d) == 1 && ln.len == 4 && d.n == 0);
+    CHECK(emu_lex_next(&lx, &ln, "x.jbi", &d) == 1 && ln.len == 1 && ln.s[0] == 'A');
+    CHECK(d.n == 1 && strcmp(d.msg[0], "x.jbi:2:2: error: stray CR (carriage return without "
+                             "line feed); lines must end with CRLF") == 0);
+    CHECK(emu_lex_next(&lx, &ln, "x.jbi", &d) == 1 && ln.len == 1 && ln.s[0] == 'B');
+    CHECK(emu_lex_next(&lx, &ln, "x.jbi", &d) == 1 && ln.len == 1 && ln.s[0] == 'C');
+    CHECK(d.n == 2 && strstr(d.msg[1], "x.jbi:4:2: error: line ends with LF only"));
+    CHECK(emu_lex_next(&lx, &ln, "x.jbi", &d) == 1 && ln.len == 1 && ln.s[0] == 'D');
+    CHECK(d.n == 3 && strstr(d.msg[2], "x.jbi:5:2: error: last line has no CRLF"));
+    CHECK(emu_lex_next(&lx, &ln, "x.jbi", &d) == 0);
+    return 0;
+}
+
+/* ==== fixtures ==== */
+
+/* Every bad/X.jbi is refused with exactly the lines of bad/X.expect. */
+static int test_bad_fixtures(void)
+{
+    DIR *dp = opendir(FIXT "bad");
+    CHECK(dp != NULL);
+    struct dirent *e;
+    int count = 0, failed = 0;
+    while ((e = readdir(dp)) != NULL) {
+        size_t nl = strlen(e->d_name);
+        if (nl < 5 || strcmp(e->d_name + nl - 4, ".jbi") != 0)
+            continue;
+        char path[512], exp[512];
+        snprintf(path, sizeof path, FIXT "bad/%s", e->d_name);
+        snprintf(exp, sizeof exp, FIXT "bad/%.*s.expect", (int)(nl - 4), e->d_name);
+        size_t elen;
+        char *want = slurp(exp, &elen);
+        if (!want) {
+            fprintf(stderr, "%s: missing .expect\n", path);
+            failed++;
+            continue;
+        }
+        diag_t d;
+        diag_init(&d);
+        emu_prog_t *p;
+        int r = emu_job_load(&p, path, NULL, &d);
+        char got[DIAG_MAX * (DIAG_MSG_LEN + 1) + 1];
+        size_t gl = 0;
+        got[0] = '\0';
+        for (int k = 0; k < d.n; k++)
+            gl += (size_t)snprintf(got + gl, sizeof got - gl, "%s\n", d.msg[k]);
+        if (r != -1 || p != NULL || strcmp(got, want) != 0) {
+            fprintf(stderr, "%s: r=%d\n--- expected\n%s--- got\n%s", path, r, want, got);
+            failed++;
+        }
+        free(want);
+        count++;
+    }
+    closedir(dp);
+    CHECK(failed == 0);
+    CHECK(count >= 15);
+    return 0;
+}
+
+/* Every message of the bad fixtures has the documented shape. */
+static int test_message_format(void)
+{
+    diag_t d;
+    diag_init(&d);
+    emu_prog_t *p;
+    CHECK(emu_job_load(&p, FIXT "bad/unsupported.jbi", NULL, &d) == -1);
+    CHECK(d.n == 1);
+    CHECK(strcmp(d.msg[0], FIXT "bad/unsupported.jbi:16:1: error: unsupported instruction "
+                 "'SKILLSND'") == 0);
+    diag_init(&d);
+    CHECK(emu_job_load(&p, FIXT "bad/lf_only.jbi", NULL, &d) == -1);
+    CHECK(strcmp(d.msg[0], FIXT "bad/lf_only.jbi:1:5: error: line ends with LF only; the "
+                 "controller needs CRLF (ERROR 3200); convert with unix2dos") == 0);
+    diag_init(&d);
+    CHECK(emu_job_load(&p, FIXT "bad/no_such_file.jbi", NULL, &d) == -2 && p == NULL);
+    CHECK(d.n == 1 && strstr(d.msg[0], "cannot read"));
+    return 0;
+}
+
+/* The job with every supported instruction loads and its fields are right. */
+static int test_good_all(void)
+{
+    diag_t d;
+    diag_init(&d);
+    emu_prog_t *p;
+    CHECK(emu_job_load(&p, FIXT "good/ALLINSN.JBI", NULL, &d) == 0);
+    CHECK(d.n == 0 && p->njobs == 1);
+    const emu_job_t *j = p->jobs[0];
+    CHECK(strcmp(j->name, "ALLINSN") == 0);
+    CHECK(j->insn[0].op == EMU_OP_NOP && j->insn[j->ninsn - 1].op == EMU_OP_END);
+    CHECK(j->insn[1].op == EMU_OP_COMMENT && strcmp(j->pool + j->insn[1].text,
+                                                    "***** STEP 1 *******") == 0);
+    const emu_insn_t *m = &j->insn[3];              /* MOVJ P0010 VJ=50.00 PL=0 ACC=50 DEC=60 */
+    CHECK(m->op == EMU_OP_MOVJ && m->a[0].kind == EMU_ARG_VAR && m->a[0].vtype == EMU_V_P);
+    CHECK(m->a[0].index == 10 && m->speed == 50.0 && m->pl == 0 && m->acc == 50 && m->dec == 60);
+    CHECK(j->insn[5].speed_vr == 1 && j->insn[5].speed == 30.0);
+    CHECK(j->insn[7].movc == 1 && j->insn[8].movc == 2 && j->insn[9].movc == 3 && j->insn[9].fpt);
+    CHECK(j->cpos[1].defined && !j->cpos[1].t.rectan && j->cpos[1].t.v[0] == 1000.0);
+    CHECK(j->ppos[10].defined && j->ppos[10].t.rectan && j->ppos[10].t.type == EMU_POS_ROBOT);
+    CHECK(j->ppos[10].t.conf.f[0] == 1 && j->ppos[10].t.tool == 1 && j->ppos[127].t.tool == 2);
+    CHECK(j->ppos[11].t.v[2] == 10.0 && !j->ppos[12].defined);
+    /* PULSE without T= keeps t < 0 (the VM's default 0.3 s) */
+    CHECK(j->insn[12].op == EMU_OP_PULSE && j->insn[12].t < 0 && j->insn[13].t == 0.5);
+    CHECK(j->insn[11].a[0].ixtype == 1 + EMU_V_B);  /* DOUT OT#(B000) OFF */
+    int jumps = 0;
+    for (int k = 0; k < j->ninsn; k++)
+        if (j->insn[k].op == EMU_OP_JUMP) {
+            CHECK(j->insn[j->insn[k].target].op == EMU_OP_LABEL);
+            jumps++;
+        }
+    CHECK(jumps == 4);
+    emu_job_free(p);
+    return 0;
+}
+
+/* CALL finds the called job next to the caller, file name case-insensitive. */
+static int test_good_call(void)
+{
+    diag_t d;
+    diag_init(&d);
+    emu_prog_t *p;
+    CHECK(emu_job_load(&p, FIXT "good/CALLMAIN.JBI", NULL, &d) == 0);
+    CHECK(p->njobs == 2 && strcmp(p->jobs[1]->name, "CALLSUB") == 0);
+    CHECK(strstr(p->jobs[1]->file, "callsub.jbi") != NULL);
+    int calls = 0;
+    for (int k = 0; k < p->jobs[0]->ninsn; k++)
+        if (p->jobs[0]->insn[k].op == EMU_OP_CALL) {
+            CHECK(p->jobs[0]->insn[k].target == 1);
+            calls++;
+        }
+    CHECK(calls == 3);
+    emu_job_free(p);
+    /* a job calling itself loads once */
+    diag_init(&d);
+    CHECK(emu_job_load(&p, FIXT "good/RECURSE.JBI", NULL, &d) == 0 && p->njobs == 1);
+    emu_job_free(p);
+    /* the same text from a buffer cannot find its called job */
+    size_t n;
+    char *b = slurp(FIXT "good/CALLMAIN.JBI", &n);
+    CHECK(b != NULL);
+    diag_init(&d);
+    CHECK(emu_job_load_buf(&p, "CALLMAIN.JBI", b, n, NULL, NULL, &d) == -1 && p == NULL);
+    CHECK(d.n == 4 && has_error(&d, 18, "called job 'CALLSUB' not found"));
+    CHECK(has_error(&d, 20, "called job 'CALLSUB' not found"));
+    CHECK(has_error(&d, 22, "P020 is not defined in //POS and never SET"));
+    free(b);
+    return 0;
+}
+
+/* Errors of a called job carry its own file; a file must hold its job. */
+static int test_call_errors(void)
+{
+    diag_t d;
+    diag_init(&d);
+    emu_prog_t *p;
+    CHECK(emu_job_load(&p, FIXT "callbad/CALLBAD.JBI", NULL, &d) == -1 && p == NULL);
+    CHECK(d.n == 2);
+    CHECK(strcmp(d.msg[0], FIXT "callbad/SUBBAD.JBI:16:9: error: T=0.00 is outside "
+                 "0.01..655.35") == 0);
+    CHECK(strcmp(d.msg[1], FIXT "callbad/WRONG.JBI:2:8: error: file holds job 'OTHER', not "
+                 "'WRONG' (CALL JOB:WRONG)") == 0);
+    return 0;
+}
+
+/* The same text under both profiles: DX100 takes the long name, the
+ * 24-field RCONF and ///FOLDERNAME; NX100 refuses each. */
+static int test_profiles(void)
+{
+    static const char job[] =
+        "/JOB\r\n//NAME HANDLING-TOOL-CALIBRATION\r\n///FOLDERNAME FOLDER001\r\n//POS\r\n"
+        "///NPOS 0,0,0,1,0,0\r\n///TOOL 0\r\n///POSTYPE BASE\r\n///RECTAN\r\n"
+        "///RCONF 1,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0\r\n"
+        "P00112=13.256,-316.051,34.225,-90.0000,0.0000,0.0000\r\n//INST\r\n"
+        "///DATE 2018/08/27 13:30\r\n///ATTR SC,RW\r\n///GROUP1 RB1\r\nNOP\r\n"
+        "MOVJ P112 VJ=10.00\r\nWAIT IN#(1500)=ON\r\nEND\r\n";
+    diag_t d;
+    diag_init(&d);
+    emu_prog_t *p;
+    CHECK(emu_job_load_buf(&p, "h.jbi", job, sizeof job - 1, NULL, jbi_profile("DX100"), &d) == 0);
+    CHECK(p->jobs[0]->ppos[112].defined && p->jobs[0]->ppos[112].t.type == EMU_POS_BASE);
+    CHECK_NEAR(p->jobs[0]->ppos[112].t.v[3], -90.0, 0.0);
+    emu_job_free(p);
+    diag_init(&d);
+    CHECK(emu_job_load_buf(&p, "h.jbi", job, sizeof job - 1, NULL, jbi_profile("NX100"), &d) == -1);
+    CHECK(d.n == 4);
+    CHECK(strcmp(d.msg[0], "h.jbi:2:8: error: job name 'HANDLING-TOOL-CALIBRATION' has 25 "
+                 "characters (NX100 allows 8)") == 0);
+    CHECK(strcmp(d.msg[1], "h.jbi:3:1: error: ///FOLDERNAME is DX100 and later, not NX100") == 0);
+    CHECK(strcmp(d.msg[2], "h.jbi:9:10: error: ///RCONF has 24 fields (NX100 takes 6 or 8)") == 0);
+    CHECK(strcmp(d.msg[3], "h.jbi:17:10: error: IN#(1500) is outside 1..1024 (NX100)") == 0);
+    /* the 10-character YRC1000 label is refused cleanly under DX100 too */
+    static const char lab[] =
+        "/JOB\r\n//NAME LAB\r\n//POS\r\n///NPOS 0,0,0,0,0,0\r\n//INST\r\n"
+        "///DATE 2018/08/27 13:30\r\n///ATTR SC,RW\r\nNOP\r\n*LOOP_INPUT\r\n"
+        "JUMP *LOOP_INPUT IF IN#(1)=ON\r\nEND\r\n";
+    diag_init(&d);
+    CHECK(emu_job_load_buf(&p, "l.jbi", lab, sizeof lab - 1, NULL, jbi_profile("DX100"), &d) == -1);
+    CHECK(d.n == 1 && strcmp(d.msg[0], "l.jbi:9:2: error: label '*LOOP_INPUT' has 10 characters "
+                             "(DX100 allows 8)") == 0);
+    return 0;
+}
+
+/* Capacities: too many lines and the error cap. */
+static int test_limits(void)
+{
+    static const char head[] = "/JOB\r\n//NAME BIG\r\n//POS\r\n///NPOS 0,0,0,0,0,0\r\n//INST\r\n"
+                               "///DATE 2026/12/12 10:30\r\n///ATTR SC,RW\r\nNOP\r\n";
+    size_t cap = sizeof head + 5000 * 16 + 16;
+    char *b = malloc(cap);
+    CHECK(b != NULL);
+    size_t n = (size_t)snprintf(b, cap, "%s", head);
+    for (int k = 0; k < 4100; k++)
+        n += (size_t)snprintf(b + n, cap - n, "SET B000 1\r\n");
+    n += (size_t)snprintf(b + n, cap - n, "END\r\n");
+    diag_t d;
+    diag_init(&d);
+    emu_prog_t *p;
+    CHECK(emu_job_load_buf(&p, "big.jbi", b, n, NULL, NULL, &d) == -1);
+    CHECK(d.n == 1 && strcmp(d.msg[0], "big.jbi:4008:1: error: more than 4000 instruction "
+                             "lines") == 0);
+    /* 300 bad lines: at most EMU_MAX_ERRORS stored, all counted */
+    n = (size_t)snprintf(b, cap, "%s", head);
+    for (int k = 0; k < 300; k++)
+        n += (size_t)snprintf(b + n, cap - n, "SET B999 1\r\n");
+    n += (size_t)snprintf(b + n, cap - n, "END\r\n");
+    diag_init(&d);
+    CHECK(emu_job_load_buf(&p, "bad.jbi", b, n, NULL, NULL, &d) == -1);
+    CHECK(d.n == EMU_MAX_ERRORS && d.nerr >= 300);
+    free(b);
+    return 0;
+}
+
+/* ==== the corpus ==== */
+
+typedef struct {
+    const char *file;
+    const char *profile;
+    int loads;              /* 1: loads; 0: refused */
+    int line;               /* refused: line of the first message */
+    const char *msg;        /* refused: the first message (after "error: ") */
+    int unsup_line;         /* first unsupported instruction/operand, 0 none */
+    const char *unsup;      /* its message */
+} corpus_case_t;
+
+/* Profile per file: NX100 when the job fits its limits (names <= 8,
+ * RCONF <= 8 fields), DX100 for the longer names and 24-field RCONF. */
+static const corpus_case_t corpus[] = {
+    { "Yaskawa-Global__motoros2__INIT_ROS__single_arm.JBI", "NX100", 1, 0, NULL, 0, NULL },
+    { "ros-industrial__motoman__INIT_ROS__DX200-FS100-YRC1000_single_arm.JBI", "NX100", 1, 0,
+      NULL, 0, NULL },
+    { "ros-industrial__motoman__INIT_ROS__DX200-FS100-YRC1000_single_arm_with_three_ext_axis.JBI",
+      "NX100", 1, 0, NULL, 0, NULL },
+    { "ros-industrial__motoman__INIT_ROS__DX200-FS100-YRC1000_two_arms.JBI", "NX100", 1, 0, NULL,
+      0, NULL },
+    { "rpiRobotics__dx200_motion_progam_exec__AAA.JBI", "NX100", 1, 0, NULL, 0, NULL },
+    { "rpiRobotics__dx200_motion_progam_exec__R1-MOVE.JBI", "NX100", 1, 0, NULL, 0, NULL },
+    { "ros-industrial__motoman__INIT_ROS__DX100_single_arm.JBI", "NX100", 0, 13,
+      "unsupported instruction 'SKILLSND'", 13, "unsupported instruction 'SKILLSND'" },
+    { "ros-industrial__motoman__ROS_R1B1.JBI", "NX100", 0, 13,
+      "unsupported instruction 'SKILLSND'", 13, "unsupported instruction 'SKILLSND'" },
+    { "ros-industrial__motoman__ROS_S1.JBI", "NX100", 0, 11,
+      "unsupported instruction 'SKILLSND'", 11, "unsupported instruction 'SKILLSND'" },
+    { "rpiRobotics__dx200_motion_progam_exec__BACK34IN.JBI", "NX100", 0, 7,
+      "///POSTYPE USER is not modelled by nx100emu (PULSE, ROBOT or BASE only)", 0, NULL },
+    { "andyprv__yaskawa-inform__MASTER.JBI", "NX100", 0, 9, "unsupported instruction 'IFTHEN'",
+      9, "unsupported instruction 'IFTHEN'" },
+    { "RoboDK__Industrial-Robots-VSCode__PROGRAM.JBI", "NX100", 0, 2,
+      "job name 'Program' may contain only A-Z 0-9 _ -", 32, "unsupported instruction 'SETE'" },
+    { "andyprv__yaskawa-inform__GO-TO-STATION-1-FRONT.JBI", "DX100", 0, 18,
+      "unsupported instruction 'SETREG'", 18, "unsupported instruction 'SETREG'" },
+    { "andyprv__yaskawa-inform__HANDLING-TOOL-CALIBRATION.JBI", "DX100", 0, 13,
+      "///POSTYPE TOOL is not modelled by nx100emu (PULSE, ROBOT or BASE only)", 31,
+      "unsupported instruction 'IFTHEN'" },
+    { "andyprv__yaskawa-inform__HOME-POSITION-ROBOT.JBI", "DX100", 0, 15,
+      "unsupported signal 'SOUT#'", 16, "unsupported instruction 'SETREG'" },
+    { "andyprv__yaskawa-inform__STEUERN.JBI", "DX100", 0, 13, "unsupported signal 'OG#'", 18,
+      "unsupported instruction 'GETARG'" },
+    { "rpiRobotics__dx200_motion_progam_exec__PSTART-SAMPLE.JBI", "DX100", 0, 9,
+      "unsupported instruction 'PSTART'", 9, "unsupported instruction 'PSTART'" },
+    { "rpiRobotics__dx200_motion_progam_exec__R1-R2-S1.JBI", "DX100", 0, 42,
+      "unsupported operand 'EC00000'", 42, "unsupported operand 'EC00000'" },
+    { "rpiRobotics__dx200_motion_progam_exec__R1-S1-SAMPLE.JBI", "DX100", 0, 24,
+      "unsupported coordinated motion '+MOVJ'", 27, "unsupported instruction 'SMOVL'" },
+    { "rpiRobotics__dx200_motion_progam_exec__TEST_FIRST_LAYER_ARC.JBI", "DX100", 0, 7,
+      "///POSTYPE USER is not modelled by nx100emu (PULSE, ROBOT or BASE only)", 238,
+      "unsupported instruction 'SMOVL'" },
+    { "rpiRobotics__dx200_motion_progam_exec__WIRE-CUT_R1.JBI", "DX100", 0, 25,
+      "OT#(4095) is outside 1..2048 (DX100)", 0, NULL },
+    { "tshikina__YaskawaInformSupport__TEST1.JBI", "DX100", 0, 13,
+      "unsupported section '//ARGINFO'", 32, "unsupported instruction 'IMOV'" },
+    { "modified/andyprv__yaskawa-inform__947334-U.JBI", "DX100", 0, 2,
+      "job name '947334-U' must not start with a digit", 295, "unsupported instruction 'TSYNC'" },
+};
+
+/* Load a corpus file converted to CRLF with its profile. */
+static int load_corpus(const corpus_case_t *c, diag_t *d, emu_prog_t **p)
+{
+    char path[512];
+    snprintf(path, sizeof path, CORPUS "%s", c->file);
+    size_t n, m;
+    char *b = slurp(path, &n);
+    if (!b)
+        return -9;
+    char *crlf = to_crlf(b, n, &m);
+    free(b);
+    if (!crlf)
+        return -9;
+    diag_init(d);
+    int r = emu_job_load_buf(p, c->file, crlf, m, NULL, jbi_profile(c->profile), d);
+    free(crlf);
+    return r;
+}
+
+/* Every corpus file loads, or is refused where the table says. */
+static int test_corpus_table(void)
+{
+    int failed = 0;
+    for (size_t i = 0; i < sizeof corpus / sizeof corpus[0]; i++) {
+        const corpus_case_t *c = &corpus[i];
+        diag_t d;
+        emu_prog_t *p;
+        int r = load_corpus(c, &d, &p);
+        int ok;
+        const char *m0 = "";
+        if (c->loads) {
+            ok = r == 0 && d.n == 0 && p != NULL;
+        } else {
+            ok = r == -1 && p == NULL && d.n > 0 && diag_line(&d, 0, &m0) == c->line &&
+                 strcmp(m0, c->msg) == 0;
+            if (ok && c->unsup_line) {
+                /* the first unsupported instruction: no earlier line has one */
+                int first = 0;
+                for (int k = 0; k < d.n; k++) {
+                    const char *m;
+                    int l = diag_line(&d, k, &m);
+                    if (strncmp(m, "unsupported instruction", 23) == 0 && (!first || l < first))
+                        first = l;
+                }
+                ok = has_error(&d, c->unsup_line, c->unsup) &&
+                     (strncmp(c->unsup, "unsupported instruction", 23) != 0 ||
+                      first == c->unsup_line);
+            }
+        }
+        if (!ok) {
+            fprintf(stderr, "corpus %s (%s): r=%d, %d messages, first: %s\n", c->file, c->profile,
+                    r, d.n, d.n ? d.msg[0] : "-");
+            failed++;
+        }
+        emu_job_free(p);
+    }
+    CHECK(failed == 0);
+    /* every corpus file is in the table */
+    DIR *dp = opendir(CORPUS);
+    CHECK(dp != NULL);
+    struct dirent *e;
+    int files = 0;
+    while ((e = readdir(dp)) != NULL) {
+        size_t nl = strlen(e->d_name);
+        if (nl > 4 && strcmp(e->d_name + nl - 4, ".JBI") == 0) {
+            int found = 0;
+            for (size_t i = 0; i < sizeof corpus / sizeof corpus[0]; i++)
+                found |= strcmp(corpus[i].file, e->d_name) == 0;
+            if (!found)
+                fprintf(stderr, "corpus file %s is not in the table\n", e->d_name);
+            CHECK(found);
+            files++;
+        }
+    }
+    closedir(dp);
+    CHECK(files == (int)(sizeof corpus / sizeof corpus[0]) - 1);  /* + modified/ */
+    return 0;
+}
+
+/* The files as stored (LF) are refused with the unix2dos hint at 1:5. */
+static int test_corpus_lf(void)
+{
+    size_t n;
+    char *b = slurp(CORPUS "Yaskawa-Global__motoros2__INIT_ROS__single_arm.JBI", &n);
+    CHECK(b != NULL);
+    diag_t d;
+    diag_init(&d);
+    emu_prog_t *p;
+    CHECK(emu_job_load_buf(&p, "job.jbi", b, n, NULL, NULL, &d) == -1);
+    CHECK(d.n == 1 && strcmp(d.msg[0], "job.jbi:1:5: error: line ends with LF only; the "
+                             "controller needs CRLF (ERROR 3200); convert with unix2dos") == 0);
+    free(b);
+    /* BACK34IN is CRLF already, with END\r\r\n: the stray CR is named at its line */
+    diag_t d2;
+    const corpus_case_t c = { "rpiRobotics__dx200_motion_progam_exec__BACK34IN.JBI", "NX100",
+                              0, 0, NULL, 0, NULL };
+    CHECK(load_corpus(&c, &d2, &p) == -1);
+    CHECK(has_error(&d2, 72, "72:4: error: stray CR (carriage return without line feed)"));
+    CHECK(d2.n == 2);
+    return 0;
+}
+
+/* The hand-edited 947334-U is refused at its junk lines, non-ASCII too. */
+static int test_corpus_junk(void)
+{
+    const corpus_case_t *c = &corpus[sizeof corpus / sizeof corpus[0] - 1];
+    diag_t d;
+    emu_prog_t *p;
+    CHECK(load_corpus(c, &d, &p) == -1);
+    CHECK(has_error(&d, 280, "non-ASCII byte 0xEF"));
+    CHECK(has_error(&d, 283, "non-ASCII byte 0xEF"));
+    CHECK(has_error(&d, 313, "unknown operand 'I'"));          /* WAIT I */
+    CHECK(has_error(&d, 361, "blank line"));
+    CHECK(has_error(&d, 362, "unsupported instruction 'Halllo'"));
+    CHECK(has_error(&d, 364, "unsupported instruction 'Test'"));
+    CHECK(has_error(&d, 366, "unsupported instruction 'INST'"));
+    CHECK(has_error(&d, 368, "unsupported instruction 'INTERRUPT'"));
+    CHECK(d.dropped == 0);
+    return 0;
+}
+
+/* Truncations at every 97th byte and seeded byte flips: no crash, no hang,
+ * and a refused job always says why. */
+static int test_corpus_hostile(void)
+{
+    unsigned seed = 12345u;
+    long runs = 0;
+    for (size_t i = 0; i < sizeof corpus / sizeof corpus[0]; i++) {
+        const corpus_case_t *c = &corpus[i];
+        char path[512];
+        snprintf(path, sizeof path, CORPUS "%s", c->file);
+        size_t n, m;
+        char *b = slurp(path, &n);
+        CHECK(b != NULL);
+        char *crlf = to_crlf(b, n, &m);
+        free(b);
+        CHECK(crlf != NULL);
+        const jbi_profile_t *prof = jbi_profile(c->profile);
+        for (size_t cut = 0; cut < m; cut += 97) {
+            diag_t d;
+            diag_init(&d);
+            emu_prog_t *p;
+            int r = emu_job_load_buf(&p, "cut.jbi", crlf, cut, NULL, prof, &d);
+            CHECK(r == -1 && p == NULL && d.nerr > 0);     /* a cut job has no END line */
+            runs++;
+        }
+        char *f = malloc(m + 1);
+        CHECK(f != NULL);
+        for (int round = 0; round < 40; round++) {
+            memcpy(f, crlf, m);
+            int flips = 1 + round % 8;
+            for (int k = 0; k < flips; k++) {
+                seed = seed * 1103515245u + 12345u;
+                size_t at = (seed >> 8) % m;
+                seed = seed * 1103515245u + 12345u;
+                f[at] = (char)(seed >> 16);
+            }
+            diag_t d;
+            diag_init(&d);
+            emu_prog_t *p;
+            int r = emu_job_load_buf(&p, "flip.jbi", f, m, NULL, prof, &d);
+            CHECK(r == 0 || r == -1);
+            CHECK((r == 0) == (d.nerr == 0));
+            emu_job_free(p);
+            runs++;
+        }
+        free(f);
+        free(crlf);
+    }
+    CHECK(runs > 1000);
+    return 0;
+}
+
+int main(void)
+{
+    RUN(test_lex_tokens);
+    RUN(test_lex_lines);
+    RUN(test_bad_fixtures);
+    RUN(test_message_format);
+    RUN(test_good_all);
+    RUN(test_good_call);
+    RUN(test_call_errors);
+    RUN(test_profiles);
+    RUN(test_limits);
+    RUN(test_corpus_table);
+    RUN(test_corpus_lf);
+    RUN(test_corpus_junk);
+    RUN(test_corpus_hostile);
+    return TEST_END();
+}

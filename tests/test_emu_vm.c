@@ -1,0 +1,614 @@
+/* test_emu_vm.c - the job interpreter alone, against a fake cell defined
+ * here (a clock, IO arrays, moves that take a fixed time, logs of every
+ * call), so that no motion, press or gripper model is involved. */
+#include "emu_job.h"
+#include "test.h"
+
+#include <stdarg.h>   /* va_list */
+#include <stdlib.h>   /* malloc, free */
+#include <string.h>   /* strcmp, strstr */
+
+/* ==== the fake cell ==== */
+
+#define NIO 64
+#define NLOG 32
+
+typedef struct {
+    int kind;                   /* 'J', 'L', 'C' */
+    emu_target_t t, e;          /* target (MOVC: mid and end) */
+    double v;
+    int acc, dec, line;
+    double t0;
+} mv_t;
+
+typedef struct { int n, on, line; double t; } outev_t;
+
+struct emu_cell {
+    double t, period, move_time, busy_until;
+    int in[NIO], out[NIO];
+    int script_n, script_v;     /* IN#(script_n) := script_v at script_t */
+    double script_t;
+    mv_t mv[NLOG];
+    int nmv;
+    outev_t ev[NLOG];
+    int nev;
+    int alarmed, alarm_line;
+    char alarm_code[32], alarm_msg[160];
+    char comments[8][40], msgs[8][40];
+    int comment_line[8], ncomments, nmsgs;
+    emu_act_t act;
+    int act_arg, act_line, nact[4];
+};
+
+/* Reset the cell: t = 0, period 4 ms, moves of 0.2 s. */
+static void cell_reset(emu_cell_t *c)
+{
+    memset(c, 0, sizeof *c);
+    c->period = 0.004;
+    c->move_time = 0.2;
+    c->script_n = -1;
+}
+
+double emu_cell_time(const emu_cell_t *c) { return c->t; }
+int emu_cell_in(const emu_cell_t *c, int n) { return n > 0 && n < NIO ? c->in[n] : 0; }
+int emu_cell_out_get(const emu_cell_t *c, int n) { return n > 0 && n < NIO ? c->out[n] : 0; }
+int emu_cell_busy(const emu_cell_t *c) { return c->t + 1e-9 < c->busy_until; }
+int emu_cell_alarmed(const emu_cell_t *c) { return c->alarmed; }
+
+void emu_cell_out(emu_cell_t *c, int n, int on, int line)
+{
+    if (n > 0 && n < NIO)
+        c->out[n] = on;
+    if (c->nev < NLOG)
+        c->ev[c->nev++] = (outev_t){ n, on, line, c->t };
+}
+
+/* Log a move and keep the cell busy for move_time. */
+static int move(emu_cell_t *c, int kind, const emu_target_t *t, const emu_target_t *e, double v,
+                int acc, int dec, int line)
+{
+    if (c->nmv < NLOG) {
+        mv_t *m = &c->mv[c->nmv++];
+        m->kind = kind;
+        m->t = *t;
+        if (e)
+            m->e = *e;
+        m->v = v;
+        m->acc = acc;
+        m->dec = dec;
+        m->line = line;
+        m->t0 = c->t;
+    }
+    c->busy_until = c->t + c->move_time;
+    return 0;
+}
+
+int emu_cell_movj(emu_cell_t *c, const emu_target_t *t, double vj, int acc, int dec, int line)
+{
+    return move(c, 'J', t, NULL, vj, acc, dec, line);
+}
+int emu_cell_movl(emu_cell_t *c, const emu_target_t *t, double v, int acc, int dec, int line)
+{
+    return move(c, 'L', t, NULL, v, acc, dec, line);
+}
+int emu_cell_movc(emu_cell_t *c, const emu_target_t *mid, const emu_target_t *end, double v,
+                  int line)
+{
+    return move(c, 'C', mid, end, v, 100, 100, line);
+}
+
+void emu_cell_activity(emu_cell_t *c, emu_act_t a, int arg, int line)
+{
+    c->act = a;
+    c->act_arg = arg;
+    c->act_line = line;
+    c->nact[a]++;
+}
+
+void emu_cell_comment(emu_cell_t *c, const char *text, int line)
+{
+    if (c->ncomments < 8) {
+        snprintf(c->comments[c->ncomments], sizeof c->comments[0], "%s", text);
+        c->comment_line[c->ncomments++] = line;
+    }
+}
+
+void emu_cell_msg(emu_cell_t *c, const char *text, int line)
+{
+    (void)line;
+    if (c->nmsgs < 8)
+        snprintf(c->msgs[c->nmsgs++], sizeof c->msgs[0], "%s", text);
+}
+
+void emu_cell_alarm(emu_cell_t *c, int line, const char *code, const char *fmt, ...)
+{
+    if (c->alarmed)
+        return;
+    c->alarmed = 1;
+    c->alarm_line = line;
+    snprintf(c->alarm_code, sizeof c->alarm_code, "%s", code);
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(c->alarm_msg, sizeof c->alarm_msg, fmt, ap);
+    va_end(ap);
+}
+
+void emu_cell_tick(emu_cell_t *c)
+{
+    c->t += c->period;
+    if (c->script_n > 0 && c->t + 1e-9 >= c->script_t) {
+        c->in[c->script_n] = c->script_v;
+        c->script_n = -1;
+    }
+}
+
+/* ==== helpers ==== */
+
+/* The run loop of emu.h, stopped after tmax virtual seconds (returns -1). */
+static int run(emu_vm_t *vm, emu_cell_t *c, double tmax)
+{
+    for (;;) {
+        int r = emu_vm_step(vm, c);
+        if (r != EMU_VM_BLOCKED)
+            return r;
+        if (c->t > tmax)
+            return -1;
+        emu_cell_tick(c);
+        if (emu_cell_alarmed(c))
+            return EMU_VM_ALARM;
+    }
+}
+
+/* Header lines before the body; the body's first line (NOP) is line HDR+1. */
+#define HDR 21
+static const char header[] =
+    "/JOB\n//NAME VMTEST\n//POS\n///NPOS 4,0,0,3,0,0\n///TOOL 1\n///POSTYPE PULSE\n///PULSE\n"
+    "C00000=0,0,0,0,0,0\nC00001=100,0,0,0,0,0\nC00002=200,50,0,0,0,0\nC00003=300,0,0,0,0,0\n"
+    "///POSTYPE ROBOT\n///RECTAN\n///RCONF 1,0,1,0,0,0,0,0\n"
+    "P0010=800.000,-20.000,500.000,180.00,10.00,-30.00\n"
+    "P0011=1.500,2.000,-3.000,0.50,0.25,-0.10\n"
+    "P0012=0.000,0.000,0.000,0.00,0.00,0.00\n"
+    "//INST\n///DATE 2026/12/12 10:30\n///ATTR SC,RW\n///GROUP1 RB1\n";
+
+/* Load header + body (LF-separated lines, converted to CRLF); NULL when
+ * refused (messages printed). */
+static emu_prog_t *load(const char *body)
+{
+    size_t hl = strlen(header), bl = strlen(body);
+    char *b = malloc(2 * (hl + bl) + 8);
+    if (!b)
+        return NULL;
+    size_t n = 0;
+    for (const char *s = header; *s; s++) {
+        if (*s == '\n')
+            b[n++] = '\r';
+        b[n++] = *s;
+    }
+    for (const char *s = body; *s; s++) {
+        if (*s == '\n')
+            b[n++] = '\r';
+        b[n++] = *s;
+    }
+    diag_t d;
+    diag_init(&d);
+    emu_prog_t *p;
+    if (emu_job_load_buf(&p, "vm.jbi", b, n, NULL, NULL, &d) != 0)
+        diag_print(&d, stderr);
+    free(b);
+    return p;
+}
+
+/* ==== tests ==== */
+
+static int test_jump_loop(void)
+{
+    emu_prog_t *p = load("NOP\nSET B000 0\n*L\nINC B000\nJUMP *L IF B000<5\nSET I000 B000\n"
+                         "DEC I000\nEND\n");
+    CHECK(p != NULL);
+    emu_cell_t c;
+    emu_vm_t vm;
+    cell_reset(&c);
+    emu_vm_init(&vm, p, NULL);
+    CHECK(run(&vm, &c, 1.0) == EMU_VM_END);
+    CHECK(vm.b[0] == 5 && vm.i[0] == 4 && c.t == 0.0);
+    CHECK(emu_vm_line(&vm) == HDR + 8);           /* stopped on END */
+    CHECK(emu_vm_step(&vm, &c) == EMU_VM_END);      /* stays ended */
+    emu_job_free(p);
+    return 0;
+}
+
+static int test_if_conditions(void)
+{
+    /* B1nn = 1 when condition nn holds (the JUMP skips the reset to 0) */
+    emu_prog_t *p;
+    p = load(
+        "NOP\nSET I000 3\nSET R000 2.5\nSET S000 \"AB\"\nSET D000 -7\n"
+        "SET B001 1\nJUMP *T1 IF I000=3\nSET B001 0\n*T1\n"
+        "SET B002 1\nJUMP *T2 IF I000<>3\nSET B002 0\n*T2\n"
+        "SET B003 1\nJUMP *T3 IF I000<4\nSET B003 0\n*T3\n"
+        "SET B004 1\nJUMP *T4 IF I000>4\nSET B004 0\n*T4\n"
+        "SET B005 1\nJUMP *T5 IF I000<=3\nSET B005 0\n*T5\n"
+        "SET B006 1\nJUMP *T6 IF I000>=4\nSET B006 0\n*T6\n"
+        "SET B007 1\nJUMP *T7 IF IN#(5)=ON\nSET B007 0\n*T7\n"
+        "SET B008 1\nJUMP *T8 IF IN#(6)=ON\nSET B008 0\n*T8\n"
+        "SET B009 1\nJUMP *T9 IF OT#(2)=OFF\nSET B009 0\n*T9\n"
+        "SET B010 1\nJUMP *T10 IF R000>=I000\nSET B010 0\n*T10\n"
+        "SET B011 1\nJUMP *T11 IF S000=\"AB\"\nSET B011 0\n*T11\n"
+        "SET B012 1\nJUMP *T12 IF D000<I000\nSET B012 0\n*T12\n"
+        "SET B013 1\nJUMP *T13 IF IN#(5)<>OFF\nSET B013 0\n*T13\n"
+        "END\n");
+    CHECK(p != NULL);
+    emu_cell_t c;
+    emu_vm_t vm;
+    cell_reset(&c);
+    c.in[5] = 1;
+    emu_vm_init(&vm, p, NULL);
+    CHECK(run(&vm, &c, 1.0) == EMU_VM_END);
+    static const int want[14] = { 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 1, 1 };
+    for (int k = 1; k <= 13; k++) {
+        if (vm.b[k] != want[k])
+            fprintf(stderr, "condition %d: got %d\n", k, vm.b[k]);
+        CHECK(vm.b[k] == want[k]);
+    }
+    CHECK(vm.d[0] == -7 && strcmp(vm.s[0].s, "AB") == 0);
+    CHECK_NEAR((double)vm.r[0], 2.5, 1e-6);
+    emu_job_free(p);
+    return 0;
+}
+
+/* CALL/RET across two jobs loaded from the fixtures (CALLMAIN, callsub). */
+static int test_call_ret(void)
+{
+    diag_t d;
+    diag_init(&d);
+    emu_prog_t *p;
+    CHECK(emu_job_load(&p, "tests/fixtures/jbi/good/CALLMAIN.JBI", NULL, &d) == 0);
+    emu_cell_t c;
+    emu_vm_t vm;
+    cell_reset(&c);
+    emu_vm_init(&vm, p, NULL);
+    /* first block: the TIMER of the called job, line 16 of callsub.jbi */
+    CHECK(emu_vm_step(&vm, &c) == EMU_VM_BLOCKED);
+    CHECK(strcmp(emu_vm_job_name(&vm), "CALLSUB") == 0);
+    CHECK(strstr(emu_vm_file(&vm), "callsub.jbi") != NULL);
+    CHECK(emu_vm_line(&vm) == 16 && vm.depth == 1 && vm.i[0] == 1);
+    CHECK(c.act == EMU_ACT_TIMER && c.act_line == 16);
+    CHECK(c.ncomments == 1 && strcmp(c.comments[0], "***** STEP 1 *******") == 0);
+    CHECK(c.comment_line[0] == 16);
+    CHECK(run(&vm, &c, 5.0) == EMU_VM_END);
+    /* call 1: 1, TIMER, 2, END; call 2 (I000=2): 3, TIMER, RET; call 3 skipped */
+    CHECK(vm.i[0] == 3 && vm.b[1] == 3 && vm.depth == 0);
+    CHECK(strcmp(emu_vm_job_name(&vm), "CALLMAIN") == 0);
+    /* the move goes to P0020 of the called job's //POS */
+    CHECK(c.nmv == 1 && c.mv[0].kind == 'J' && c.mv[0].line == 22);
+    CHECK_NEAR(c.mv[0].t.v[0], 700.0, 1e-9);
+    CHECK_NEAR(c.mv[0].t0, 0.2, 0.0041);
+    CHECK_NEAR(c.t, 0.4, 0.0081);
+    emu_job_free(p);
+    return 0;
+}
+
+static int test_p_arith(void)
+{
+    emu_prog_t *p = load("NOP\nSET P0013 P0010\nADD P0013 P0011\nSET P0014 P0010\n"
+                         "SUB P0014 P0011\nSET P0015 P0011\nMUL P0015 4\nDIV P0015 2\n"
+                         "SET P0016 P0010\nSUB P0016 P0016\nEND\n");
+    CHECK(p != NULL);
+    emu_cell_t c;
+    emu_vm_t vm;
+    cell_reset(&c);
+    emu_vm_init(&vm, p, NULL);
+    CHECK(run(&vm, &c, 1.0) == EMU_VM_END);
+    const double *a = vm.p[10].t.v, *b = vm.p[11].t.v;
+    CHECK(vm.p[13].defined && vm.p[13].t.rectan && vm.p[13].t.conf.f[2] == 1);
+    for (int k = 0; k < 6; k++) {
+        CHECK_NEAR(vm.p[13].t.v[k], a[k] + b[k], 1e-9);
+        CHECK_NEAR(vm.p[14].t.v[k], a[k] - b[k], 1e-9);
+        CHECK_NEAR(vm.p[15].t.v[k], 2.0 * b[k], 1e-9);
+        CHECK_NEAR(vm.p[16].t.v[k], 0.0, 0.0);
+    }
+    CHECK_NEAR(vm.p[13].t.v[0], 801.5, 1e-9);
+    CHECK_NEAR(vm.p[14].t.v[5], -29.9, 1e-9);
+    /* the job's //POS values are untouched */
+    CHECK_NEAR(p->jobs[0]->ppos[10].t.v[0], 800.0, 0.0);
+    emu_job_free(p);
+    return 0;
+}
+
+static int test_wait_timeout(void)
+{
+    emu_prog_t *p = load("NOP\nDOUT OT#(1) ON\nWAIT IN#(3)=ON T=0.50\nDOUT OT#(1) OFF\nEND\n");
+    CHECK(p != NULL);
+    emu_cell_t c;
+    emu_vm_t vm;
+    cell_reset(&c);
+    emu_vm_init(&vm, p, NULL);
+    CHECK(run(&vm, &c, 5.0) == EMU_VM_ALARM);
+    CHECK(c.alarmed && strcmp(c.alarm_code, "A_WAIT_TIMEOUT") == 0);
+    CHECK(c.alarm_line == HDR + 3);
+    CHECK(strcmp(c.alarm_msg, "WAIT IN#(3)=ON timed out after 0.50 s") == 0);
+    CHECK_NEAR(c.t, 0.5, 0.0041);
+    CHECK(c.out[1] == 1);                           /* the line after the WAIT never ran */
+    CHECK(c.act == EMU_ACT_WAIT && c.act_arg == 3);
+    CHECK(emu_vm_step(&vm, &c) == EMU_VM_ALARM);    /* latched */
+    /* the controller's behaviour: the WAIT ends and the job goes on */
+    emu_vm_opts_t o;
+    emu_vm_opts_default(&o);
+    o.wait_mode = EMU_WAIT_TIMEOUT_CONTINUE;
+    cell_reset(&c);
+    emu_vm_init(&vm, p, &o);
+    CHECK(run(&vm, &c, 5.0) == EMU_VM_END);
+    CHECK(!c.alarmed && c.out[1] == 0);
+    CHECK_NEAR(c.t, 0.5, 0.0041);
+    emu_job_free(p);
+    return 0;
+}
+
+static int test_wait_later(void)
+{
+    emu_prog_t *p = load("NOP\nWAIT IN#(3)=ON T=1.00\nWAIT OT#(4)=OFF\nWAIT IN#(7)=OFF\n"
+                         "WAIT IN#(3)=OFF\nEND\n");
+    CHECK(p != NULL);
+    emu_cell_t c;
+    emu_vm_t vm;
+    cell_reset(&c);
+    c.in[7] = 1;
+    c.script_n = 3;
+    c.script_v = 1;
+    c.script_t = 0.2;
+    emu_vm_init(&vm, p, NULL);
+    c.script_t = 0.2;
+    /* IN#(3) comes at 0.2 s; OT#(4) is off; IN#(7) stays on: waits forever */
+    CHECK(run(&vm, &c, 3.0) == -1);
+    CHECK(!c.alarmed && emu_vm_line(&vm) == HDR + 4);
+    CHECK(c.act == EMU_ACT_WAIT && c.act_arg == 7 && c.act_line == HDR + 4);
+    c.in[7] = 0;
+    double t0 = c.t;
+    CHECK(run(&vm, &c, 5.0) == -1);                 /* now IN#(3)=OFF never comes */
+    CHECK(emu_vm_line(&vm) == HDR + 5 && c.t > t0);
+    c.in[3] = 0;
+    CHECK(run(&vm, &c, 10.0) == EMU_VM_END);
+    /* the first WAIT was left at 0.2 s: the next activity is at that time */
+    emu_job_free(p);
+    p = load("NOP\nWAIT IN#(3)=ON T=1.00\nEND\n");
+    CHECK(p != NULL);
+    cell_reset(&c);
+    c.script_n = 3;
+    c.script_v = 1;
+    c.script_t = 0.2;
+    emu_vm_init(&vm, p, NULL);
+    CHECK(run(&vm, &c, 5.0) == EMU_VM_END);
+    CHECK_NEAR(c.t, 0.2, 0.0041);
+    emu_job_free(p);
+    return 0;
+}
+
+static int test_timer(void)
+{
+    emu_prog_t *p = load("NOP\nTIMER T=1.00\nTIMER T=0.25\nEND\n");
+    CHECK(p != NULL);
+    emu_cell_t c;
+    emu_vm_t vm;
+    cell_reset(&c);
+    emu_vm_init(&vm, p, NULL);
+    CHECK(emu_vm_step(&vm, &c) == EMU_VM_BLOCKED && c.act == EMU_ACT_TIMER);
+    CHECK_NEAR(vm.until, 1.0, 1e-12);
+    CHECK(run(&vm, &c, 5.0) == EMU_VM_END);
+    CHECK(c.t >= 1.25 - 1e-9 && c.t <= 1.25 + 0.004 + 1e-9);
+    CHECK(c.nact[EMU_ACT_TIMER] > 250);
+    emu_job_free(p);
+    return 0;
+}
+
+static int test_pulse(void)
+{
+    emu_prog_t *p = load("NOP\nPULSE OT#(2) T=0.50\nPULSE OT#(3)\nTIMER T=1.00\n"
+                         "PULSE OT#(5) T=2.00\nDOUT OT#(5) OFF\nEND\n");
+    CHECK(p != NULL);
+    emu_cell_t c;
+    emu_vm_t vm;
+    cell_reset(&c);
+    emu_vm_init(&vm, p, NULL);
+    CHECK(run(&vm, &c, 5.0) == EMU_VM_END);
+    /* the PULSE does not block: the TIMER starts at 0 */
+    CHECK(c.t >= 1.0 - 1e-9 && c.t <= 1.0 + 0.004 + 1e-9);
+    CHECK(c.nev == 6);
+    CHECK(c.ev[0].n == 2 && c.ev[0].on == 1 && c.ev[0].t == 0.0 && c.ev[0].line == HDR + 2);
+    CHECK(c.ev[1].n == 3 && c.ev[1].on == 1 && c.ev[1].t == 0.0);
+    CHECK(c.ev[2].n == 3 && c.ev[2].on == 0 && c.ev[2].line == HDR + 3);
+    CHECK_NEAR(c.ev[2].t, 0.3, 0.0041);             /* default 0.3 s */
+    CHECK(c.ev[3].n == 2 && c.ev[3].on == 0);
+    CHECK_NEAR(c.ev[3].t, 0.5, 0.0041);
+    /* DOUT OFF takes over a pending PULSE: no later OFF edge */
+    CHECK(c.ev[4].n == 5 && c.ev[4].on == 1 && c.ev[5].n == 5 && c.ev[5].on == 0);
+    CHECK(emu_vm_pending(&vm) == 0);
+    emu_job_free(p);
+    return 0;
+}
+
+static int test_pause_resume(void)
+{
+    emu_prog_t *p = load("NOP\nMSG \"CHECK THE GRIPPER\"\nPAUSE\nSET B000 1\nPAUSE IF B000=2\n"
+                         "END\n");
+    CHECK(p != NULL);
+    emu_cell_t c;
+    emu_vm_t vm;
+    cell_reset(&c);
+    emu_vm_init(&vm, p, NULL);
+    CHECK(run(&vm, &c, 1.0) == EMU_VM_PAUSE);
+    CHECK(vm.b[0] == 0 && c.nmsgs == 1 && strcmp(c.msgs[0], "CHECK THE GRIPPER") == 0);
+    CHECK(emu_vm_step(&vm, &c) == EMU_VM_PAUSE);    /* stays paused */
+    emu_vm_resume(&vm);
+    CHECK(run(&vm, &c, 1.0) == EMU_VM_END);         /* PAUSE IF B000=2 does not stop */
+    CHECK(vm.b[0] == 1);
+    emu_job_free(p);
+    return 0;
+}
+
+static int test_shift(void)
+{
+    emu_prog_t *p = load("NOP\nSFTON P0011\nMOVL P0010 V=100.0\nMOVJ P0010 VJ=20.00 ACC=50\n"
+                         "SFTOF\nMOVL P0010 VR=15.0\nEND\n");
+    CHECK(p != NULL);
+    emu_cell_t c;
+    emu_vm_t vm;
+    cell_reset(&c);
+    emu_vm_init(&vm, p, NULL);
+    CHECK(run(&vm, &c, 5.0) == EMU_VM_END);
+    CHECK(c.nmv == 3);
+    for (int k = 0; k < 6; k++) {
+        CHECK_NEAR(c.mv[0].t.v[k], vm.p[10].t.v[k] + vm.p[11].t.v[k], 1e-9);
+        CHECK_NEAR(c.mv[1].t.v[k], vm.p[10].t.v[k] + vm.p[11].t.v[k], 1e-9);
+        CHECK_NEAR(c.mv[2].t.v[k], vm.p[10].t.v[k], 0.0);
+    }
+    CHECK(c.mv[0].kind == 'L' && c.mv[0].v == 100.0 && c.mv[0].acc == 100);
+    CHECK(c.mv[1].kind == 'J' && c.mv[1].v == 20.0 && c.mv[1].acc == 50);
+    CHECK(c.mv[2].v == -15.0);                       /* VR= is passed as v < 0 */
+    CHECK(c.mv[0].t.rectan && c.mv[0].t.tool == 1 && c.mv[0].t.conf.f[0] == 1);
+    CHECK(c.mv[0].t.type == EMU_POS_ROBOT);
+    CHECK_NEAR(c.mv[2].t0, 0.4, 0.0081);            /* each move blocks until done */
+    CHECK(c.nact[EMU_ACT_MOTION] > 100);
+    emu_job_free(p);
+    /* a pulse position cannot be shifted */
+    p = load("NOP\nSFTON P0011\nMOVJ C00001 VJ=10.00\nEND\n");
+    CHECK(p != NULL);
+    cell_reset(&c);
+    emu_vm_init(&vm, p, NULL);
+    CHECK(run(&vm, &c, 5.0) == EMU_VM_ALARM);
+    CHECK(strcmp(c.alarm_code, "A_SHIFT") == 0 && c.alarm_line == HDR + 3 && c.nmv == 0);
+    emu_job_free(p);
+    return 0;
+}
+
+static int test_movc(void)
+{
+    emu_prog_t *p = load("NOP\nMOVJ C00000 VJ=10.00\nMOVC C00001 V=50.0\nMOVC C00002 V=60.0\n"
+                         "MOVC C00003 V=70.0 FPT\nEND\n");
+    CHECK(p != NULL);
+    emu_cell_t c;
+    emu_vm_t vm;
+    cell_reset(&c);
+    emu_vm_init(&vm, p, NULL);
+    CHECK(run(&vm, &c, 5.0) == EMU_VM_END);
+    CHECK(c.nmv == 3);
+    CHECK(c.mv[0].kind == 'J' && c.mv[0].t.v[0] == 0.0 && !c.mv[0].t.rectan);
+    CHECK(c.mv[1].kind == 'L' && c.mv[1].t.v[0] == 100.0 && c.mv[1].v == 50.0);
+    CHECK(c.mv[2].kind == 'C' && c.mv[2].t.v[0] == 200.0 && c.mv[2].t.v[1] == 50.0);
+    CHECK(c.mv[2].e.v[0] == 300.0 && c.mv[2].v == 60.0 && c.mv[2].line == HDR + 4);
+    CHECK_NEAR(c.t, 0.6, 0.0121);
+    emu_job_free(p);
+    return 0;
+}
+
+static int test_runtime_alarms(void)
+{
+    static const struct { const char *body; const char *code; int line; } cases[] = {
+        { "NOP\nSET I001 0\nSET I000 7\nDIV I000 I001\nEND\n", "A_DIV_ZERO", HDR + 4 },
+        { "NOP\nSET B001 200\nSET B[B001] 1\nEND\n", "A_INDEX", HDR + 3 },
+        { "NOP\nSET B001 0\nDOUT OT#(B001) ON\nEND\n", "A_INDEX", HDR + 3 },
+        { "NOP\nSET B000 250\nADD B000 10\nEND\n", "A_RANGE", HDR + 3 },
+        { "NOP\n*L\nJUMP *L\nEND\n", "A_LOOP", HDR + 3 },
+        { "NOP\nJUMP *A\nSET P0051 P0010\n*A\nMOVL P0051 V=10.0\nEND\n", "A_UNDEF_POS", HDR + 5 },
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        emu_prog_t *p = load(cases[i].body);
+        CHECK(p != NULL);
+        emu_cell_t c;
+        emu_vm_t vm;
+        cell_reset(&c);
+        emu_vm_init(&vm, p, NULL);
+        int r = run(&vm, &c, 5.0);
+        if (r != EMU_VM_ALARM || strcmp(c.alarm_code, cases[i].code) != 0)
+            fprintf(stderr, "case %zu: r=%d code=%s msg=%s\n", i, r, c.alarm_code, c.alarm_msg);
+        CHECK(r == EMU_VM_ALARM && strcmp(c.alarm_code, cases[i].code) == 0);
+        if (c.alarm_line != cases[i].line)
+            fprintf(stderr, "case %zu: alarm line %d\n", i, c.alarm_line);
+        CHECK(c.alarm_line == cases[i].line);
+        emu_job_free(p);
+    }
+    /* OT#(12) through B001 */
+    emu_prog_t *p = load("NOP\nSET B001 12\nDOUT OT#(B001) ON\nEND\n");
+    CHECK(p != NULL);
+    emu_cell_t c;
+    emu_vm_t vm;
+    cell_reset(&c);
+    emu_vm_init(&vm, p, NULL);
+    CHECK(run(&vm, &c, 1.0) == EMU_VM_END && c.out[12] == 1);
+    emu_job_free(p);
+    /* recursion: 1 + 8 nested calls, the 9th CALL raises A_CALL_DEPTH */
+    diag_t d;
+    diag_init(&d);
+    CHECK(emu_job_load(&p, "tests/fixtures/jbi/good/RECURSE.JBI", NULL, &d) == 0);
+    cell_reset(&c);
+    emu_vm_init(&vm, p, NULL);
+    CHECK(run(&vm, &c, 1.0) == EMU_VM_ALARM);
+    CHECK(strcmp(c.alarm_code, "A_CALL_DEPTH") == 0 && vm.d[0] == EMU_CALL_DEPTH + 1);
+    CHECK(c.alarm_line == 17 && strstr(c.alarm_msg, "JOB:RECURSE") != NULL);
+    emu_job_free(p);
+    return 0;
+}
+
+/* The corpus jobs that load run on the fake cell: the INIT_ROS jobs wait
+ * for OT#(890) (MotoROS sets it), AAA and R1-MOVE move and end. */
+static int test_corpus_run(void)
+{
+    static const struct { const char *file; int end; int nmv; } jobs[] = {
+        { "Yaskawa-Global__motoros2__INIT_ROS__single_arm.JBI", 0, 0 },
+        { "ros-industrial__motoman__INIT_ROS__DX200-FS100-YRC1000_single_arm.JBI", 0, 0 },
+        { "ros-industrial__motoman__INIT_ROS__DX200-FS100-YRC1000_two_arms.JBI", 0, 0 },
+        { "rpiRobotics__dx200_motion_progam_exec__AAA.JBI", 1, 3 },
+        { "rpiRobotics__dx200_motion_progam_exec__R1-MOVE.JBI", 1, 6 },
+    };
+    for (size_t i = 0; i < sizeof jobs / sizeof jobs[0]; i++) {
+        char path[512];
+        snprintf(path, sizeof path, "../shared/jbi-corpus/%s", jobs[i].file);
+        FILE *f = fopen(path, "rb");
+        CHECK(f != NULL);
+        char raw[4096], crlf[8192];
+        size_t n = fread(raw, 1, sizeof raw, f), m = 0;
+        fclose(f);
+        CHECK(n < sizeof raw);
+        for (size_t k = 0; k < n; k++) {
+            if (raw[k] == '\n')
+                crlf[m++] = '\r';
+            crlf[m++] = raw[k];
+        }
+        diag_t d;
+        diag_init(&d);
+        emu_prog_t *p;
+        CHECK(emu_job_load_buf(&p, jobs[i].file, crlf, m, NULL, NULL, &d) == 0);
+        emu_cell_t c;
+        emu_vm_t vm;
+        cell_reset(&c);
+        emu_vm_init(&vm, p, NULL);
+        int r = run(&vm, &c, 2.0);
+        CHECK(!c.alarmed && c.nmv == jobs[i].nmv);
+        if (jobs[i].end) {
+            CHECK(r == EMU_VM_END);
+        } else {
+            /* DOUT OT#(889) ON, then WAIT OT#(890)=ON forever */
+            CHECK(r == -1 && c.act == EMU_ACT_WAIT && c.act_arg == -890);
+            CHECK(c.nev == 3 && c.ev[c.nev - 1].n == 889 && c.ev[c.nev - 1].on == 1);
+        }
+        emu_job_free(p);
+    }
+    return 0;
+}
+
+int main(void)
+{
+    RUN(test_jump_loop);
+    RUN(test_if_conditions);
+    RUN(test_call_ret);
+    RUN(test_p_arith);
+    RUN(test_wait_timeout);
+    RUN(test_wait_later);
+    RUN(test_timer);
+    RUN(test_pulse);
+    RUN(test_pause_resume);
+    RUN(test_shift);
+    RUN(test_movc);
+    RUN(test_runtime_alarms);
+    RUN(test_corpus_run);
+    return TEST_END();
+}
