@@ -1,0 +1,679 @@
+/* emu_cell.c - virtual time, IO, motion commands, the tick, alarms and
+ * the records of the report (see emu_cell.h). */
+#include "emu_cell.h"
+
+#include <math.h>     /* INFINITY, fabs */
+#include <stdarg.h>   /* va_list */
+#include <stdio.h>    /* vsnprintf */
+#include <stdlib.h>   /* calloc, free */
+#include <string.h>   /* memset, strncmp */
+
+/* ==== small helpers ==== */
+
+static const char tb_names[EMU_TB_N][12] = {
+    "motion", "wait_press", "press", "gripper", "timer", "other"
+};
+
+/* Name of a breakdown category. */
+const char *emu_cell_tb_name(int tb)
+{
+    return (tb >= 0 && tb < EMU_TB_N) ? tb_names[tb] : "?";
+}
+
+/* Default cell options: 4 ms, start at home. */
+void emu_cell_opts_default(emu_cell_opts_t *o)
+{
+    memset(o, 0, sizeof *o);
+    o->period = 0.004;
+}
+
+/* Virtual time, s. */
+double emu_cell_time(const emu_cell_t *c)
+{
+    return c->t;
+}
+
+/* Current joints, deg. */
+const double *emu_cell_joints(const emu_cell_t *c)
+{
+    return c->mo.q;
+}
+
+/* TCP in the ROBOT frame and in A (either may be NULL). */
+void emu_cell_tcp(const emu_cell_t *c, xform_t *tcp_robot, xform_t *tcp_world)
+{
+    xform_t r;
+    emu_motion_tcp(&c->mo, &r);
+    if (tcp_robot)
+        *tcp_robot = r;
+    if (tcp_world)
+        *tcp_world = vm_xf_mul(&c->base, &r);
+}
+
+/* IO-map name of IN#/OT# n, or NULL. */
+const char *emu_cell_sig_name(const emu_cell_t *c, int kind, int n)
+{
+    for (int i = 0; i < EMU_NSIG; i++)
+        if ((int)c->sig[i].sig.kind == kind && c->sig[i].sig.n == n)
+            return c->sig[i].name;
+    return NULL;
+}
+
+/* ==== alarms ==== */
+
+/* Latch an alarm: the first one ends the run, the list keeps the rest. */
+void emu_cell_alarm(emu_cell_t *c, int line, const char *code, const char *fmt, ...)
+{
+    c->alarmed = 1;
+    if (c->nalarms == 0)
+        c->t_end = c->t;
+    if (c->nalarms >= EMU_MAX_ALARMS) {
+        c->alarms_dropped++;
+        return;                                 /* [list full: counted] */
+    }
+    emu_alarm_t *a = &c->alarms[c->nalarms++];
+    a->t = c->t;
+    a->line = line;
+    snprintf(a->code, sizeof a->code, "%s", code ? code : "A_ALARM");
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(a->msg, sizeof a->msg, fmt, ap);
+    va_end(ap);
+    xform_t w;
+    emu_cell_tcp(c, NULL, &w);
+    a->tcp[0] = w.p.x;
+    a->tcp[1] = w.p.y;
+    a->tcp[2] = w.p.z;
+}
+
+/* 1 once an alarm was raised. */
+int emu_cell_alarmed(const emu_cell_t *c)
+{
+    return c->alarmed;
+}
+
+/* ==== IO and the event log ==== */
+
+/* Append an IO edge; a full log stops the run (never a silent cut). */
+static void log_event(emu_cell_t *c, double t, int kind, int n, int v, int line)
+{
+    if (c->nev >= EMU_MAX_EVENTS) {
+        if (!c->alarmed)
+            emu_cell_alarm(c, line, "A_LOG_FULL", "IO event log full (%d edges)",
+                           EMU_MAX_EVENTS);         /* [capacity] */
+        return;
+    }
+    emu_event_t *e = &c->ev[c->nev++];
+    e->t = t;
+    e->line = line;
+    e->kind = (unsigned char)kind;
+    e->n = (short)n;
+    e->v = (unsigned char)v;
+}
+
+/* Level of IN#(n); 0 outside 1..EMU_IO_MAX. */
+int emu_cell_in(const emu_cell_t *c, int n)
+{
+    return (n >= 1 && n <= EMU_IO_MAX) ? c->in[n] : 0;
+}
+
+/* Level of OT#(n); 0 outside 1..EMU_IO_MAX. */
+int emu_cell_out_get(const emu_cell_t *c, int n)
+{
+    return (n >= 1 && n <= EMU_IO_MAX) ? c->out[n] : 0;
+}
+
+/* Set OT#(n) (DOUT, PULSE edges): logs a change, checks the release order. */
+void emu_cell_out(emu_cell_t *c, int n, int on, int line)
+{
+    c->line = line;
+    if (n < 1 || n > EMU_IO_MAX) {
+        emu_cell_alarm(c, line, "A_IO_RANGE", "OT#(%d) outside 1..%d", n, EMU_IO_MAX);
+        return;                                 /* [bad output number] */
+    }
+    on = on ? 1 : 0;
+    c->act = EMU_ACT_NONE;                      /* the next block starts anew */
+    if (c->out[n] == on)
+        return;
+    c->out[n] = (unsigned char)on;
+    c->out_line[n] = line;
+    log_event(c, c->t, CELL_SIG_OT, n, on, line);
+    c->grip_changed = (c->cell->sig_gripper.kind == CELL_SIG_OT && n == c->cell->sig_gripper.n);
+    /* DESIGN 6.2 step 3: release only once the punch pins the sheet; a
+     * sheet let go on the die before the clamping point loses its place
+     * against the back gauge (and its robot side hangs over the die) */
+    if (c->grip_changed && !on && emu_part_held(&c->part) && emu_part_on_die(&c->part) &&
+        !c->press.in[EMU_PIN_CLAMPED])
+        emu_cell_alarm(c, line, "A_RELEASE_UNCLAMPED", "gripper released on the die before "
+                       "the clamping point (press %s): the sheet is not pinched",
+                       emu_press_state_name(c->press.state));   /* [handshake order] */
+}
+
+/* Level of a mapped output signal. */
+static int out_sig(const emu_cell_t *c, cell_sig_t s)
+{
+    return s.kind == CELL_SIG_OT ? emu_cell_out_get(c, s.n) : 0;
+}
+
+/* Read the models' inputs into IN#, logging changes at their exact times
+ * (sorted within the tick). t0..t1 is the tick just done. */
+static void update_inputs(emu_cell_t *c, double t0, double t1, int log)
+{
+    const cell_t *k = c->cell;
+    const cell_sig_t *sigs[6] = { &k->sig_press_auto, &k->sig_udp, &k->sig_clamped,
+                                  &k->sig_end_bend, &k->sig_gauge_ok, &k->sig_vacuum_ok };
+    static const int pin[6] = { EMU_PIN_PRESS_AUTO, EMU_PIN_UDP, EMU_PIN_CLAMPED,
+                                EMU_PIN_END_BEND, EMU_PIN_GAUGE_OK, -1 };
+    struct { double t; int n, v; } chg[6];
+    int nchg = 0;
+    for (int i = 0; i < 6; i++) {
+        const cell_sig_t *s = sigs[i];
+        if (s->kind != CELL_SIG_IN || s->n < 1 || s->n > EMU_IO_MAX)
+            continue;
+        int v;
+        double te;
+        if (pin[i] >= 0) {
+            v = c->press.in[pin[i]] ? 1 : 0;
+            te = c->press.t_in[pin[i]];
+        } else {
+            v = emu_part_vacuum_ok(&c->part) ? 1 : 0;
+            te = c->part.t_vacuum;
+        }
+        if (c->in[s->n] == v)
+            continue;
+        c->in[s->n] = (unsigned char)v;
+        if (!(te >= t0 && te <= t1))
+            te = t1;                            /* no exact time: the tick end */
+        chg[nchg].t = te;
+        chg[nchg].n = s->n;
+        chg[nchg].v = v;
+        nchg++;
+    }
+    if (!log)
+        return;
+    for (int i = 1; i < nchg; i++)          /* insertion sort by time */
+        for (int j = i; j > 0 && chg[j].t < chg[j - 1].t; j--) {
+            double tt = chg[j].t;
+            int nn = chg[j].n, vv = chg[j].v;
+            chg[j] = chg[j - 1];
+            chg[j - 1].t = tt;
+            chg[j - 1].n = nn;
+            chg[j - 1].v = vv;
+        }
+    for (int i = 0; i < nchg; i++)
+        log_event(c, chg[i].t, CELL_SIG_IN, chg[i].n, chg[i].v, c->line);
+}
+
+/* ==== steps and parts ==== */
+
+/* Open a new report step at the current time. */
+static void open_step(emu_cell_t *c, const char *name, int line)
+{
+    if (c->nsteps > 0)
+        c->steps[c->nsteps - 1].end = c->t;
+    if (c->nsteps >= EMU_MAX_STEPS) {
+        if (!c->alarmed)
+            emu_cell_alarm(c, line, "A_LOG_FULL", "more than %d report steps",
+                           EMU_MAX_STEPS);          /* [capacity] */
+        return;
+    }
+    emu_step_t *s = &c->steps[c->nsteps++];
+    memset(s, 0, sizeof *s);
+    snprintf(s->name, sizeof s->name, "%s", name);
+    s->part = c->part_no;
+    s->line = line;
+    s->start = s->end = c->t;
+}
+
+/* Parse a banner "***** STEP <id> *******" (leading ' optional); returns
+ * 1 with the id in id[], else 0. */
+static int banner_id(const char *text, char *id, size_t cap)
+{
+    const char *p = text;
+    while (*p == '\'' || *p == ' ')
+        p++;
+    int stars = 0;
+    while (*p == '*') {
+        p++;
+        stars++;
+    }
+    if (stars < 3)
+        return 0;
+    while (*p == ' ')
+        p++;
+    if (strncmp(p, "STEP", 4) != 0 || p[4] != ' ')
+        return 0;
+    p += 5;
+    while (*p == ' ')
+        p++;
+    size_t n = 0;
+    while (p[n] && p[n] != ' ' && p[n] != '*')
+        n++;
+    if (n == 0 || n >= cap)
+        return 0;
+    memcpy(id, p, n);
+    id[n] = 0;
+    return 1;
+}
+
+/* A comment of the job: step banners open report steps and parts. */
+void emu_cell_comment(emu_cell_t *c, const char *text, int line)
+{
+    char id[16], name[24];
+    if (!text || !banner_id(text, id, sizeof id))
+        return;
+    if (strcmp(id, "1") == 0)
+        c->part_no++;                           /* a part starts at STEP 1 */
+    snprintf(name, sizeof name, "STEP %s", id);
+    open_step(c, name, line);
+}
+
+/* Keep the last MSG text (shown with a PAUSE). */
+void emu_cell_msg(emu_cell_t *c, const char *text, int line)
+{
+    snprintf(c->msg, sizeof c->msg, "%s", text ? text : "");
+    c->msg_line = line;
+}
+
+/* Close the last report step at END, the first alarm or now. */
+void emu_cell_finish(emu_cell_t *c)
+{
+    if (c->nsteps > 0)
+        c->steps[c->nsteps - 1].end = c->ended || c->alarmed ? c->t_end : c->t;
+}
+
+/* ==== motion commands ==== */
+
+/* TCP pose in the ROBOT frame of a target, or -1 after an alarm. */
+static int target_xf(emu_cell_t *c, const emu_target_t *t, int line, xform_t *x)
+{
+    if (!t->rectan || t->type == EMU_POS_PULSE) {
+        emu_cell_alarm(c, line, "A_PULSE_POS",
+                       "pulse positions need the robot's pulses per degree (not supported)");
+        return -1;                              /* [joint-space position] */
+    }
+    if (t->type != EMU_POS_ROBOT && t->type != EMU_POS_BASE) {
+        emu_cell_alarm(c, line, "A_POSTYPE", "%s frame positions are not supported "
+                       "(the cell defines the ROBOT frame only)",
+                       t->type == EMU_POS_USER ? "USER" : "TOOL");
+        return -1;                              /* [user/tool frame] */
+    }
+    if (t->tool != c->cell->tool_no) {
+        emu_cell_alarm(c, line, "A_TOOL", "position uses TOOL %d but the cell defines "
+                       "TOOL %d only", t->tool, c->cell->tool_no);
+        return -1;                              /* [unknown tool] */
+    }
+    *x = vm_xf_from_pose(t->v);
+    return 0;
+}
+
+/* Raise the alarm of a refused move. */
+static int move_fail(emu_cell_t *c, int line, const emu_mo_err_t *e)
+{
+    emu_cell_alarm(c, line, e->code, "%s", e->msg);
+    return -1;
+}
+
+/* Bookkeeping shared by the move commands. */
+static void move_started(emu_cell_t *c, int line)
+{
+    c->line = line;
+    c->mo_line = line;
+    c->act = EMU_ACT_NONE;
+    c->grip_changed = 0;
+}
+
+/* MOVJ from the VM: check the target, start the joint move. */
+int emu_cell_movj(emu_cell_t *c, const emu_target_t *t, double vj, int acc, int dec, int line)
+{
+    xform_t x;
+    emu_mo_err_t e;
+    move_started(c, line);
+    if (target_xf(c, t, line, &x) != 0)
+        return -1;
+    if (emu_motion_movj(&c->mo, &x, &t->conf, vj, acc, dec, &e) != 0)
+        return move_fail(c, line, &e);
+    return 0;
+}
+
+/* MOVL from the VM: check the target, start the line. */
+int emu_cell_movl(emu_cell_t *c, const emu_target_t *t, double v, int acc, int dec, int line)
+{
+    xform_t x;
+    emu_mo_err_t e;
+    move_started(c, line);
+    if (target_xf(c, t, line, &x) != 0)
+        return -1;
+    if (emu_motion_movl(&c->mo, &x, v, acc, dec, &e) != 0)
+        return move_fail(c, line, &e);
+    return 0;
+}
+
+/* MOVC from the VM: check both targets, start the arc. */
+int emu_cell_movc(emu_cell_t *c, const emu_target_t *mid, const emu_target_t *end,
+                  double v, int line)
+{
+    xform_t xm, xe;
+    emu_mo_err_t e;
+    move_started(c, line);
+    if (target_xf(c, mid, line, &xm) != 0 || target_xf(c, end, line, &xe) != 0)
+        return -1;
+    if (emu_motion_movc(&c->mo, &xm, &xe, v, &e) != 0)
+        return move_fail(c, line, &e);
+    return 0;
+}
+
+/* 1 while a move runs. */
+int emu_cell_busy(const emu_cell_t *c)
+{
+    return emu_motion_busy(&c->mo);
+}
+
+/* What the VM is blocked on; a new block resets the gripper-timer flag. */
+void emu_cell_activity(emu_cell_t *c, emu_act_t a, int arg, int line)
+{
+    c->line = line;
+    if ((int)a == c->act && arg == c->act_arg && line == c->act_line)
+        return;                                 /* the same block goes on */
+    c->act = (int)a;
+    c->act_arg = arg;
+    c->act_line = line;
+    c->grip_timer = (a == EMU_ACT_TIMER) && c->grip_changed;
+    c->grip_changed = 0;
+}
+
+/* ==== the tick ==== */
+
+/* The press command from the outputs of the IO map. */
+static void press_cmd(const emu_cell_t *c, emu_press_cmd_t *cmd)
+{
+    const cell_t *k = c->cell;
+    cmd->beam_down = out_sig(c, k->sig_beam_down);
+    cmd->beam_up = out_sig(c, k->sig_beam_up);
+    cmd->reset_cp = out_sig(c, k->sig_reset_cp);
+    cmd->reset_eob = out_sig(c, k->sig_reset_eob);
+    cmd->change_step = out_sig(c, k->sig_change_step);
+}
+
+/* The job line a model fault belongs to: the line that changed the output
+ * the fault reacts to (beam down for a refused stroke, the gripper output
+ * for a bad grip or release...), else the running line. */
+static int fault_line(const emu_cell_t *c, const char *code)
+{
+    static const struct { char code[24]; int sig; } map[] = {
+        { "A_PRESS_NO_PART", 1 }, { "A_PRESS_GAUGE", 1 }, { "A_PRESS_AUTO", 1 },
+        { "A_PRESS_STEP", 5 }, { "A_FORM_HELD", 3 }, { "A_BEND_LINE", 3 },
+        { "A_GRIP_NO_PART", 0 }, { "A_RELEASE_MIDAIR", 0 },
+    };
+    const cell_t *k = c->cell;
+    const cell_sig_t *outs[6] = { &k->sig_gripper, &k->sig_beam_down, &k->sig_beam_up,
+                                  &k->sig_reset_cp, &k->sig_reset_eob, &k->sig_change_step };
+    for (size_t i = 0; i < sizeof map / sizeof map[0]; i++) {
+        if (strcmp(code, map[i].code) != 0)
+            continue;
+        const cell_sig_t *s = outs[map[i].sig];
+        if (s->kind == CELL_SIG_OT && s->n >= 1 && s->n <= EMU_IO_MAX && c->out_line[s->n] > 0)
+            return c->out_line[s->n];
+    }
+    return c->line;
+}
+
+/* Raise the alarm of a model fault. */
+static void model_fault(emu_cell_t *c, const emu_fault_t *f)
+{
+    int line = fault_line(c, f->code);
+    if (line != c->line)
+        emu_cell_alarm(c, line, f->code, "%s (while at line %d)", f->msg, c->line);
+    else
+        emu_cell_alarm(c, line, f->code, "%s", f->msg);
+}
+
+/* The ram or the back gauge is moving. */
+static int press_moving(const emu_cell_t *c)
+{
+    const emu_press_t *p = &c->press;
+    switch (p->state) {
+    case EMU_PRESS_FAST: case EMU_PRESS_SLOW: case EMU_PRESS_FORMING:
+        return !p->stopped;
+    case EMU_PRESS_DECOMPRESS: case EMU_PRESS_OPENING:
+        return 1;
+    default:
+        return !p->in[EMU_PIN_GAUGE_OK] && c->t < p->t_gauge_done;
+    }
+}
+
+/* 1 when IN#(n) is one of the press inputs of the map. */
+static int is_press_input(const emu_cell_t *c, int n)
+{
+    const cell_t *k = c->cell;
+    const cell_sig_t *s[5] = { &k->sig_press_auto, &k->sig_udp, &k->sig_clamped,
+                               &k->sig_end_bend, &k->sig_gauge_ok };
+    for (int i = 0; i < 5; i++)
+        if (s[i]->kind == CELL_SIG_IN && s[i]->n == n)
+            return 1;
+    return 0;
+}
+
+/* Category of the tick about to run (emu_tb_t). */
+static int category(const emu_cell_t *c)
+{
+    const cell_t *k = c->cell;
+    if (emu_motion_busy(&c->mo) || c->act == EMU_ACT_MOTION)
+        return EMU_TB_MOTION;
+    if (c->act == EMU_ACT_WAIT && k->sig_vacuum_ok.kind == CELL_SIG_IN &&
+        c->act_arg == k->sig_vacuum_ok.n)
+        return EMU_TB_GRIPPER;
+    if (c->act == EMU_ACT_TIMER && c->grip_timer)
+        return EMU_TB_GRIPPER;
+    if ((c->act == EMU_ACT_WAIT || c->act == EMU_ACT_TIMER) && press_moving(c))
+        return EMU_TB_PRESS;
+    if (c->act == EMU_ACT_WAIT && is_press_input(c, c->act_arg))
+        return EMU_TB_WAIT_PRESS;
+    if (c->act == EMU_ACT_TIMER)
+        return EMU_TB_TIMER;
+    return EMU_TB_OTHER;
+}
+
+/* Record the TCP for the path drawing when it moved far enough; halve the
+ * resolution when the table is full. */
+static void record_path(emu_cell_t *c, const xform_t *w, int force)
+{
+    if (c->npath > 0 && !force) {
+        const emu_pathpt_t *l = &c->path[c->npath - 1];
+        double dx = w->p.x - l->x, dy = w->p.y - l->y, dz = w->p.z - l->z;
+        if (dx * dx + dy * dy + dz * dz < c->path_step * c->path_step)
+            return;
+    }
+    if (c->npath >= EMU_MAX_PATH) {
+        int k = 0;
+        for (int i = 0; i < c->npath; i += 2)   /* keep every second point */
+            c->path[k++] = c->path[i];
+        c->npath = k;
+        c->path_step *= 2.0;
+    }
+    emu_pathpt_t *p = &c->path[c->npath++];
+    p->x = w->p.x;
+    p->y = w->p.y;
+    p->z = w->p.z;
+    p->line = c->line;
+    p->pen = c->npath > 1;
+}
+
+/* Install or remove the per-tick check hook. */
+void emu_cell_set_check(emu_cell_t *c, emu_cell_check_fn fn, void *ctx)
+{
+    c->check = fn;
+    c->check_ctx = ctx;
+}
+
+/* Call the per-tick check with sub-steps bounded by EMU_CHECK_STEP. */
+static void run_check(emu_cell_t *c)
+{
+    if (!c->check)
+        return;
+    const double *q0 = c->mo.qprev, *q1 = c->mo.q;
+    xform_t a, b;
+    robot_fk_tcp(c->mo.m, q0, &c->mo.tool, &a);
+    robot_fk_tcp(c->mo.m, q1, &c->mo.tool, &b);
+    double dq = 0.0;
+    for (int j = 0; j < ROBOT_NJ; j++)
+        if (fabs(q1[j] - q0[j]) > dq)
+            dq = fabs(q1[j] - q0[j]);
+    /* TCP travel, and 1.5 m of arm per degree of the fastest joint */
+    double d = vm_norm(vm_sub(b.p, a.p));
+    if (dq * VM_DEG * 1500.0 > d)
+        d = dq * VM_DEG * 1500.0;
+    int n = (int)ceil(d / EMU_CHECK_STEP);
+    if (n < 1)
+        n = 1;
+    double qa[ROBOT_NJ], qb[ROBOT_NJ];
+    memcpy(qa, q0, sizeof qa);
+    for (int i = 1; i <= n; i++) {
+        for (int j = 0; j < ROBOT_NJ; j++)
+            qb[j] = q0[j] + (q1[j] - q0[j]) * i / n;
+        if (c->check(c->check_ctx, c, qa, qb) != 0)
+            return;
+        memcpy(qa, qb, sizeof qa);
+    }
+}
+
+/* Advance the gripper/part and press models over [t0, t0 + dt] and the
+ * clock by n ticks; shared by the single and the bulk tick. */
+static void advance_models(emu_cell_t *c, long n)
+{
+    double t0 = c->t, dt = (double)n * c->opt.period;
+    emu_fault_t f;
+    xform_t w;
+    emu_cell_tcp(c, NULL, &w);
+
+    /* breakdown: the tick is charged to what the robot is doing now */
+    if (c->nsteps == 0)
+        open_step(c, "start", 0);
+    if (c->nsteps > 0 && !c->ended && !c->alarmed)   /* not after END or an alarm */
+        c->steps[c->nsteps - 1].tb[category(c)] += dt;
+
+    c->tick += n;                               /* faults of this tick carry its end time */
+    c->t = (double)c->tick * c->opt.period;
+    emu_fault_clear(&f);
+    if (emu_part_tick(&c->part, &w, out_sig(c, c->cell->sig_gripper), t0, dt, &f) != 0)
+        model_fault(c, &f);
+    emu_press_cmd_t cmd;
+    press_cmd(c, &cmd);
+    emu_fault_clear(&f);
+    if (emu_press_tick(&c->press, &cmd, &c->part, t0, dt, &f) != 0)
+        model_fault(c, &f);
+    update_inputs(c, t0, c->t, 1);
+    record_path(c, &w, 0);
+    if (c->trace)
+        c->trace(c->trace_ctx, c);
+}
+
+/* One interpolation period: motion, check hook, part, press, inputs. */
+void emu_cell_tick(emu_cell_t *c)
+{
+    emu_mo_err_t e;
+    int was_busy = emu_motion_busy(&c->mo);
+    int r = emu_motion_step(&c->mo, &e);
+    if (r < 0)
+        emu_cell_alarm(c, c->mo_line, e.code, "%s", e.msg);
+    if (was_busy)
+        run_check(c);
+    advance_models(c, 1);
+    if (was_busy && r == 0) {
+        xform_t w;
+        emu_cell_tcp(c, NULL, &w);
+        record_path(c, &w, 1);                  /* the exact end of every move */
+    }
+}
+
+/* n idle ticks in one step (no move runs). */
+void emu_cell_advance_idle(emu_cell_t *c, long n)
+{
+    if (n <= 0)
+        return;
+    memcpy(c->mo.qprev, c->mo.q, sizeof c->mo.qprev);
+    c->ticks_skipped += n - 1;
+    advance_models(c, n);
+}
+
+/* Time to the next press or gripper event, for idle skipping. */
+double emu_cell_next_event(const emu_cell_t *c)
+{
+    emu_press_cmd_t cmd;
+    press_cmd(c, &cmd);
+    double a = emu_press_next_event(&c->press, &cmd, c->t);
+    double b = emu_part_next_event(&c->part, out_sig(c, c->cell->sig_gripper), c->t);
+    return a < b ? a : b;
+}
+
+/* ==== create / destroy ==== */
+
+/* The names of the IO map, in DESIGN 6.3 order. */
+static void fill_sigmap(emu_cell_t *c)
+{
+    const cell_t *k = c->cell;
+    const emu_sigmap_t m[EMU_NSIG] = {
+        { "gripper", k->sig_gripper }, { "beam_down", k->sig_beam_down },
+        { "beam_up", k->sig_beam_up }, { "reset_cp", k->sig_reset_cp },
+        { "reset_eob", k->sig_reset_eob }, { "change_step", k->sig_change_step },
+        { "clamped", k->sig_clamped }, { "vacuum_ok", k->sig_vacuum_ok },
+        { "press_auto", k->sig_press_auto }, { "udp", k->sig_udp },
+        { "end_bend", k->sig_end_bend }, { "gauge_ok", k->sig_gauge_ok },
+    };
+    memcpy(c->sig, m, sizeof m);
+}
+
+/* Allocate and start a cell: robot at its start, part on the stack. */
+emu_cell_t *emu_cell_create(const cell_t *cell, const emu_cell_opts_t *o, diag_t *d, int *oom)
+{
+    if (oom)
+        *oom = 0;
+    emu_cell_t *c = calloc(1, sizeof *c);
+    if (!c) {
+        if (oom)
+            *oom = 1;
+        diag_error(d, "nx100emu", 0, 0, "out of memory (cell state)");
+        return NULL;                            /* [allocation] */
+    }
+    c->cell = cell;
+    if (o)
+        c->opt = *o;
+    else
+        emu_cell_opts_default(&c->opt);
+    if (!(c->opt.period > 0.0))
+        c->opt.period = 0.004;
+    const double *q = c->opt.has_start ? c->opt.start : cell->home;
+    int j = robot_limit_violation(&cell->model, q);
+    if (j >= 0) {
+        diag_error(d, "nx100emu", 0, 0, "%s joint %s = %.2f deg is outside its limits "
+                   "(%.2f..%.2f)", c->opt.has_start ? "--start" : "robot.home",
+                   emu_motion_joint_name(j), q[j], cell->model.lim_lo[j],
+                   cell->model.lim_hi[j]);
+        free(c);
+        return NULL;                            /* [start outside limits] */
+    }
+    emu_motion_init(&c->mo, &cell->model, cell->tool, q, c->opt.period);
+    c->base = vm_xf_from_pose(cell->base.v);
+    emu_fault_t f;
+    emu_fault_clear(&f);
+    if (emu_part_init(&c->part, cell, &f) != 0) {
+        diag_error(d, "nx100emu", 0, 0, "cell part: %s", f.msg);
+        free(c);
+        return NULL;                            /* [part geometry] */
+    }
+    emu_press_init(&c->press, cell);
+    fill_sigmap(c);
+    c->path_step = EMU_PATH_STEP;
+    c->act = EMU_ACT_NONE;
+    update_inputs(c, 0.0, 0.0, 1);              /* inputs ON at start, logged at t = 0 */
+    xform_t w;
+    emu_cell_tcp(c, NULL, &w);
+    record_path(c, &w, 1);
+    return c;
+}
+
+/* Free a cell from emu_cell_create (NULL is fine). */
+void emu_cell_destroy(emu_cell_t *c)
+{
+    free(c);
+}

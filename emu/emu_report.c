@@ -1,0 +1,680 @@
+/* emu_report.c - the report, the JSON object, the trace and the SVG of a
+ * run (formats in doc/emulator.md). */
+#include "emu_report.h"
+
+#include <math.h>     /* fabs, floor, log10, pow */
+#include <string.h>   /* strlen, strstr */
+
+/* ==== summaries ==== */
+
+/* "ok" when the job reached END without alarm, else "alarm". */
+const char *emu_report_result(const emu_cell_t *c)
+{
+    return (c->ended && !c->alarmed) ? "ok" : "alarm";
+}
+
+/* Time from the start to END or to the first alarm. */
+double emu_report_cycle_time(const emu_cell_t *c)
+{
+    return (c->ended || c->alarmed) ? c->t_end : c->t;
+}
+
+/* Parts started (highest part number of the steps). */
+int emu_report_nparts(const emu_cell_t *c)
+{
+    int n = 0;
+    for (int i = 0; i < c->nsteps; i++)
+        if (c->steps[i].part > n)
+            n = c->steps[i].part;
+    return n;
+}
+
+/* Sum the steps of part k. */
+int emu_report_part(const emu_cell_t *c, int k, emu_part_sum_t *s)
+{
+    int any = 0;
+    memset(s, 0, sizeof *s);
+    s->part = k;
+    for (int i = 0; i < c->nsteps; i++) {
+        const emu_step_t *st = &c->steps[i];
+        if (st->part != k)
+            continue;
+        if (!any)
+            s->start = st->start;
+        s->end = st->end;
+        for (int j = 0; j < EMU_TB_N; j++)
+            s->tb[j] += st->tb[j];
+        any = 1;
+    }
+    return any ? 0 : -1;
+}
+
+/* Line n of the job text, without CR/LF. */
+void emu_report_src_line(const char *src, size_t len, int n, char *out, size_t cap)
+{
+    out[0] = 0;
+    if (!src || n < 1 || cap == 0)
+        return;
+    size_t i = 0;
+    for (int l = 1; l < n && i < len; i++)
+        if (src[i] == '\n')
+            l++;
+    if (i >= len)
+        return;
+    size_t k = 0;
+    while (i < len && src[i] != '\n' && src[i] != '\r' && k + 1 < cap)
+        out[k++] = src[i++];
+    out[k] = 0;
+}
+
+/* "IN#(3)" / "OT#(2)". */
+static void sig_text(char *buf, size_t cap, int kind, int n)
+{
+    snprintf(buf, cap, "%s#(%d)", kind == CELL_SIG_OT ? "OT" : "IN", n);
+}
+
+/* ==== human-readable report ==== */
+
+/* One line of a breakdown table. */
+static void tb_row(FILE *f, const double tb[EMU_TB_N])
+{
+    for (int j = 0; j < EMU_TB_N; j++)
+        fprintf(f, " %10.3f", tb[j]);
+    fputc('\n', f);
+}
+
+/* The header of a breakdown table after the leading columns. */
+static void tb_head(FILE *f)
+{
+    for (int j = 0; j < EMU_TB_N; j++)
+        fprintf(f, " %10s", emu_cell_tb_name(j));
+    fputc('\n', f);
+}
+
+/* The human-readable report. */
+void emu_report_text(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
+{
+    char text[JBI_LINE_MAX + 1];
+    fprintf(f, "nx100emu: %s", in && in->job_file ? in->job_file : "job");
+    if (in && in->job_name)
+        fprintf(f, " (%s)", in->job_name);
+    fprintf(f, ", cell %s, period %.1f ms\n", in && in->cell_file ? in->cell_file : "(default)",
+            c->opt.period * 1000.0);
+    fprintf(f, "result: %s\n", emu_report_result(c));
+    fprintf(f, "cycle time: %.3f s\n", emu_report_cycle_time(c));
+    if (c->nalarms > 0) {
+        const emu_alarm_t *a = &c->alarms[0];
+        emu_report_src_line(in ? in->src : NULL, in ? in->srclen : 0, a->line, text,
+                            sizeof text);
+        fprintf(f, "alarm: %s:%d: alarm[%s]: %s at t=%.3fs\n",
+                in && in->job_file ? in->job_file : "job", a->line, a->code, a->msg, a->t);
+        if (text[0])
+            fprintf(f, "  instruction: %s\n", text);
+        fprintf(f, "  TCP in the cell: (%.1f, %.1f, %.1f)\n", a->tcp[0], a->tcp[1], a->tcp[2]);
+        for (int i = 1; i < c->nalarms; i++)
+            fprintf(f, "  also: line %d: %s: %s at t=%.3fs\n", c->alarms[i].line,
+                    c->alarms[i].code, c->alarms[i].msg, c->alarms[i].t);
+        if (c->alarms_dropped)
+            fprintf(f, "  (%d more alarms)\n", c->alarms_dropped);
+    }
+
+    int np = emu_report_nparts(c);
+    fprintf(f, "\nparts: %d\n%-6s %10s %10s %10s", np, "part", "start", "end", "cycle");
+    tb_head(f);
+    for (int k = 1; k <= np; k++) {
+        emu_part_sum_t s;
+        if (emu_report_part(c, k, &s) != 0)
+            continue;
+        fprintf(f, "%-6d %10.3f %10.3f %10.3f", k, s.start, s.end, s.end - s.start);
+        tb_row(f, s.tb);
+    }
+
+    fprintf(f, "\nsteps: %d\n%-10s %4s %5s %10s %10s %10s", c->nsteps, "step", "part", "line",
+            "start", "end", "time");
+    tb_head(f);
+    for (int i = 0; i < c->nsteps; i++) {
+        const emu_step_t *s = &c->steps[i];
+        fprintf(f, "%-10s %4d %5d %10.3f %10.3f %10.3f", s->name, s->part, s->line, s->start,
+                s->end, s->end - s->start);
+        tb_row(f, s->tb);
+    }
+
+    fprintf(f, "\nhandshake timeline: %d edges\n%10s %5s  %-8s %-12s %s\n", c->nev, "t [s]",
+            "line", "signal", "name", "value");
+    for (int i = 0; i < c->nev; i++) {
+        const emu_event_t *e = &c->ev[i];
+        char sg[16];
+        const char *nm = emu_cell_sig_name(c, e->kind, e->n);
+        sig_text(sg, sizeof sg, e->kind, e->n);
+        fprintf(f, "%10.3f %5d  %-8s %-12s %s\n", e->t, e->line, sg, nm ? nm : "-",
+                e->v ? "ON" : "OFF");
+    }
+}
+
+/* ==== JSON ==== */
+
+/* A JSON string literal. */
+static void jstr(FILE *f, const char *s)
+{
+    fputc('"', f);
+    for (; s && *s; s++) {
+        unsigned char ch = (unsigned char)*s;
+        if (ch == '"' || ch == '\\')
+            fprintf(f, "\\%c", ch);
+        else if (ch == '\n')
+            fputs("\\n", f);
+        else if (ch == '\r')
+            fputs("\\r", f);
+        else if (ch == '\t')
+            fputs("\\t", f);
+        else if (ch < 0x20 || ch >= 0x7f)
+            fprintf(f, "\\u%04x", ch);
+        else
+            fputc(ch, f);
+    }
+    fputc('"', f);
+}
+
+/* "motion": x, ... members of a breakdown. */
+static void jtb(FILE *f, const double tb[EMU_TB_N])
+{
+    for (int j = 0; j < EMU_TB_N; j++)
+        fprintf(f, ", \"%s\": %.4f", emu_cell_tb_name(j), tb[j]);
+}
+
+/* The --json object of a finished run. */
+void emu_report_json(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
+{
+    char text[JBI_LINE_MAX + 1];
+    double tot[EMU_TB_N] = { 0 };
+    for (int i = 0; i < c->nsteps; i++)
+        for (int j = 0; j < EMU_TB_N; j++)
+            tot[j] += c->steps[i].tb[j];
+    fputs("{\"result\": ", f);
+    jstr(f, emu_report_result(c));
+    fputs(", \"file\": ", f);
+    jstr(f, in && in->job_file ? in->job_file : "");
+    fputs(", \"job\": ", f);
+    jstr(f, in && in->job_name ? in->job_name : "");
+    fprintf(f, ", \"period_s\": %.6f, \"cycle_time_s\": %.4f, \"time_s\": %.4f",
+            c->opt.period, emu_report_cycle_time(c), c->t);
+    fputs(", \"breakdown\": {", f);
+    for (int j = 0; j < EMU_TB_N; j++)
+        fprintf(f, "%s\"%s\": %.4f", j ? ", " : "", emu_cell_tb_name(j), tot[j]);
+    fputs("}", f);
+
+    fputs(",\n \"parts\": [", f);
+    int np = emu_report_nparts(c), first = 1;
+    for (int k = 1; k <= np; k++) {
+        emu_part_sum_t s;
+        if (emu_report_part(c, k, &s) != 0)
+            continue;
+        fprintf(f, "%s\n  {\"part\": %d, \"start_s\": %.4f, \"end_s\": %.4f, "
+                "\"cycle_time_s\": %.4f", first ? "" : ",", k, s.start, s.end, s.end - s.start);
+        jtb(f, s.tb);
+        fputc('}', f);
+        first = 0;
+    }
+    fputs("],\n \"steps\": [", f);
+    for (int i = 0; i < c->nsteps; i++) {
+        const emu_step_t *s = &c->steps[i];
+        fprintf(f, "%s\n  {\"name\": ", i ? "," : "");
+        jstr(f, s->name);
+        fprintf(f, ", \"part\": %d, \"line\": %d, \"start_s\": %.4f, \"end_s\": %.4f, "
+                "\"time_s\": %.4f", s->part, s->line, s->start, s->end, s->end - s->start);
+        jtb(f, s->tb);
+        fputc('}', f);
+    }
+    fputs("],\n \"alarms\": [", f);
+    for (int i = 0; i < c->nalarms; i++) {
+        const emu_alarm_t *a = &c->alarms[i];
+        emu_report_src_line(in ? in->src : NULL, in ? in->srclen : 0, a->line, text,
+                            sizeof text);
+        fprintf(f, "%s\n  {\"time_s\": %.4f, \"line\": %d, \"code\": ", i ? "," : "", a->t,
+                a->line);
+        jstr(f, a->code);
+        fputs(", \"message\": ", f);
+        jstr(f, a->msg);
+        fputs(", \"instruction\": ", f);
+        jstr(f, text);
+        fprintf(f, ", \"tcp\": [%.2f, %.2f, %.2f]}", a->tcp[0], a->tcp[1], a->tcp[2]);
+    }
+    fputs("],\n \"errors\": [],\n \"timeline\": [", f);
+    for (int i = 0; i < c->nev; i++) {
+        const emu_event_t *e = &c->ev[i];
+        char sg[16];
+        const char *nm = emu_cell_sig_name(c, e->kind, e->n);
+        sig_text(sg, sizeof sg, e->kind, e->n);
+        fprintf(f, "%s\n  {\"time_s\": %.4f, \"line\": %d, \"signal\": \"%s\", \"name\": ",
+                i ? "," : "", e->t, e->line, sg);
+        jstr(f, nm ? nm : "");
+        fprintf(f, ", \"value\": %d}", e->v);
+    }
+    fprintf(f, "],\n \"ticks\": %ld, \"ticks_skipped\": %ld}\n", c->tick, c->ticks_skipped);
+}
+
+/* Split "file:line:col: error: text" into line, col and text. */
+static void split_diag(const char *m, int *line, int *col, const char **text)
+{
+    *line = 0;
+    *col = 0;
+    *text = m;
+    const char *e = strstr(m, ": error: ");
+    if (!e)
+        return;
+    *text = e + 9;
+    /* walk back over ":col" and ":line" */
+    const char *p = e;
+    int nums[2] = { 0, 0 }, k = 0;
+    while (k < 2 && p > m) {
+        const char *q = p;
+        while (q > m && q[-1] >= '0' && q[-1] <= '9')
+            q--;
+        if (q == p || q == m || q[-1] != ':')
+            break;
+        int v = 0;
+        for (const char *r = q; r < p; r++)
+            v = v * 10 + (*r - '0');
+        nums[k++] = v;
+        p = q - 1;
+    }
+    if (k == 2) {
+        *line = nums[1];
+        *col = nums[0];
+    } else if (k == 1) {
+        *line = nums[0];
+    }
+}
+
+/* The --json object of a rejected job or bad input. */
+void emu_report_json_rejected(FILE *f, const diag_t *d, const emu_report_info_t *in)
+{
+    fputs("{\"result\": \"rejected\", \"file\": ", f);
+    jstr(f, in && in->job_file ? in->job_file : "");
+    fputs(", \"cycle_time_s\": 0, \"parts\": [], \"steps\": [], \"alarms\": [], \"errors\": [", f);
+    int first = 1;
+    for (int i = 0; i < d->n; i++) {
+        int line, col;
+        const char *text;
+        if (!strstr(d->msg[i], ": error: "))
+            continue;
+        split_diag(d->msg[i], &line, &col, &text);
+        fprintf(f, "%s\n  {\"line\": %d, \"col\": %d, \"code\": \"E_REJECTED\", \"message\": ",
+                first ? "" : ",", line, col);
+        jstr(f, text);
+        fputs(", \"diagnostic\": ", f);
+        jstr(f, d->msg[i]);
+        fputc('}', f);
+        first = 0;
+    }
+    fputs("], \"timeline\": []}\n", f);
+}
+
+/* ==== trace ==== */
+
+/* CSV header of the trace. */
+void emu_trace_header(FILE *f, const emu_cell_t *c)
+{
+    fputs("t,line,act,S,L,U,R,B,T,x,y,z,rx,ry,rz", f);
+    for (int i = 0; i < EMU_NSIG; i++)
+        fprintf(f, ",%s", c->sig[i].name);
+    fputs(",press,part,on_die\n", f);
+}
+
+static const char act_names[4][8] = { "none", "motion", "wait", "timer" };
+
+/* One trace row: time, line, activity, joints, TCP, IO, model states. */
+void emu_trace_row(void *file, const emu_cell_t *c)
+{
+    FILE *f = file;
+    xform_t r;
+    double p[6];
+    emu_cell_tcp(c, &r, NULL);
+    vm_pose_from_xf(&r, p);
+    const double *q = c->mo.q;
+    int act = emu_cell_busy(c) ? EMU_ACT_MOTION : c->act;
+    fprintf(f, "%.4f,%d,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f", c->t,
+            c->line, (act >= 0 && act <= 3) ? act_names[act] : "?", q[0], q[1], q[2], q[3],
+            q[4], q[5], p[0], p[1], p[2], p[3], p[4], p[5]);
+    for (int i = 0; i < EMU_NSIG; i++) {
+        const cell_sig_t s = c->sig[i].sig;
+        int v = s.kind == CELL_SIG_OT ? emu_cell_out_get(c, s.n) : emu_cell_in(c, s.n);
+        fprintf(f, ",%d", v);
+    }
+    fprintf(f, ",%s,%s,%d\n", emu_press_state_name(c->press.state),
+            emu_part_state_name(c->part.state), emu_part_on_die(&c->part));
+}
+
+/* ==== SVG ==== */
+
+#define VIEW 380.0      /* px of the largest extent in a view */
+#define PAD 40.0
+
+typedef struct {
+    double lo[3], hi[3];    /* world bounds */
+    double s;               /* px per mm */
+} bounds_t;
+
+/* Extend the bounds b to hold p. */
+static void grow(bounds_t *b, vec3_t p)
+{
+    double v[3] = { p.x, p.y, p.z };
+    for (int i = 0; i < 3; i++) {
+        if (v[i] < b->lo[i])
+            b->lo[i] = v[i];
+        if (v[i] > b->hi[i])
+            b->hi[i] = v[i];
+    }
+}
+
+/* View k (0 top x-y, 1 front x-z, 2 side y-z): world axes and origin. */
+static const int view_axes[3][2] = { { 0, 1 }, { 0, 2 }, { 1, 2 } };
+static const char view_names[3][12] = { "top (x-y)", "front (x-z)", "side (y-z)" };
+
+/* Pixel position of p in view k. */
+static void proj(const bounds_t *b, int k, vec3_t p, double *px, double *py)
+{
+    double v[3] = { p.x, p.y, p.z };
+    int a = view_axes[k][0], o = view_axes[k][1];
+    *px = PAD + k * (VIEW + 2 * PAD) + (v[a] - b->lo[a]) * b->s;
+    *py = PAD + 20.0 + (b->hi[o] - v[o]) * b->s;
+}
+
+/* Escape text for SVG. */
+static void xtext(FILE *f, const char *s)
+{
+    for (; s && *s; s++) {
+        if (*s == '<')
+            fputs("&lt;", f);
+        else if (*s == '>')
+            fputs("&gt;", f);
+        else if (*s == '&')
+            fputs("&amp;", f);
+        else if ((unsigned char)*s >= 0x20 && (unsigned char)*s < 0x7f)
+            fputc(*s, f);
+    }
+}
+
+/* A closed polygon of n world points in every view. */
+static void poly3(FILE *f, const bounds_t *b, const vec3_t *pts, int n, const char *style)
+{
+    for (int k = 0; k < 3; k++) {
+        fprintf(f, "<polygon points=\"");
+        for (int i = 0; i < n; i++) {
+            double x, y;
+            proj(b, k, pts[i], &x, &y);
+            fprintf(f, "%.1f,%.1f ", x, y);
+        }
+        fprintf(f, "\" style=\"%s\"/>\n", style);
+    }
+}
+
+/* A segment in every view. */
+static void seg3(FILE *f, const bounds_t *b, vec3_t p, vec3_t q, const char *style)
+{
+    for (int k = 0; k < 3; k++) {
+        double x0, y0, x1, y1;
+        proj(b, k, p, &x0, &y0);
+        proj(b, k, q, &x1, &y1);
+        fprintf(f, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" style=\"%s\"/>\n", x0,
+                y0, x1, y1, style);
+    }
+}
+
+/* A label at p in the views of mask (bit k: view k). */
+static void label3(FILE *f, const bounds_t *b, vec3_t p, const char *text, const char *color,
+                   int mask)
+{
+    for (int k = 0; k < 3; k++) {
+        if (!(mask & (1 << k)))
+            continue;
+        double x, y;
+        proj(b, k, p, &x, &y);
+        fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"10\" fill=\"%s\">", x + 3, y - 3,
+                color);
+        xtext(f, text);
+        fputs("</text>\n", f);
+    }
+}
+
+/* Corners of the rectangle [-L/2, L/2] x [-W/2, W/2] of a support pose. */
+static void support_rect(const cell_t *k, const double pose[6], vec3_t out[4])
+{
+    xform_t x = vm_xf_from_pose(pose);
+    double hl = k->blank[0] / 2, hw = k->blank[1] / 2;
+    out[0] = vm_xf_apply(&x, vm_v3(-hl, -hw, 0));
+    out[1] = vm_xf_apply(&x, vm_v3(hl, -hw, 0));
+    out[2] = vm_xf_apply(&x, vm_v3(hl, hw, 0));
+    out[3] = vm_xf_apply(&x, vm_v3(-hl, hw, 0));
+}
+
+/* Corners of an obstacle box. */
+static void box_corners(const cell_obstacle_t *o, vec3_t out[8])
+{
+    xform_t x = vm_xf_from_pose(o->pose);
+    for (int i = 0; i < 8; i++)
+        out[i] = vm_xf_apply(&x, vm_v3((i & 1 ? 0.5 : -0.5) * o->size[0],
+                                       (i & 2 ? 0.5 : -0.5) * o->size[1],
+                                       (i & 4 ? 0.5 : -0.5) * o->size[2]));
+}
+
+/* Ends of bending line n (0 real) across all stations, in A. */
+static void line_ends(const cell_t *k, int n, vec3_t *a, vec3_t *b)
+{
+    xform_t d;
+    emu_die_frame(k, &d);
+    double x0 = -500, x1 = 500;
+    for (int i = 0; i < k->nstations; i++) {
+        if (i == 0 || k->stations[i].x[0] < x0)
+            x0 = k->stations[i].x[0];
+        if (i == 0 || k->stations[i].x[1] > x1)
+            x1 = k->stations[i].x[1];
+    }
+    *a = vm_xf_apply(&d, vm_v3(x0, 0, n * k->dbl));
+    *b = vm_xf_apply(&d, vm_v3(x1, 0, n * k->dbl));
+}
+
+/* A round step for time ticks (1, 2, 5 x 10^k) near span/8. */
+static double nice_step(double span)
+{
+    double r = span / 8.0;
+    if (!(r > 0.0))
+        return 1.0;
+    double e = pow(10.0, floor(log10(r)));
+    double m = r / e;
+    return (m < 1.5 ? 1.0 : m < 3.5 ? 2.0 : m < 7.5 ? 5.0 : 10.0) * e;
+}
+
+static const char station_colors[4][8] = { "#e07b39", "#3a9e5a", "#8a5cc7", "#c7a12a" };
+
+/* The path simulation and the IO timeline as plain SVG. */
+int emu_report_svg(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
+{
+    const cell_t *k = c->cell;
+    bounds_t b;
+    for (int i = 0; i < 3; i++) {
+        b.lo[i] = 1e300;
+        b.hi[i] = -1e300;
+    }
+    /* extents: path, press lines, supports, obstacles, robot base */
+    for (int i = 0; i < c->npath; i++)
+        grow(&b, vm_v3(c->path[i].x, c->path[i].y, c->path[i].z));
+    for (int n = 0; n <= k->nl; n++) {
+        vec3_t p, q;
+        line_ends(k, n, &p, &q);
+        grow(&b, p);
+        grow(&b, q);
+    }
+    const double *sup[3] = { k->stack.v, k->regrasp.v, k->pallet.v };
+    for (int s = 0; s < 3; s++) {
+        vec3_t r[4];
+        support_rect(k, sup[s], r);
+        for (int i = 0; i < 4; i++)
+            grow(&b, r[i]);
+    }
+    for (int o = 0; o < k->nobstacles; o++) {
+        vec3_t r[8];
+        box_corners(&k->obstacles[o], r);
+        for (int i = 0; i < 8; i++)
+            grow(&b, r[i]);
+    }
+    grow(&b, c->base.p);
+    double span = 1.0;
+    for (int i = 0; i < 3; i++) {
+        b.lo[i] -= 50;
+        b.hi[i] += 50;
+        if (b.hi[i] - b.lo[i] > span)
+            span = b.hi[i] - b.lo[i];
+    }
+    b.s = VIEW / span;
+
+    double W = 3 * (VIEW + 2 * PAD), tl_top = VIEW + 2 * PAD + 40;
+    double row = 18.0, tl_h = EMU_NSIG * row + 60, H = tl_top + tl_h;
+    fprintf(f, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+            "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" "
+            "viewBox=\"0 0 %.0f %.0f\" font-family=\"sans-serif\">\n", W, H, W, H);
+    fprintf(f, "<rect x=\"0\" y=\"0\" width=\"%.0f\" height=\"%.0f\" fill=\"white\"/>\n", W, H);
+    fprintf(f, "<text x=\"%.0f\" y=\"18\" font-size=\"14\">nx100emu path simulation: ", PAD);
+    xtext(f, in && in->job_file ? in->job_file : "job");
+    fprintf(f, " - %s, cycle %.3f s (world frame, mm)</text>\n", emu_report_result(c),
+            emu_report_cycle_time(c));
+    for (int v = 0; v < 3; v++) {
+        double x0 = PAD + v * (VIEW + 2 * PAD), y0 = PAD + 20;
+        double w = (b.hi[view_axes[v][0]] - b.lo[view_axes[v][0]]) * b.s;
+        double h = (b.hi[view_axes[v][1]] - b.lo[view_axes[v][1]]) * b.s;
+        fprintf(f, "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" "
+                "style=\"fill:#f7f7f7;stroke:#999\"/>\n", x0, y0, w, h);
+        fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"12\">%s</text>\n", x0, y0 - 6,
+                view_names[v]);
+    }
+
+    /* press: real (solid) and virtual (dashed) bending lines, stations */
+    xform_t die;
+    emu_die_frame(k, &die);
+    for (int n = 0; n <= k->nl; n++) {
+        vec3_t p, q;
+        line_ends(k, n, &p, &q);
+        seg3(f, &b, p, q, n == 0 ? "stroke:#222;stroke-width:2"
+                                 : "stroke:#888;stroke-width:1;stroke-dasharray:6,4");
+        for (int s = 0; s < k->nstations; s++) {
+            vec3_t a = vm_xf_apply(&die, vm_v3(k->stations[s].x[0], 0, n * k->dbl));
+            vec3_t e = vm_xf_apply(&die, vm_v3(k->stations[s].x[1], 0, n * k->dbl));
+            char st[80];
+            snprintf(st, sizeof st, "stroke:%s;stroke-width:%d;stroke-opacity:0.6",
+                     station_colors[s % 4], n == 0 ? 6 : 3);
+            seg3(f, &b, a, e, st);
+            if (n == 0)
+                label3(f, &b, a, k->stations[s].name, station_colors[s % 4], 3);
+        }
+    }
+    {
+        vec3_t p, q;
+        line_ends(k, 0, &p, &q);
+        label3(f, &b, q, "press (real line)", "#222", 3);
+    }
+    static const char sup_names[3][10] = { "stack", "re-grasp", "pallet" };
+    for (int s = 0; s < 3; s++) {
+        vec3_t r[4];
+        support_rect(k, sup[s], r);
+        poly3(f, &b, r, 4, "fill:#dde8f5;fill-opacity:0.6;stroke:#3366aa");
+        label3(f, &b, r[3], sup_names[s], "#3366aa", 1);
+    }
+    static const int edges[12][2] = { { 0, 1 }, { 2, 3 }, { 4, 5 }, { 6, 7 }, { 0, 2 }, { 1, 3 },
+                                      { 4, 6 }, { 5, 7 }, { 0, 4 }, { 1, 5 }, { 2, 6 }, { 3, 7 } };
+    for (int o = 0; o < k->nobstacles; o++) {
+        vec3_t r[8];
+        box_corners(&k->obstacles[o], r);
+        for (int e = 0; e < 12; e++)
+            seg3(f, &b, r[edges[e][0]], r[edges[e][1]], "stroke:#b08040;stroke-width:1");
+        label3(f, &b, r[7], k->obstacles[o].name, "#b08040", 1);
+    }
+    /* the part(s) where they are at the end: current part, stack, pallet */
+    emu_box_t boxes[64];
+    int nb = emu_part_boxes(&c->part, boxes, 64);
+    if (nb > 64)
+        nb = 64;
+    for (int i = 0; i < nb; i++) {
+        vec3_t r[8];
+        for (int q = 0; q < 8; q++)
+            r[q] = vm_xf_apply(&boxes[i].pose, vm_v3((q & 1 ? 0.5 : -0.5) * boxes[i].size[0],
+                                                     (q & 2 ? 0.5 : -0.5) * boxes[i].size[1],
+                                                     (q & 4 ? 0.5 : -0.5) * boxes[i].size[2]));
+        for (int e = 0; e < 12; e++)
+            seg3(f, &b, r[edges[e][0]], r[edges[e][1]],
+                 boxes[i].kind == EMU_BOX_STACK ? "stroke:#6a8;stroke-width:1"
+                                                : "stroke:#2a7a3a;stroke-width:1.5");
+    }
+    label3(f, &b, c->base.p, "robot", "#555", 7);
+    for (int v = 0; v < 3; v++) {
+        double x, y;
+        proj(&b, v, c->base.p, &x, &y);
+        fprintf(f, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"6\" style=\"fill:none;stroke:#555\"/>\n",
+                x, y);
+    }
+
+    /* the TCP path */
+    for (int v = 0; v < 3; v++) {
+        fputs("<polyline style=\"fill:none;stroke:#1f5fd0;stroke-width:1.2\" points=\"", f);
+        for (int i = 0; i < c->npath; i++) {
+            double x, y;
+            proj(&b, v, vm_v3(c->path[i].x, c->path[i].y, c->path[i].z), &x, &y);
+            fprintf(f, "%.1f,%.1f ", x, y);
+        }
+        fputs("\"/>\n", f);
+    }
+    /* alarms */
+    for (int i = 0; i < c->nalarms; i++) {
+        const emu_alarm_t *a = &c->alarms[i];
+        vec3_t p = vm_v3(a->tcp[0], a->tcp[1], a->tcp[2]);
+        for (int v = 0; v < 3; v++) {
+            double x, y;
+            proj(&b, v, p, &x, &y);
+            fprintf(f, "<path d=\"M%.1f,%.1f l12,12 m0,-12 l-12,12\" "
+                    "style=\"stroke:#d01010;stroke-width:3\"/>\n", x - 6, y - 6);
+        }
+        char lab[64];
+        snprintf(lab, sizeof lab, "%s line %d", a->code, a->line);
+        label3(f, &b, p, lab, "#d01010", 7);
+    }
+
+    /* IO timeline: one row per signal of the map */
+    double t1 = c->t > 0 ? c->t : 1.0, x0 = PAD + 100, xw = W - x0 - PAD;
+    fprintf(f, "<text x=\"%.0f\" y=\"%.1f\" font-size=\"12\">IO timeline (s)</text>\n", PAD,
+            tl_top - 10);
+    double step = nice_step(t1);
+    for (double tt = 0.0; tt <= t1 + 1e-9; tt += step) {
+        double x = x0 + tt / t1 * xw;
+        fprintf(f, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" style=\"stroke:#ddd\"/>"
+                "<text x=\"%.1f\" y=\"%.1f\" font-size=\"9\" fill=\"#666\">%g</text>\n", x,
+                tl_top, x, tl_top + EMU_NSIG * row, x - 4, tl_top + EMU_NSIG * row + 12, tt);
+    }
+    for (int s = 0; s < EMU_NSIG; s++) {
+        const cell_sig_t sg = c->sig[s].sig;
+        double yb = tl_top + (s + 1) * row - 3, yh = yb - row + 7;
+        char st[16];
+        sig_text(st, sizeof st, (int)sg.kind, sg.n);
+        fprintf(f, "<text x=\"%.0f\" y=\"%.1f\" font-size=\"10\">%s %s</text>\n", PAD, yb,
+                c->sig[s].name, st);
+        fprintf(f, "<polyline style=\"fill:none;stroke:%s;stroke-width:1.5\" points=\"",
+                sg.kind == CELL_SIG_OT ? "#c05000" : "#0070a0");
+        int v = 0;
+        fprintf(f, "%.1f,%.1f ", x0, yb);
+        for (int i = 0; i < c->nev; i++) {
+            const emu_event_t *e = &c->ev[i];
+            if (e->kind != sg.kind || e->n != sg.n)
+                continue;
+            double x = x0 + e->t / t1 * xw;
+            fprintf(f, "%.1f,%.1f %.1f,%.1f ", x, v ? yh : yb, x, e->v ? yh : yb);
+            v = e->v;
+        }
+        fprintf(f, "%.1f,%.1f\"/>\n", x0 + xw, v ? yh : yb);
+    }
+    for (int i = 0; i < c->nalarms; i++) {
+        double x = x0 + c->alarms[i].t / t1 * xw;
+        fprintf(f, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" "
+                "style=\"stroke:#d01010;stroke-width:2\"/>\n", x, tl_top, x,
+                tl_top + EMU_NSIG * row);
+    }
+    fputs("</svg>\n", f);
+    return ferror(f) ? -1 : 0;
+}

@@ -1,0 +1,59 @@
+/* emu_report.h - what nx100emu prints about a run: the human-readable
+ * report, the --json object, the --trace CSV and the --svg drawing
+ * (DESIGN 7 and 9; formats in doc/emulator.md). Everything is read from an
+ * emu_cell_t after (or, for the trace, during) the run; nothing here
+ * changes it.
+ */
+#ifndef CADOLP_EMU_REPORT_H
+#define CADOLP_EMU_REPORT_H
+
+#include <stddef.h>     /* size_t */
+#include <stdio.h>      /* FILE */
+#include "diag.h"       /* diag_t */
+#include "emu_cell.h"   /* emu_cell_t, EMU_TB_N */
+
+typedef struct {
+    const char *job_file;     /* path as given */
+    const char *job_name;     /* //NAME, may be NULL */
+    const char *cell_file;    /* NULL: the default cell */
+    const char *src;          /* job text (for the alarm's instruction), may be NULL */
+    size_t srclen;
+} emu_report_info_t;
+
+/* Totals of one part (from its steps). */
+typedef struct {
+    int part;
+    double start, end;
+    double tb[EMU_TB_N];
+} emu_part_sum_t;
+
+/* "ok", "alarm". */
+const char *emu_report_result(const emu_cell_t *c);
+/* Cycle time: start to END, or to the first alarm. */
+double emu_report_cycle_time(const emu_cell_t *c);
+/* Sum the steps of part k (1-based) into s; 0, or -1 when it has none. */
+int emu_report_part(const emu_cell_t *c, int k, emu_part_sum_t *s);
+/* Number of parts started (STEP 1 banners). */
+int emu_report_nparts(const emu_cell_t *c);
+
+/* The human-readable report (stdout). */
+void emu_report_text(FILE *f, const emu_cell_t *c, const emu_report_info_t *in);
+/* The --json object of a run. */
+void emu_report_json(FILE *f, const emu_cell_t *c, const emu_report_info_t *in);
+/* The --json object of a rejected job or bad input: the messages of d
+ * ("file:line:col: error: text") as "errors". */
+void emu_report_json_rejected(FILE *f, const diag_t *d, const emu_report_info_t *in);
+
+/* --trace: the CSV header, then one row per tick (emu_cell_trace_fn with
+ * the FILE * as ctx). */
+void emu_trace_header(FILE *f, const emu_cell_t *c);
+void emu_trace_row(void *file, const emu_cell_t *c);
+
+/* --svg: the TCP path in top, front and side views over the cell outlines,
+ * alarms marked, and the IO timeline. Returns 0, -1 on a write error. */
+int emu_report_svg(FILE *f, const emu_cell_t *c, const emu_report_info_t *in);
+
+/* Copy line n (1-based) of src without its CR/LF into out; "" when absent. */
+void emu_report_src_line(const char *src, size_t len, int n, char *out, size_t cap);
+
+#endif
