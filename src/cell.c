@@ -1,0 +1,963 @@
+/* cell.c - the cell description: the sample cell (defaults), the cell
+ * file (DESIGN 3, every key in doc/cell-file.md) and its consistency
+ * checks.
+ *
+ * Loading is table-driven: keys[] maps every dotted key path to a field of
+ * cell_t and its JSON shape. The loader only checks shapes (types, array
+ * lengths, syntax of signals and names); every value rule lives in
+ * validate(), which cell_load_json runs with the location of each key
+ * given in the file and cell_check runs without locations.
+ */
+#include "cell.h"
+
+#include <math.h>     /* fabs, isfinite */
+#include <stdarg.h>   /* va_list */
+#include <stddef.h>   /* offsetof */
+#include <stdio.h>    /* snprintf */
+#include <string.h>   /* memset, strcmp, memcpy */
+
+#include "frames.h"   /* frames_j* (the JSON reader), frames_name_norm, FRAMES_LEN_MAX */
+
+/* ==== the key table ==== */
+
+enum { K_OBJ, K_NUM, K_INT, K_VEC, K_POSE, K_STR, K_SIG, K_MODEL, K_STATIONS, K_BENDS, K_OBST };
+
+typedef struct {
+    const char *path;      /* dotted key path */
+    int kind;
+    int n;                 /* K_VEC length, K_STR capacity, K_SIG direction */
+    size_t off;            /* offset of the field in cell_t */
+} ckey_t;
+
+#define KO(p) { p, K_OBJ, 0, 0 }
+#define KF(p, k, n, f) { p, k, n, offsetof(cell_t, f) }
+
+static const ckey_t keys[] = {
+    KO("robot"),
+    KF("robot.model", K_MODEL, 0, model),
+    KF("robot.base", K_POSE, 0, base),
+    KF("robot.tool", K_VEC, 6, tool),
+    KF("robot.tool_no", K_INT, 0, tool_no),
+    KF("robot.home", K_VEC, 6, home),
+    KO("robot.limits"),
+    KF("robot.limits.lo", K_VEC, 6, model.lim_lo),
+    KF("robot.limits.hi", K_VEC, 6, model.lim_hi),
+    KF("robot.limits.vmax", K_VEC, 6, model.vmax),
+    KF("robot.limits.amax", K_VEC, 6, model.amax),
+    KF("robot.link_radius", K_VEC, 8, link_radius),
+    KO("press"),
+    KF("press.frame", K_POSE, 0, press_frame),
+    KO("press.ladder"),
+    KF("press.ladder.pbh", K_NUM, 0, pbh),
+    KF("press.ladder.dbl", K_NUM, 0, dbl),
+    KF("press.ladder.nl", K_INT, 0, nl),
+    KF("press.ladder.lwa", K_NUM, 0, lwa),
+    KF("press.ladder.uwa", K_NUM, 0, uwa),
+    KF("press.stations", K_STATIONS, 0, stations),
+    KF("press.die_v", K_NUM, 0, die_v),
+    KF("press.udp_open", K_NUM, 0, udp_open),
+    KF("press.mute", K_NUM, 0, mute),
+    KF("press.fast_speed", K_NUM, 0, fast_speed),
+    KF("press.work_speed", K_NUM, 0, work_speed),
+    KF("press.return_speed", K_NUM, 0, return_speed),
+    KF("press.decompress_time", K_NUM, 0, decompress_time),
+    KF("press.gauge_time", K_NUM, 0, gauge_time),
+    KO("io"),
+    KF("io.gripper", K_SIG, CELL_SIG_OT, sig_gripper),
+    KF("io.beam_down", K_SIG, CELL_SIG_OT, sig_beam_down),
+    KF("io.beam_up", K_SIG, CELL_SIG_OT, sig_beam_up),
+    KF("io.reset_cp", K_SIG, CELL_SIG_OT, sig_reset_cp),
+    KF("io.reset_eob", K_SIG, CELL_SIG_OT, sig_reset_eob),
+    KF("io.change_step", K_SIG, CELL_SIG_OT, sig_change_step),
+    KF("io.clamped", K_SIG, CELL_SIG_IN, sig_clamped),
+    KF("io.vacuum_ok", K_SIG, CELL_SIG_IN, sig_vacuum_ok),
+    KF("io.press_auto", K_SIG, CELL_SIG_IN, sig_press_auto),
+    KF("io.udp", K_SIG, CELL_SIG_IN, sig_udp),
+    KF("io.end_bend", K_SIG, CELL_SIG_IN, sig_end_bend),
+    KF("io.gauge_ok", K_SIG, CELL_SIG_IN, sig_gauge_ok),
+    KO("gripper"),
+    KF("gripper.grip_time", K_NUM, 0, grip_time),
+    KF("gripper.release_time", K_NUM, 0, release_time),
+    KF("gripper.reach", K_NUM, 0, grip_reach),
+    KO("part"),
+    KF("part.thickness", K_NUM, 0, thickness),
+    KF("part.blank", K_VEC, 2, blank),
+    KF("part.batch", K_INT, 0, batch),
+    KF("part.bends", K_BENDS, 0, bends),
+    KO("stack"),
+    KF("stack.pose", K_POSE, 0, stack),
+    KF("stack.count", K_INT, 0, stack_count),
+    KO("regrasp"),
+    KF("regrasp.pose", K_POSE, 0, regrasp),
+    KO("pallet"),
+    KF("pallet.pose", K_POSE, 0, pallet),
+    KF("pallet.rows", K_INT, 0, pallet_rows),
+    KF("pallet.cols", K_INT, 0, pallet_cols),
+    KF("pallet.layers", K_INT, 0, pallet_layers),
+    KF("pallet.pitch", K_VEC, 3, pallet_pitch),
+    KO("process"),
+    KF("process.job", K_STR, 16, job),
+    KF("process.comment", K_STR, 40, comment),
+    KF("process.handshake", K_STR, 16, handshake),
+    KF("process.approach", K_NUM, 0, approach),
+    KF("process.clear", K_NUM, 0, clear),
+    KF("process.lift", K_NUM, 0, lift),
+    KF("process.vj", K_NUM, 0, vj),
+    KF("process.v_fast", K_NUM, 0, v_fast),
+    KF("process.v_slow", K_NUM, 0, v_slow),
+    KF("process.pl", K_INT, 0, pl),
+    KF("process.wait_timeout", K_NUM, 0, wait_timeout),
+    KF("process.p_first", K_INT, 0, p_first),
+    KF("process.p_max", K_INT, 0, p_max),
+    KF("process.approach_z", K_NUM, 0, approach_z),
+    KF("process.paper_beam_wait", K_NUM, 0, paper_beam_wait),
+    KF("process.p_offsets", K_INT, 0, p_offsets),
+    KF("obstacles", K_OBST, 0, obstacles),
+};
+
+#define NKEYS ((int)(sizeof keys / sizeof keys[0]))
+
+/* Where each key, list element and element field was given lives in
+ * c->loc: the keys in table order, then per station (element, name, x),
+ * per bend (element, pos, angle, follow), per obstacle (element, name,
+ * box.size, box.pose). */
+typedef src_loc_t lc_t;
+#define LOC_ST(c, i) (&(c)->loc[NKEYS + (i) * 3])
+#define LOC_BD(c, i) (&(c)->loc[NKEYS + CELL_MAX_STATIONS * 3 + (i) * 4])
+#define LOC_OB(c, i) (&(c)->loc[NKEYS + CELL_MAX_STATIONS * 3 + CELL_MAX_BENDS * 4 + (i) * 4])
+_Static_assert(sizeof keys / sizeof keys[0] + CELL_MAX_STATIONS * 3 + CELL_MAX_BENDS * 4
+                   + CELL_MAX_OBSTACLES * 4 <= CELL_NLOC,
+               "CELL_NLOC too small for the key table and the lists");
+
+/* Index of the key with this path, or -1. */
+static int key_index(const char *path)
+{
+    for (int i = 0; i < NKEYS; i++)
+        if (strcmp(keys[i].path, path) == 0)
+            return i;
+    return -1;
+}
+
+/* ==== defaults ==== */
+
+/* A pose naming a frame, with the sample cell's numbers as fallback. */
+static void pose_name(cell_pose_t *p, const char *name, double x, double y, double z, double rz)
+{
+    snprintf(p->frame, sizeof p->frame, "%s", name);
+    p->v[0] = x;
+    p->v[1] = y;
+    p->v[2] = z;
+    p->v[3] = 0.0;
+    p->v[4] = 0.0;
+    p->v[5] = rz;
+}
+
+/* The sample cell (doc/cell-file.md). */
+void cell_defaults(cell_t *c)
+{
+    static const double tool[6] = {0, 0, 250, 0, 0, 0};
+    static const double home[6] = {0, 0, 0, 0, -90, 0};
+    /* capsule radii, mm: base, S column, lower arm, U housing, forearm,
+     * wrist (R/B), flange (T), gripper body */
+    static const double radius[8] = {150, 120, 90, 80, 60, 50, 40, 60};
+    static const cell_station_t st[3] = {
+        {"T1", {-900, -500}}, {"T2", {-300, 300}}, {"T3", {500, 900}},
+    };
+    static const cell_bend_t bends[2] = {{40, 90, 0}, {360, 90, 0}};
+    static const cell_obstacle_t beam = {"upper_beam", {3000, 200, 600}, {0, 0, 1400, 0, 0, 0}};
+
+    memset(c, 0, sizeof *c);
+    if (robot_model_get("HP6", &c->model) != 0)
+        snprintf(c->model.model, sizeof c->model.model, "HP6");    // [table always has HP6]
+    pose_name(&c->base, "robot_base", 0, 850, 450, -90);
+    memcpy(c->tool, tool, sizeof tool);
+    c->tool_no = 1;
+    memcpy(c->home, home, sizeof home);
+    memcpy(c->link_radius, radius, sizeof radius);
+
+    pose_name(&c->press_frame, "press_brake", 0, 0, 0, 0);
+    c->pbh = 1000.0;
+    c->dbl = 200.0;
+    c->nl = 3;
+    c->lwa = -80.0;
+    c->uwa = 80.0;
+    memcpy(c->stations, st, sizeof st);
+    c->nstations = 3;
+    c->die_v = 16.0;
+    c->udp_open = 150.0;
+    c->mute = 10.0;
+    c->fast_speed = 120.0;
+    c->work_speed = 10.0;
+    c->return_speed = 150.0;
+    c->decompress_time = 0.3;
+    c->gauge_time = 1.0;
+
+    cell_sig_t *out[6] = {&c->sig_gripper, &c->sig_beam_down, &c->sig_beam_up, &c->sig_reset_cp,
+                          &c->sig_reset_eob, &c->sig_change_step};
+    cell_sig_t *in[6] = {&c->sig_clamped, &c->sig_vacuum_ok, &c->sig_press_auto, &c->sig_udp,
+                         &c->sig_end_bend, &c->sig_gauge_ok};
+    for (int i = 0; i < 6; i++) {
+        out[i]->kind = CELL_SIG_OT;
+        out[i]->n = i + 1;
+        in[i]->kind = CELL_SIG_IN;
+        in[i]->n = i + 1;
+    }
+
+    c->grip_time = 0.3;
+    c->release_time = 0.2;
+    c->grip_reach = 5.0;
+
+    c->thickness = 2.0;
+    c->blank[0] = 400.0;
+    c->blank[1] = 200.0;
+    c->batch = 1;
+    memcpy(c->bends, bends, sizeof bends);
+    c->nbends = 2;
+
+    pose_name(&c->stack, "stack", -700, 850, 300, 0);
+    c->stack_count = 10;
+    pose_name(&c->regrasp, "regrasp", -600, 400, 700, 0);
+    pose_name(&c->pallet, "pallet", 700, 850, 300, 0);
+    c->pallet_rows = c->pallet_cols = c->pallet_layers = 1;
+
+    snprintf(c->job, sizeof c->job, "BENDJOB");
+    snprintf(c->handshake, sizeof c->handshake, "default");
+    c->approach = 100.0;
+    c->clear = 50.0;
+    c->lift = 80.0;
+    c->vj = 25.0;
+    c->v_fast = 500.0;
+    c->v_slow = 100.0;
+    c->pl = 0;
+    c->wait_timeout = 10.0;
+    c->p_first = 0;
+    c->p_max = 127;
+
+    c->obstacles[0] = beam;
+    c->nobstacles = 1;
+}
+
+/* "OT#(n)" / "IN#(n)", case-insensitive, n of 1..5 digits. */
+int cell_sig_parse(const char *s, cell_sig_t *out)
+{
+    cell_sig_kind_t k;
+    if ((s[0] | 0x20) == 'o' && (s[1] | 0x20) == 't')
+        k = CELL_SIG_OT;
+    else if ((s[0] | 0x20) == 'i' && (s[1] | 0x20) == 'n')
+        k = CELL_SIG_IN;
+    else
+        return -1;                  // [not OT/IN]
+    if (s[2] != '#' || s[3] != '(')
+        return -1;
+    int n = 0, digits = 0;
+    const char *p = s + 4;
+    while (*p >= '0' && *p <= '9' && digits < 6) {
+        n = n * 10 + (*p++ - '0');
+        digits++;
+    }
+    if (digits == 0 || digits > 5 || p[0] != ')' || p[1] != 0)
+        return -1;                  // [bad number or trailing text]
+    out->kind = k;
+    out->n = n;
+    return 0;
+}
+
+/* ==== loading ==== */
+
+typedef struct {
+    const frames_jdoc_t *doc;
+    cell_t *c;
+    const char *file;
+    diag_t *d;
+    int errs;
+} ld_t;
+
+/* Record the location of token i into *lc. */
+static void mark(const ld_t *a, int i, lc_t *lc)
+{
+    lc->file = a->file;
+    frames_jloc(a->doc, i, &lc->line, &lc->col);
+}
+
+/* pose -> [x,y,z,rx,ry,rz] | "frame name" */
+static int get_pose(ld_t *a, int v, const char *what, cell_pose_t *p)
+{
+    if (frames_jtype(a->doc, v) == FRAMES_J_STRING) {
+        char raw[NAME_MAX_LEN * 2];
+        size_t len;
+        int r = frames_jstr(a->doc, v, raw, sizeof raw, &len);
+        if (r == 0)
+            r = frames_name_norm(raw, len, p->frame);
+        else
+            r = -2;
+        if (r == -1)
+            return frames_jerror(a->doc, a->d, v, "%s: empty frame name", what);
+        if (r == -2)
+            return frames_jerror(a->doc, a->d, v, "%s: frame name too long (at most %d bytes)",
+                                 what, NAME_MAX_LEN - 1);
+        if (r == -3)
+            return frames_jerror(a->doc, a->d, v, "%s: control character in frame name", what);
+        return 0;
+    }
+    if (frames_jtype(a->doc, v) != FRAMES_J_ARRAY)
+        return frames_jerror(a->doc, a->d, v,
+                             "%s: expected a pose [x,y,z,rx,ry,rz] or a frame name, got %s", what,
+                             frames_jtypename(a->doc, v));
+    double t[6];
+    if (frames_jget_nums(a->doc, v, what, t, 6, a->d))
+        return -1;
+    memcpy(p->v, t, sizeof t);
+    p->frame[0] = 0;
+    return 0;
+}
+
+/* A list element must be an object with known keys; 0 or -1. */
+static int elem_obj(ld_t *a, int e, const char *what, const char *const *known)
+{
+    if (frames_jtype(a->doc, e) != FRAMES_J_OBJECT)
+        return frames_jerror(a->doc, a->d, e, "%s: expected an object, got %s", what,
+                             frames_jtypename(a->doc, e));
+    return frames_jcheck_keys(a->doc, e, known, what, a->d) ? -1 : 0;
+}
+
+/* Value of a required member, or -1 with an error. */
+static int need(ld_t *a, int obj, const char *key, const char *what)
+{
+    int v = frames_jfind(a->doc, obj, key, NULL);
+    if (v < 0)
+        frames_jerror(a->doc, a->d, obj, "%s: missing \"%s\"", what, key);
+    return v;
+}
+
+/* A list value: an array of at most max elements. Returns its size or -1. */
+static int list_head(ld_t *a, int v, const char *path, int max)
+{
+    if (frames_jtype(a->doc, v) != FRAMES_J_ARRAY)
+        return frames_jerror(a->doc, a->d, v, "%s: expected an array, got %s", path,
+                             frames_jtypename(a->doc, v));
+    if (frames_jsize(a->doc, v) > max)
+        return frames_jerror(a->doc, a->d, v, "%s: %d entries, at most %d", path,
+                             frames_jsize(a->doc, v), max);
+    return frames_jsize(a->doc, v);
+}
+
+/* stations -> [ {"name": s, "x": [x0, x1]} ... ] */
+static int get_stations(ld_t *a, int v)
+{
+    static const char *const known[] = {"name", "x", NULL};
+    int n = list_head(a, v, "press.stations", CELL_MAX_STATIONS), bad = 0;
+    if (n < 0)
+        return -1;
+    a->c->nstations = 0;
+    memset(LOC_ST(a->c, 0), 0, CELL_MAX_STATIONS * 3 * sizeof(lc_t));
+    for (int k = 0, e = v + 1; k < n; k++, e = frames_jnext(a->doc, e)) {
+        char w[64];
+        cell_station_t s;
+        int vn, vx;
+        snprintf(w, sizeof w, "press.stations[%d]", k);
+        if (elem_obj(a, e, w, known)) {
+            bad = -1;
+            continue;
+        }
+        mark(a, e, &LOC_ST(a->c, a->c->nstations)[0]);
+        vn = need(a, e, "name", w);
+        vx = need(a, e, "x", w);
+        if (vn < 0 || vx < 0) {
+            bad = -1;
+            continue;
+        }
+        snprintf(w, sizeof w, "press.stations[%d].name", k);
+        int r = frames_jget_str(a->doc, vn, w, s.name, sizeof s.name, a->d);
+        if (r == 0 && !s.name[0])
+            r = frames_jerror(a->doc, a->d, vn, "%s: empty name", w);
+        snprintf(w, sizeof w, "press.stations[%d].x", k);
+        r |= frames_jget_nums(a->doc, vx, w, s.x, 2, a->d);
+        if (r) {
+            bad = -1;
+            continue;
+        }
+        mark(a, vn, &LOC_ST(a->c, a->c->nstations)[1]);
+        mark(a, vx, &LOC_ST(a->c, a->c->nstations)[2]);
+        a->c->stations[a->c->nstations++] = s;
+    }
+    return bad;
+}
+
+/* bends -> [ {"pos": mm, "angle": deg, "follow"?: bool} ... ] */
+static int get_bends(ld_t *a, int v)
+{
+    static const char *const known[] = {"pos", "angle", "follow", NULL};
+    int n = list_head(a, v, "part.bends", CELL_MAX_BENDS), bad = 0;
+    if (n < 0)
+        return -1;
+    a->c->nbends = 0;
+    memset(LOC_BD(a->c, 0), 0, CELL_MAX_BENDS * 4 * sizeof(lc_t));
+    for (int k = 0, e = v + 1; k < n; k++, e = frames_jnext(a->doc, e)) {
+        char w[64];
+        cell_bend_t b = {0, 0, 0};
+        snprintf(w, sizeof w, "part.bends[%d]", k);
+        if (elem_obj(a, e, w, known)) {
+            bad = -1;
+            continue;
+        }
+        lc_t *lc = LOC_BD(a->c, a->c->nbends);
+        mark(a, e, &lc[0]);
+        int vp = need(a, e, "pos", w), va = need(a, e, "angle", w);
+        int vf = frames_jfind(a->doc, e, "follow", NULL), r = vp < 0 || va < 0 ? -1 : 0;
+        if (vp >= 0) {
+            snprintf(w, sizeof w, "part.bends[%d].pos", k);
+            r |= frames_jget_num(a->doc, vp, w, &b.pos, a->d);
+            mark(a, vp, &lc[1]);
+        }
+        if (va >= 0) {
+            snprintf(w, sizeof w, "part.bends[%d].angle", k);
+            r |= frames_jget_num(a->doc, va, w, &b.angle, a->d);
+            mark(a, va, &lc[2]);
+        }
+        if (vf >= 0) {
+            snprintf(w, sizeof w, "part.bends[%d].follow", k);
+            r |= frames_jget_bool(a->doc, vf, w, &b.follow, a->d);
+            mark(a, vf, &lc[3]);
+        }
+        if (r) {
+            bad = -1;
+            memset(lc, 0, 4 * sizeof *lc);
+            continue;
+        }
+        a->c->bends[a->c->nbends++] = b;
+    }
+    return bad;
+}
+
+/* obstacles -> [ {"name": s, "box": {"size": [3], "pose": [6]}} ... ] */
+static int get_obstacles(ld_t *a, int v)
+{
+    static const char *const known[] = {"name", "box", NULL};
+    static const char *const kbox[] = {"size", "pose", NULL};
+    int n = list_head(a, v, "obstacles", CELL_MAX_OBSTACLES), bad = 0;
+    if (n < 0)
+        return -1;
+    a->c->nobstacles = 0;
+    memset(LOC_OB(a->c, 0), 0, CELL_MAX_OBSTACLES * 4 * sizeof(lc_t));
+    for (int k = 0, e = v + 1; k < n; k++, e = frames_jnext(a->doc, e)) {
+        char w[64];
+        cell_obstacle_t o;
+        snprintf(w, sizeof w, "obstacles[%d]", k);
+        if (elem_obj(a, e, w, known)) {
+            bad = -1;
+            continue;
+        }
+        int vn = need(a, e, "name", w), vb = need(a, e, "box", w);
+        if (vn < 0 || vb < 0) {
+            bad = -1;
+            continue;
+        }
+        snprintf(w, sizeof w, "obstacles[%d].name", k);
+        int r = frames_jget_str(a->doc, vn, w, o.name, sizeof o.name, a->d);
+        if (r == 0 && !o.name[0])
+            r = frames_jerror(a->doc, a->d, vn, "%s: empty name", w);
+        snprintf(w, sizeof w, "obstacles[%d].box", k);
+        if (elem_obj(a, vb, w, kbox)) {
+            bad = -1;
+            continue;
+        }
+        int vs = need(a, vb, "size", w), vp = need(a, vb, "pose", w);
+        if (vs < 0 || vp < 0) {
+            bad = -1;
+            continue;
+        }
+        snprintf(w, sizeof w, "obstacles[%d].box.size", k);
+        r |= frames_jget_nums(a->doc, vs, w, o.size, 3, a->d);
+        snprintf(w, sizeof w, "obstacles[%d].box.pose", k);
+        r |= frames_jget_nums(a->doc, vp, w, o.pose, 6, a->d);
+        if (r) {
+            bad = -1;
+            continue;
+        }
+        lc_t *lc = LOC_OB(a->c, a->c->nobstacles);
+        mark(a, e, &lc[0]);
+        mark(a, vn, &lc[1]);
+        mark(a, vs, &lc[2]);
+        mark(a, vp, &lc[3]);
+        a->c->obstacles[a->c->nobstacles++] = o;
+    }
+    return bad;
+}
+
+/* Apply one key's value v (key table entry ki). */
+static int apply_value(ld_t *a, int ki, int v);
+
+/* object -> { key: value ... } at path (NULL for the top level). The
+ * model is applied first so that robot.limits given next to it win. */
+static void apply_obj(ld_t *a, int obj, const char *path)
+{
+    int n = frames_jsize(a->doc, obj);
+    unsigned char seen[sizeof keys / sizeof keys[0]] = {0};
+    for (int pass = 0; pass < 2; pass++) {
+        for (int m = 0, kt = obj + 1; m < n; m++, kt = frames_jnext(a->doc, kt)) {
+            char k[64], full[128];
+            int ki = -1;
+            if (frames_jstr(a->doc, kt, k, sizeof k, NULL) == 0) {
+                snprintf(full, sizeof full, "%s%s%s", path ? path : "", path ? "." : "", k);
+                ki = key_index(full);
+            }
+            if (ki >= 0 && (keys[ki].kind == K_MODEL) != (pass == 0))
+                continue;
+            if (ki < 0) {
+                if (pass == 1) {
+                    int len = (int)(frames_jend(a->doc, kt) - frames_jstart(a->doc, kt)) - 2;
+                    frames_jerror(a->doc, a->d, kt, "unknown key '%s%s%.*s'", path ? path : "",
+                                  path ? "." : "", len > 60 ? 60 : len,
+                                  a->doc->buf + frames_jstart(a->doc, kt) + 1);
+                    a->errs++;
+                }
+                continue;
+            }
+            if (seen[ki]) {         /* a key given twice: the second is an error */
+                frames_jerror(a->doc, a->d, kt, "%s%sduplicate key '%s'", path ? path : "",
+                              path ? ": " : "", k);
+                a->errs++;
+                continue;
+            }
+            seen[ki] = 1;
+            mark(a, kt + 1, &a->c->loc[ki]);
+            if (apply_value(a, ki, kt + 1))
+                a->errs++;
+        }
+    }
+}
+
+/* Shape checks and storage by kind. */
+static int apply_value(ld_t *a, int ki, int v)
+{
+    const ckey_t *k = &keys[ki];
+    char *field = (char *)a->c + k->off;
+    switch (k->kind) {
+    case K_OBJ:
+        if (frames_jtype(a->doc, v) != FRAMES_J_OBJECT)
+            return frames_jerror(a->doc, a->d, v, "%s: expected an object, got %s", k->path,
+                                 frames_jtypename(a->doc, v));
+        apply_obj(a, v, k->path);
+        return 0;
+    case K_NUM:
+        return frames_jget_num(a->doc, v, k->path, (double *)(void *)field, a->d);
+    case K_INT:
+        return frames_jget_int(a->doc, v, k->path, (int *)(void *)field, a->d);
+    case K_VEC: {
+        double t[8];
+        if (frames_jget_nums(a->doc, v, k->path, t, k->n, a->d))
+            return -1;
+        memcpy(field, t, (size_t)k->n * sizeof t[0]);
+        return 0;
+    }
+    case K_POSE:
+        return get_pose(a, v, k->path, (cell_pose_t *)(void *)field);
+    case K_STR: {
+        char s[64];
+        if (frames_jget_str(a->doc, v, k->path, s, (size_t)k->n, a->d))
+            return -1;              /* the field keeps its value */
+        memcpy(field, s, (size_t)k->n);
+        return 0;
+    }
+    case K_SIG: {
+        char s[24];
+        cell_sig_t sig;
+        if (frames_jtype(a->doc, v) != FRAMES_J_STRING)
+            return frames_jerror(a->doc, a->d, v,
+                                 "%s: expected a signal such as \"OT#(1)\" or \"IN#(2)\", got %s",
+                                 k->path, frames_jtypename(a->doc, v));
+        if (frames_jstr(a->doc, v, s, sizeof s, NULL) || cell_sig_parse(s, &sig))
+            return frames_jerror(a->doc, a->d, v,
+                                 "%s: expected a signal such as \"OT#(1)\" or \"IN#(2)\", got \"%.*s\"",
+                                 k->path,
+                                 (int)(frames_jend(a->doc, v) - frames_jstart(a->doc, v) - 2 > 20
+                                           ? 20 : frames_jend(a->doc, v) - frames_jstart(a->doc, v) - 2),
+                                 a->doc->buf + frames_jstart(a->doc, v) + 1);
+        *(cell_sig_t *)(void *)field = sig;
+        return 0;
+    }
+    case K_MODEL: {
+        char s[32];
+        if (frames_jget_str(a->doc, v, k->path, s, sizeof s, a->d))
+            return -1;
+        if (robot_model_get(s, &a->c->model) != 0)
+            return frames_jerror(a->doc, a->d, v, "%s: unknown robot model \"%s\"", k->path, s);
+        return 0;
+    }
+    case K_STATIONS:
+        return get_stations(a, v);
+    case K_BENDS:
+        return get_bends(a, v);
+    default:
+        return get_obstacles(a, v);
+    }
+}
+
+/* ==== checks ==== */
+
+typedef struct {
+    const cell_t *c;
+    int cross;                 /* also the rules between keys (cell_check) */
+    const char *file;
+    diag_t *d;
+    int errs;
+} val_t;
+
+/* Report at a list-element location (may be NULL or unset). */
+static void verr_at(val_t *v, const lc_t *lc, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+static void verr_at(val_t *v, const lc_t *lc, const char *fmt, ...)
+{
+    char m[DIAG_MSG_LEN];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(m, sizeof m, fmt, ap);
+    va_end(ap);
+    diag_error(v->d, lc && lc->file ? lc->file : v->file, lc ? lc->line : 0, lc ? lc->col : 0,
+               "%s", m);
+    v->errs++;
+}
+
+/* Location of key path, or of the nearest enclosing key given. */
+static const lc_t *key_loc(const val_t *v, const char *path)
+{
+    char p[128];
+    snprintf(p, sizeof p, "%s", path);
+    for (;;) {
+        int i = key_index(p);
+        if (i >= 0 && v->c->loc[i].line > 0)
+            return &v->c->loc[i];
+        char *dot = strrchr(p, '.');
+        if (!dot)
+            return NULL;
+        *dot = 0;
+    }
+}
+
+/* "path: message" at the key's location. */
+static void verr(val_t *v, const char *path, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+static void verr(val_t *v, const char *path, const char *fmt, ...)
+{
+    char m[DIAG_MSG_LEN];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(m, sizeof m, fmt, ap);
+    va_end(ap);
+    verr_at(v, key_loc(v, path), "%s: %s", path, m);
+}
+
+/* Element location, when locations exist. */
+static const lc_t *el(const val_t *v, const lc_t *lc)
+{
+    (void)v;
+    return lc->line > 0 ? lc : NULL;
+}
+
+/* x > 0. */
+static void positive(val_t *v, const char *path, double x)
+{
+    if (!(x > 0.0))
+        verr(v, path, "must be > 0 (got %g)", x);
+}
+
+/* x >= 0. */
+static void nonneg(val_t *v, const char *path, double x)
+{
+    if (!(x >= 0.0))
+        verr(v, path, "must be >= 0 (got %g)", x);
+}
+
+/* Poses given as numbers: lengths within the sanity limit. */
+static void pose_ok(val_t *v, const char *path, const double *p)
+{
+    for (int i = 0; i < 3; i++)
+        if (fabs(p[i]) > FRAMES_LEN_MAX)
+            verr(v, path, "%c = %.10g is out of range (|v| <= 1e7 mm)", "xyz"[i], p[i]);
+}
+
+/* Joint names for messages. */
+static const char *const jname[6] = {"S", "L", "U", "R", "B", "T"};
+
+/* The robot section. */
+static void check_robot(val_t *v, const cell_t *c)
+{
+    const robot_model_t *m = &c->model;
+    if (!c->base.frame[0])
+        pose_ok(v, "robot.base", c->base.v);
+    pose_ok(v, "robot.tool", c->tool);
+    if (c->tool_no < 0 || c->tool_no > 23)
+        verr(v, "robot.tool_no", "%d is outside 0..23", c->tool_no);
+    int lim_ok = 1;
+    for (int j = 0; j < 6; j++) {
+        if (v->cross && !(m->lim_lo[j] < m->lim_hi[j])) {
+            verr(v, "robot.limits", "joint %d (%s): lo = %g is not below hi = %g", j + 1, jname[j],
+                 m->lim_lo[j], m->lim_hi[j]);
+            lim_ok = 0;
+        }
+        if (!(m->vmax[j] > 0.0))
+            verr(v, "robot.limits.vmax", "joint %d (%s): must be > 0 (got %g)", j + 1, jname[j],
+                 m->vmax[j]);
+        if (!(m->amax[j] > 0.0))
+            verr(v, "robot.limits.amax", "joint %d (%s): must be > 0 (got %g)", j + 1, jname[j],
+                 m->amax[j]);
+    }
+    for (int j = 0; j < 6 && lim_ok && v->cross; j++)
+        if (c->home[j] < m->lim_lo[j] || c->home[j] > m->lim_hi[j])
+            verr(v, "robot.home", "joint %d (%s) = %g is outside the limits [%g, %g]", j + 1,
+                 jname[j], c->home[j], m->lim_lo[j], m->lim_hi[j]);
+    for (int j = 0; j < 8; j++)
+        if (!(c->link_radius[j] >= 0.0))
+            verr(v, "robot.link_radius", "radius %d must be >= 0 (got %g)", j + 1,
+                 c->link_radius[j]);
+}
+
+/* The press section: ladder (DESIGN 2.4), stations, ram parameters. */
+static void check_press(val_t *v, const cell_t *c)
+{
+    if (!c->press_frame.frame[0])
+        pose_ok(v, "press.frame", c->press_frame.v);
+    if (c->nl < 0)
+        verr(v, "press.ladder.nl", "must be >= 0 (got %d)", c->nl);
+    if (v->cross && c->nl > 0 && !(c->dbl > 0.0))
+        verr(v, "press.ladder.dbl", "must be > 0 when nl > 0 (got %g)", c->dbl);
+    if (fabs(c->pbh) > FRAMES_LEN_MAX)
+        verr(v, "press.ladder.pbh", "%.10g is out of range (|v| <= 1e7 mm)", c->pbh);
+    /* lwa, uwa, dbl and nl may come from different files: cross rules */
+    if (v->cross && !(c->lwa < c->uwa))
+        verr(v, "press.ladder", "lwa = %g must be below uwa = %g", c->lwa, c->uwa);
+    else if (v->cross && c->nl > 0 && c->dbl > 0.0 && c->uwa - c->lwa > c->dbl)
+        verr(v, "press.ladder", "band uwa-lwa = %g is wider than dbl = %g (ambiguous ladder)",
+             c->uwa - c->lwa, c->dbl);
+    for (int i = 0; i < c->nstations; i++) {
+        const cell_station_t *s = &c->stations[i];
+        const lc_t *lc = LOC_ST(v->c, i);
+        if (!(s->x[0] < s->x[1]))
+            verr_at(v, lc ? el(v, &lc[2]) : key_loc(v, "press.stations"),
+                    "press.stations[%d]: x0 = %g must be below x1 = %g", i, s->x[0], s->x[1]);
+        for (int k = 0; k < i; k++) {
+            const cell_station_t *o = &c->stations[k];
+            if (strcmp(o->name, s->name) == 0)
+                verr_at(v, lc ? el(v, &lc[1]) : key_loc(v, "press.stations"),
+                        "press.stations[%d]: duplicate name '%s'", i, s->name);
+            else if (s->x[0] < s->x[1] && o->x[0] < o->x[1] && s->x[0] < o->x[1]
+                     && o->x[0] < s->x[1])
+                verr_at(v, lc ? el(v, &lc[0]) : key_loc(v, "press.stations"),
+                        "press.stations: '%s' [%g, %g] overlaps '%s' [%g, %g]", s->name, s->x[0],
+                        s->x[1], o->name, o->x[0], o->x[1]);
+        }
+    }
+    positive(v, "press.die_v", c->die_v);
+    positive(v, "press.udp_open", c->udp_open);
+    nonneg(v, "press.mute", c->mute);
+    if (v->cross && c->mute >= 0.0 && c->udp_open > 0.0 && !(c->mute < c->udp_open))
+        verr(v, "press.mute", "%g must be below press.udp_open = %g", c->mute, c->udp_open);
+    positive(v, "press.fast_speed", c->fast_speed);
+    if (!(c->work_speed > 0.0 && c->work_speed <= 10.0))
+        verr(v, "press.work_speed", "%g is outside (0, 10] mm/s", c->work_speed);
+    positive(v, "press.return_speed", c->return_speed);
+    nonneg(v, "press.decompress_time", c->decompress_time);
+    nonneg(v, "press.gauge_time", c->gauge_time);
+}
+
+/* The signal map: direction, range, no signal used twice. */
+static void check_io(val_t *v, const cell_t *c)
+{
+    for (int i = 0; i < NKEYS; i++) {
+        if (keys[i].kind != K_SIG)
+            continue;
+        const cell_sig_t *s = (const cell_sig_t *)(const void *)((const char *)c + keys[i].off);
+        const char *name = s->kind == CELL_SIG_OT ? "OT" : "IN";
+        if ((int)s->kind != keys[i].n) {
+            verr(v, keys[i].path, "must be an %s signal %s#(n), got %s#(%d)",
+                 keys[i].n == CELL_SIG_OT ? "output" : "input",
+                 keys[i].n == CELL_SIG_OT ? "OT" : "IN", name, s->n);
+            continue;
+        }
+        if (s->n < 1 || s->n > 2048) {
+            verr(v, keys[i].path, "%s#(%d): signal number outside 1..2048", name, s->n);
+            continue;
+        }
+        for (int k = 0; k < i && v->cross; k++) {
+            if (keys[k].kind != K_SIG)
+                continue;
+            const cell_sig_t *o = (const cell_sig_t *)(const void *)((const char *)c + keys[k].off);
+            if ((int)o->kind != keys[k].n)
+                continue;           /* already reported as the wrong direction */
+            if (o->kind == s->kind && o->n == s->n) {
+                const lc_t *li = key_loc(v, keys[i].path), *lk = key_loc(v, keys[k].path);
+                if (v->c->loc[i].line == 0 && v->c->loc[k].line > 0)
+                    li = lk;        /* point at the one the file gave */
+                verr_at(v, li, "%s: %s#(%d) is already %s", keys[i].path, name, s->n,
+                        keys[k].path);
+                break;
+            }
+        }
+    }
+}
+
+/* Gripper, part, bends, stack and pallet. */
+static void check_part(val_t *v, const cell_t *c)
+{
+    positive(v, "gripper.grip_time", c->grip_time);
+    positive(v, "gripper.release_time", c->release_time);
+    positive(v, "gripper.reach", c->grip_reach);
+    positive(v, "part.thickness", c->thickness);
+    if (!(c->blank[0] > 0.0 && c->blank[1] > 0.0))
+        verr(v, "part.blank", "length and width must be > 0 (got [%g, %g])", c->blank[0],
+             c->blank[1]);
+    if (c->batch < 1)
+        verr(v, "part.batch", "must be >= 1 (got %d)", c->batch);
+    for (int i = 0; i < c->nbends; i++) {
+        const cell_bend_t *b = &c->bends[i];
+        const lc_t *lc = LOC_BD(v->c, i);
+        const lc_t *lk = key_loc(v, "part.bends");
+        if (v->cross && !(b->pos > 0.0 && b->pos < c->blank[0]))
+            verr_at(v, lc && el(v, &lc[1]) ? &lc[1] : lk,
+                    "part.bends[%d].pos: %g is outside the blank (0, %g)", i, b->pos, c->blank[0]);
+        for (int k = 0; k < i; k++)
+            if (c->bends[k].pos == b->pos)
+                verr_at(v, lc && el(v, &lc[1]) ? &lc[1] : lk,
+                        "part.bends[%d].pos: %g is the line of part.bends[%d]", i, b->pos, k);
+        if (!(b->angle > 0.0 && b->angle <= 180.0))
+            verr_at(v, lc && el(v, &lc[2]) ? &lc[2] : lk,
+                    "part.bends[%d].angle: %g is outside (0, 180]", i, b->angle);
+    }
+    if (!c->stack.frame[0])
+        pose_ok(v, "stack.pose", c->stack.v);
+    if (c->stack_count < 1)
+        verr(v, "stack.count", "must be >= 1 (got %d)", c->stack_count);
+    else if (v->cross && c->batch > c->stack_count)
+        verr(v, "part.batch", "%d parts but stack.count is %d sheets", c->batch, c->stack_count);
+    if (!c->regrasp.frame[0])
+        pose_ok(v, "regrasp.pose", c->regrasp.v);
+    if (!c->pallet.frame[0])
+        pose_ok(v, "pallet.pose", c->pallet.v);
+    if (c->pallet_rows < 1)
+        verr(v, "pallet.rows", "must be >= 1 (got %d)", c->pallet_rows);
+    if (c->pallet_cols < 1)
+        verr(v, "pallet.cols", "must be >= 1 (got %d)", c->pallet_cols);
+    if (c->pallet_layers < 1)
+        verr(v, "pallet.layers", "must be >= 1 (got %d)", c->pallet_layers);
+    if (v->cross && c->pallet_rows >= 1 && c->pallet_cols >= 1 && c->pallet_layers >= 1 && c->batch >= 1
+        && (double)c->batch > (double)c->pallet_rows * c->pallet_cols * c->pallet_layers)
+        verr(v, "part.batch", "%d parts do not fit the pallet (%d x %d x %d places)", c->batch,
+             c->pallet_rows, c->pallet_cols, c->pallet_layers);
+    pose_ok(v, "pallet.pitch", c->pallet_pitch);
+}
+
+/* Process parameters: job name characters, comment, speeds, P range. */
+static void check_process(val_t *v, const cell_t *c)
+{
+    size_t n = strnlen(c->job, sizeof c->job);
+    if (n == 0)
+        verr(v, "process.job", "must not be empty");
+    else if (c->job[0] >= '0' && c->job[0] <= '9')
+        verr(v, "process.job", "'%s' must not start with a digit", c->job);
+    for (size_t i = 0; i < n; i++) {
+        char ch = c->job[i];
+        if (!((ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '_' || ch == '-')) {
+            verr(v, "process.job", "character '%c' is not allowed (A-Z 0-9 _ -)",
+                 (unsigned char)ch >= 32 && (unsigned char)ch < 127 ? ch : '?');
+            break;
+        }
+    }
+    n = strnlen(c->comment, sizeof c->comment);
+    if (n > 32)
+        verr(v, "process.comment", "%zu characters, at most 32", n);
+    for (size_t i = 0; i < n; i++)
+        if ((unsigned char)c->comment[i] < 32 || (unsigned char)c->comment[i] > 126) {
+            verr(v, "process.comment", "non-ASCII or control character at position %zu", i + 1);
+            break;
+        }
+    if (strcmp(c->handshake, "default") != 0 && strcmp(c->handshake, "paper") != 0)
+        verr(v, "process.handshake", "unknown handshake \"%.15s\" (\"default\" or \"paper\")",
+             c->handshake);
+    positive(v, "process.approach", c->approach);
+    nonneg(v, "process.clear", c->clear);
+    positive(v, "process.lift", c->lift);
+    if (!(c->vj > 0.0 && c->vj <= 100.0))
+        verr(v, "process.vj", "%g is outside (0, 100] %%", c->vj);
+    if (!(c->v_fast > 0.0 && c->v_fast <= 9999.9))
+        verr(v, "process.v_fast", "%g is outside (0, 9999.9] mm/s", c->v_fast);
+    if (!(c->v_slow > 0.0 && c->v_slow <= 9999.9))
+        verr(v, "process.v_slow", "%g is outside (0, 9999.9] mm/s", c->v_slow);
+    if (c->pl < 0 || c->pl > 8)
+        verr(v, "process.pl", "%d is outside 0..8", c->pl);
+    if (!(c->wait_timeout >= 0.01 && c->wait_timeout <= 655.35))
+        verr(v, "process.wait_timeout", "%g is outside [0.01, 655.35] s", c->wait_timeout);
+    if (c->p_first < 0)
+        verr(v, "process.p_first", "must be >= 0 (got %d)", c->p_first);
+    if (c->p_max > 9999)
+        verr(v, "process.p_max", "%d is above 9999", c->p_max);
+    if (v->cross && c->p_first > c->p_max)
+        verr(v, "process.p_first", "%d is above process.p_max = %d", c->p_first, c->p_max);
+    nonneg(v, "process.approach_z", c->approach_z);
+    if (!(c->paper_beam_wait == 0.0 || (c->paper_beam_wait >= 0.01 && c->paper_beam_wait <= 655.35)))
+        verr(v, "process.paper_beam_wait", "%g is neither 0 (default) nor in [0.01, 655.35] s",
+             c->paper_beam_wait);
+    if (c->p_offsets < 0 || (v->cross && c->p_offsets > c->p_max))
+        verr(v, "process.p_offsets", "%d is outside 0..process.p_max = %d", c->p_offsets,
+             c->p_max);
+}
+
+/* Obstacles: positive sizes, unique names. */
+static void check_obstacles(val_t *v, const cell_t *c)
+{
+    for (int i = 0; i < c->nobstacles; i++) {
+        const cell_obstacle_t *o = &c->obstacles[i];
+        const lc_t *lc = LOC_OB(v->c, i);
+        const lc_t *lk = key_loc(v, "obstacles");
+        for (int k = 0; k < 3; k++)
+            if (!(o->size[k] > 0.0)) {
+                verr_at(v, lc && el(v, &lc[2]) ? &lc[2] : lk,
+                        "obstacles[%d].box.size: edge %g must be > 0", i, o->size[k]);
+                break;
+            }
+        for (int k = 0; k < 3; k++)
+            if (fabs(o->pose[k]) > FRAMES_LEN_MAX || fabs(o->size[k]) > FRAMES_LEN_MAX) {
+                verr_at(v, lc && el(v, &lc[3]) ? &lc[3] : lk,
+                        "obstacles[%d].box: a length is out of range (|v| <= 1e7 mm)", i);
+                break;
+            }
+        for (int k = 0; k < i; k++)
+            if (strcmp(c->obstacles[k].name, o->name) == 0) {
+                verr_at(v, lc && el(v, &lc[1]) ? &lc[1] : lk,
+                        "obstacles[%d]: duplicate name '%s'", i, o->name);
+                break;
+            }
+    }
+}
+
+/* The rules of doc/cell-file.md: single-key rules always, the rules
+ * between keys when cross is set. */
+static int validate(const cell_t *c, int cross, const char *file, diag_t *d)
+{
+    val_t v = {c, cross, file ? file : "cell", d, 0};
+    check_robot(&v, c);
+    check_press(&v, c);
+    check_io(&v, c);
+    check_part(&v, c);
+    check_process(&v, c);
+    check_obstacles(&v, c);
+    return v.errs ? -1 : 0;
+}
+
+/* Apply buf[off..end) to c, then check the single-key rules. */
+int cell_load_json(cell_t *c, const char *buf, size_t off, size_t end, const char *file,
+                   diag_t *d)
+{
+    frames_jdoc_t doc;
+    if (frames_jparse(&doc, buf, off, end, file, d))
+        return -1;
+    ld_t a = {&doc, c, file, d, 0};
+    apply_obj(&a, 0, NULL);
+    frames_jfree(&doc);
+    if (a.errs)
+        return -1;                  // [no value checks on a half-applied cell]
+    return validate(c, 0, file, d);
+}
+
+/* Check a cell: every rule, at the recorded locations. */
+int cell_check(const cell_t *c, const char *file, diag_t *d)
+{
+    return validate(c, 1, file, d);
+}

@@ -1,0 +1,287 @@
+/* frames.c - the frame table: format detection, names, rotation checks,
+ * look-up, reading input files, and resolving the cell's frame-name poses
+ * against an export (DESIGN 2, 3).
+ */
+#include "frames.h"
+
+#include <errno.h>    /* errno */
+#include <math.h>     /* fabs, sqrt, isfinite */
+#include <stdio.h>    /* FILE, fopen, fread */
+#include <stdlib.h>   /* malloc, realloc, free, calloc */
+#include <string.h>   /* strerror, memcpy, strcmp */
+#include <sys/stat.h> /* fstat */
+
+#define ROT_TOL 1e-6   /* DESIGN 2.1: orthonormal and right-handed within 1e-6 */
+
+/* ==== loading ==== */
+
+/* Detect the format from the first non-blank byte after a BOM and load. */
+int frames_load(frames_t *fr, const char *buf, size_t len, frames_format_t fmt, const char *file,
+                diag_t *d)
+{
+    fr->n = 0;
+    fr->source[0] = 0;
+    fr->cell_off = fr->cell_end = 0;
+    if (fmt == FRAMES_AUTO) {
+        size_t i = 0;
+        if (len >= 3 && memcmp(buf, "\xEF\xBB\xBF", 3) == 0)
+            i = 3;
+        while (i < len && (buf[i] == ' ' || buf[i] == '\t' || buf[i] == '\r' || buf[i] == '\n'))
+            i++;
+        if (i == len)
+            return diag_error(d, file, 0, 0, "empty input");
+        fmt = buf[i] == '{' ? FRAMES_JSON : FRAMES_CSV;
+    }
+    if (fmt == FRAMES_JSON)
+        return frames_load_json(fr, buf, len, file, d);
+    return frames_load_csv(fr, buf, len, file, d);
+}
+
+/* Strip ":<digits>", lower-case, check length and characters. */
+int frames_name_norm(const char *raw, size_t len, char out[NAME_MAX_LEN])
+{
+    if (len >= NAME_MAX_LEN)
+        return -2;                  // [too long]
+    for (size_t i = 0; i < len; i++)
+        if ((unsigned char)raw[i] < 32 || raw[i] == 127)
+            return -3;              // [control character]
+    size_t n = len, k = len;
+    while (k > 0 && raw[k - 1] >= '0' && raw[k - 1] <= '9')
+        k--;
+    if (k < len && k > 0 && raw[k - 1] == ':')
+        n = k - 1;                  /* Inventor occurrence suffix "step_2A:1" */
+    if (n == 0)
+        return -1;                  // [empty name]
+    for (size_t i = 0; i < n; i++) {
+        char c = raw[i];
+        out[i] = (c >= 'A' && c <= 'Z') ? (char)(c - 'A' + 'a') : c;
+    }
+    out[n] = 0;
+    return 0;
+}
+
+/* Largest |r r^T - I| entry (the measure vm_mat3_check uses). */
+static double ortho_error(const mat3_t *r)
+{
+    double err = 0.0;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) {
+            double e = r->m[i][0] * r->m[j][0] + r->m[i][1] * r->m[j][1]
+                     + r->m[i][2] * r->m[j][2] - (i == j ? 1.0 : 0.0);
+            if (!(fabs(e) <= err))
+                err = fabs(e);
+        }
+    return err;
+}
+
+/* Classify a rotation that is not proper: mirrored, uniformly scaled, or
+ * just not orthonormal. */
+int frames_rot_problem(const mat3_t *r, char *msg, size_t cap)
+{
+    int k = vm_mat3_check(r, ROT_TOL);
+    if (k == 0)
+        return 0;
+    if (k == 2) {
+        snprintf(msg, cap, "rotation is mirrored (left-handed, det -1)");
+        return 1;
+    }
+    double n[3], s = 0.0;
+    for (int i = 0; i < 3; i++) {
+        n[i] = sqrt(r->m[i][0] * r->m[i][0] + r->m[i][1] * r->m[i][1] + r->m[i][2] * r->m[i][2]);
+        s += n[i] / 3.0;
+    }
+    if (isfinite(s) && s > 1e-9 && fabs(n[0] - s) <= ROT_TOL * s && fabs(n[1] - s) <= ROT_TOL * s
+        && fabs(n[2] - s) <= ROT_TOL * s) {
+        mat3_t q;
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++)
+                q.m[i][j] = r->m[i][j] / s;
+        int k2 = vm_mat3_check(&q, ROT_TOL);
+        if (k2 == 0) {
+            snprintf(msg, cap, "rotation is scaled by %.6g (a scale transform in the CAD)", s);
+            return 1;
+        }
+        if (k2 == 2) {
+            snprintf(msg, cap, "rotation is scaled by %.6g and mirrored (left-handed)", s);
+            return 1;
+        }
+    }
+    snprintf(msg, cap, "rotation is not orthonormal (error %.1e)", ortho_error(r));
+    return 1;
+}
+
+/* ==== look-up and resolution ==== */
+
+/* First frame with the normalised name. */
+const frame_t *frames_find(const frames_t *fr, const char *name)
+{
+    char key[NAME_MAX_LEN];
+    if (frames_name_norm(name, strlen(name), key))
+        return NULL;
+    for (int i = 0; i < fr->n; i++)
+        if (strcmp(fr->f[i].name, key) == 0)
+            return &fr->f[i];
+    return NULL;
+}
+
+/* Resolve one pose field; 0, -1 (error), 1 (left unresolved: optional). */
+static int resolve_one(cell_pose_t *p, const char *key, int optional, const frames_t *fr,
+                       const char *file, diag_t *d)
+{
+    if (!p->frame[0])
+        return 0;
+    const frame_t *first = NULL;
+    int count = 0, line2 = 0;
+    for (int i = 0; i < fr->n; i++)
+        if (strcmp(fr->f[i].name, p->frame) == 0) {
+            if (!first)
+                first = &fr->f[i];
+            else if (!line2)
+                line2 = fr->f[i].line;
+            count++;
+        }
+    if (!first) {
+        if (optional)
+            return 1;
+        return diag_error(d, file, 0, 0, "%s: no frame '%s' in the export", key, p->frame);
+    }
+    if (count > 1)
+        return diag_error(d, file, 0, 0,
+                          "%s: frame '%s' is defined %d times in the export (lines %d and %d)", key,
+                          p->frame, count, first->line, line2);
+    vm_pose_from_xf(&first->xf, p->v);
+    p->frame[0] = 0;
+    return 0;
+}
+
+/* Replace frame-name poses by the export's frames. regrasp.pose is only
+ * needed by parts with re-grasp steps: a missing "regrasp" frame leaves it
+ * unresolved (frame[] still set) for the generator to judge. */
+int cell_resolve(cell_t *c, const frames_t *fr, const char *file, diag_t *d)
+{
+    int bad = 0;
+    if (!file)
+        file = "cell";
+    bad |= resolve_one(&c->base, "robot.base", 0, fr, file, d) < 0;
+    bad |= resolve_one(&c->press_frame, "press.frame", 0, fr, file, d) < 0;
+    bad |= resolve_one(&c->stack, "stack.pose", 0, fr, file, d) < 0;
+    bad |= resolve_one(&c->regrasp, "regrasp.pose", 1, fr, file, d) < 0;
+    bad |= resolve_one(&c->pallet, "pallet.pose", 0, fr, file, d) < 0;
+    return bad ? -1 : 0;
+}
+
+/* ==== files ==== */
+
+/* Read all of f into a NUL-terminated heap buffer. */
+static char *read_stream(FILE *f, const char *name, size_t *len, diag_t *d)
+{
+    struct stat st;
+    size_t cap = 1 << 16, n = 0;
+    if (fstat(fileno(f), &st) == 0 && S_ISREG(st.st_mode)) {
+        if ((unsigned long long)st.st_size >= (unsigned long long)((size_t)-1 / 2)) {
+            diag_error(d, name, 0, 0, "file too large");   // [size_t overflow]
+            return NULL;
+        }
+        cap = (size_t)st.st_size + 1;
+    }
+    char *buf = malloc(cap);
+    if (!buf) {
+        diag_error(d, name, 0, 0, "out of memory (reading %zu bytes)", cap); // [alloc failed]
+        return NULL;
+    }
+    for (;;) {
+        if (n + 1 >= cap) {         /* full: grow only when more data comes */
+            int ch = fgetc(f);
+            if (ch == EOF)
+                break;
+            size_t nc = cap * 2;
+            char *nb = nc > cap ? realloc(buf, nc) : NULL;
+            if (!nb) {
+                free(buf);
+                diag_error(d, name, 0, 0, "out of memory (reading %zu bytes)", nc);
+                return NULL;
+            }
+            buf = nb;
+            cap = nc;
+            buf[n++] = (char)ch;
+            continue;
+        }
+        size_t k = fread(buf + n, 1, cap - 1 - n, f);
+        n += k;
+        if (k == 0)
+            break;
+    }
+    if (ferror(f)) {
+        diag_error(d, name, 0, 0, "read error: %s", strerror(errno));
+        free(buf);
+        return NULL;
+    }
+    buf[n] = 0;
+    *len = n;
+    return buf;
+}
+
+/* Read path ("-" = standard input) whole. */
+char *frames_read_file(const char *path, size_t *len, diag_t *d)
+{
+    if (strcmp(path, "-") == 0)
+        return read_stream(stdin, "<stdin>", len, d);
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        diag_error(d, path, 0, 0, "cannot open: %s", strerror(errno));
+        return NULL;
+    }
+    char *buf = read_stream(f, path, len, d);
+    fclose(f);
+    return buf;
+}
+
+/* Defaults, then a cell file or an export with an embedded cell, then
+ * cell_check. */
+int cell_load_file(cell_t *c, const char *path, diag_t *d)
+{
+    cell_defaults(c);
+    if (!path)
+        return 0;
+    size_t len;
+    char *buf = frames_read_file(path, &len, d);
+    if (!buf)
+        return -1;
+    size_t i = len >= 3 && memcmp(buf, "\xEF\xBB\xBF", 3) == 0 ? 3 : 0;
+    while (i < len && (buf[i] == ' ' || buf[i] == '\t' || buf[i] == '\r' || buf[i] == '\n'))
+        i++;
+    if (i < len && buf[i] != '{') {     /* e.g. a CSV export: it cannot carry a cell */
+        free(buf);
+        return diag_error(d, path, 0, 0, "not a JSON cell file or JSON frames export");
+    }
+    frames_jdoc_t doc;
+    if (frames_jparse(&doc, buf, 0, len, path, d)) {
+        free(buf);
+        return -1;
+    }
+    int is_export = frames_jfind(&doc, 0, "frames", NULL) >= 0;
+    frames_jfree(&doc);
+    int rc;
+    if (!is_export) {
+        rc = cell_load_json(c, buf, 0, len, path, d);
+    } else {
+        frames_t fr;
+        memset(&fr, 0, sizeof fr);
+        fr.cap = FRAMES_DEFAULT_CAP;
+        fr.f = calloc((size_t)fr.cap, sizeof *fr.f);
+        if (!fr.f) {
+            free(buf);
+            return diag_error(d, path, 0, 0, "out of memory (%d frames)", fr.cap);
+        }
+        rc = frames_load_json(&fr, buf, len, path, d);
+        if (rc == 0 && fr.cell_end > fr.cell_off)
+            rc = cell_load_json(c, buf, fr.cell_off, fr.cell_end, path, d);
+        if (rc == 0)
+            rc = cell_resolve(c, &fr, path, d);
+        free(fr.f);
+    }
+    free(buf);
+    if (rc == 0)
+        rc = cell_check(c, path, d);    /* the rules between keys */
+    return rc;
+}

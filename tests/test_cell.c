@@ -1,0 +1,324 @@
+/* test_cell.c - the cell file: defaults (the sample cell), every key,
+ * partial files, explicit empty lists, embedded cells, frame resolution,
+ * checks and their exact messages. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cell.h"
+#include "frames.h"
+#include "test.h"
+
+#define FX "tests/fixtures/cell/"
+#define FF "tests/fixtures/frames/"
+
+static cell_t cell;
+
+/* All diagnostics, one per line. */
+static void joined(const diag_t *d, char *out, size_t cap)
+{
+    size_t o = 0;
+    out[0] = 0;
+    for (int i = 0; i < d->n && o < cap; i++)
+        o += (size_t)snprintf(out + o, cap - o, "%s\n", d->msg[i]);
+}
+
+/* cell_load_file(path) must fail with exactly the messages of path.expect. */
+static int fails_as_expected(const char *path)
+{
+    char p[300], got[DIAG_MAX * DIAG_MSG_LEN];
+    size_t len;
+    diag_t d, d2;
+    diag_init(&d);
+    diag_init(&d2);
+    if (cell_load_file(&cell, path, &d) != -1) {
+        fprintf(stderr, "%s: loaded\n", path);
+        return 0;
+    }
+    snprintf(p, sizeof p, "%.250s.expect", path);
+    char *want = frames_read_file(p, &len, &d2);
+    if (!want)
+        return 0;
+    joined(&d, got, sizeof got);
+    int ok = strcmp(want, got) == 0 && d.n == d.nerr;
+    if (!ok)
+        fprintf(stderr, "%s: expected:\n%sgot:\n%s", path, want, got);
+    free(want);
+    return ok;
+}
+
+/* The sample cell of doc/cell-file.md. */
+static int t_defaults(void)
+{
+    diag_t d;
+    diag_init(&d);
+    cell_defaults(&cell);
+    CHECK(cell_check(&cell, NULL, &d) == 0 && d.n == 0);
+    CHECK(strcmp(cell.model.model, "HP6") == 0);
+    CHECK(cell.model.a1 == 150.0 && cell.model.c3 == 635.0);
+    CHECK(strcmp(cell.base.frame, "robot_base") == 0);
+    CHECK(cell.tool[2] == 250.0 && cell.tool_no == 1);
+    CHECK(cell.home[4] == -90.0);
+    CHECK(strcmp(cell.press_frame.frame, "press_brake") == 0);
+    CHECK(cell.pbh == 1000.0 && cell.dbl == 200.0 && cell.nl == 3);
+    CHECK(cell.lwa == -80.0 && cell.uwa == 80.0);
+    CHECK(cell.nstations == 3);
+    CHECK(strcmp(cell.stations[0].name, "T1") == 0 && cell.stations[0].x[0] == -900.0
+          && cell.stations[0].x[1] == -500.0);
+    CHECK(strcmp(cell.stations[1].name, "T2") == 0 && cell.stations[1].x[0] == -300.0
+          && cell.stations[1].x[1] == 300.0);
+    CHECK(strcmp(cell.stations[2].name, "T3") == 0 && cell.stations[2].x[0] == 500.0
+          && cell.stations[2].x[1] == 900.0);
+    CHECK(cell.die_v == 16.0 && cell.udp_open == 150.0 && cell.mute == 10.0);
+    CHECK(cell.fast_speed == 120.0 && cell.work_speed == 10.0 && cell.return_speed == 150.0);
+    CHECK(cell.decompress_time == 0.3 && cell.gauge_time == 1.0);
+    CHECK(cell.sig_gripper.kind == CELL_SIG_OT && cell.sig_gripper.n == 1);
+    CHECK(cell.sig_change_step.kind == CELL_SIG_OT && cell.sig_change_step.n == 6);
+    CHECK(cell.sig_clamped.kind == CELL_SIG_IN && cell.sig_clamped.n == 1);
+    CHECK(cell.sig_vacuum_ok.kind == CELL_SIG_IN && cell.sig_vacuum_ok.n == 2);
+    CHECK(cell.sig_gauge_ok.kind == CELL_SIG_IN && cell.sig_gauge_ok.n == 6);
+    CHECK(cell.grip_time == 0.3 && cell.release_time == 0.2 && cell.grip_reach == 5.0);
+    CHECK(cell.thickness == 2.0 && cell.blank[0] == 400.0 && cell.blank[1] == 200.0);
+    CHECK(cell.batch == 1 && cell.nbends == 2);
+    CHECK(cell.bends[0].pos == 40.0 && cell.bends[0].angle == 90.0 && !cell.bends[0].follow);
+    CHECK(cell.bends[1].pos == 360.0 && cell.bends[1].angle == 90.0);
+    CHECK(strcmp(cell.stack.frame, "stack") == 0 && cell.stack_count == 10);
+    CHECK(strcmp(cell.regrasp.frame, "regrasp") == 0 && strcmp(cell.pallet.frame, "pallet") == 0);
+    CHECK(cell.pallet_rows == 1 && cell.pallet_cols == 1 && cell.pallet_layers == 1);
+    CHECK(strcmp(cell.job, "BENDJOB") == 0 && cell.comment[0] == 0);
+    CHECK(strcmp(cell.handshake, "default") == 0);
+    CHECK(cell.approach == 100.0 && cell.clear == 50.0 && cell.lift == 80.0);
+    CHECK(cell.vj == 25.0 && cell.v_fast == 500.0 && cell.v_slow == 100.0 && cell.pl == 0);
+    CHECK(cell.wait_timeout == 10.0 && cell.p_first == 0 && cell.p_max == 127);
+    CHECK(cell.nobstacles == 1 && strcmp(cell.obstacles[0].name, "upper_beam") == 0);
+    CHECK(cell.obstacles[0].size[0] == 3000.0 && cell.obstacles[0].pose[2] == 1400.0);
+    /* path NULL: defaults only */
+    memset(&cell, 0x55, sizeof cell);
+    CHECK(cell_load_file(&cell, NULL, &d) == 0 && cell.nl == 3);
+    return 0;
+}
+
+/* A file with every key replaces every default. */
+static int t_full(void)
+{
+    diag_t d;
+    diag_init(&d);
+    CHECK(cell_load_file(&cell, FX "full.json", &d) == 0);
+    CHECK(d.n == 0);
+    CHECK(strcmp(cell.model.model, "HP6") == 0);
+    CHECK(cell.base.frame[0] == 0 && cell.base.v[0] == 100.0 && cell.base.v[5] == -90.0);
+    CHECK(cell.tool[2] == 240.0 && cell.tool[5] == 180.0 && cell.tool_no == 3);
+    CHECK(cell.home[1] == 10.0 && cell.home[4] == -80.0);
+    CHECK(cell.model.lim_lo[0] == -160.0 && cell.model.lim_hi[5] == 350.0);
+    CHECK(cell.model.vmax[3] == 200.0 && cell.model.amax[5] == 1200.0);
+    CHECK(cell.link_radius[0] == 140.0 && cell.link_radius[7] == 55.0);
+    CHECK(strcmp(cell.press_frame.frame, "press_brake") == 0);   /* ":1" stripped */
+    CHECK(cell.pbh == 950.5 && cell.dbl == 250.0 && cell.nl == 2);
+    CHECK(cell.lwa == -100.0 && cell.uwa == 100.0);
+    CHECK(cell.nstations == 2 && strcmp(cell.stations[1].name, "RIGHT") == 0
+          && cell.stations[1].x[1] == 800.0);
+    CHECK(cell.die_v == 12.0 && cell.udp_open == 120.0 && cell.mute == 8.0);
+    CHECK(cell.fast_speed == 100.0 && cell.work_speed == 8.0 && cell.return_speed == 130.0);
+    CHECK(cell.decompress_time == 0.25 && cell.gauge_time == 0.8);
+    CHECK(cell.sig_gripper.kind == CELL_SIG_OT && cell.sig_gripper.n == 11);
+    CHECK(cell.sig_change_step.kind == CELL_SIG_OT && cell.sig_change_step.n == 16);
+    CHECK(cell.sig_clamped.kind == CELL_SIG_IN && cell.sig_clamped.n == 21);
+    CHECK(cell.sig_gauge_ok.kind == CELL_SIG_IN && cell.sig_gauge_ok.n == 2048);
+    CHECK(cell.grip_time == 0.4 && cell.release_time == 0.25 && cell.grip_reach == 3.0);
+    CHECK(cell.thickness == 1.5 && cell.blank[0] == 500.0 && cell.blank[1] == 250.0);
+    CHECK(cell.batch == 4 && cell.nbends == 3);
+    CHECK(cell.bends[0].pos == 450.0 && cell.bends[0].angle == 135.0 && !cell.bends[0].follow);
+    CHECK(cell.bends[1].follow == 1 && cell.bends[2].angle == 180.0 && !cell.bends[2].follow);
+    CHECK(strcmp(cell.stack.frame, "stack") == 0 && cell.stack_count == 20);
+    CHECK(cell.regrasp.frame[0] == 0 && cell.regrasp.v[1] == 500.0);
+    CHECK(cell.pallet_rows == 2 && cell.pallet_cols == 2 && cell.pallet_layers == 1);
+    CHECK(cell.pallet_pitch[0] == 300.0 && cell.pallet_pitch[2] == 10.0);
+    CHECK(strcmp(cell.job, "PART_47-1") == 0);
+    CHECK(strcmp(cell.comment, "PART 4711 FROM CELL_V3") == 0);
+    CHECK(strcmp(cell.handshake, "paper") == 0);
+    CHECK(cell.approach == 120.0 && cell.clear == 40.0 && cell.lift == 90.0);
+    CHECK(cell.vj == 30.0 && cell.v_fast == 800.0 && cell.v_slow == 80.0 && cell.pl == 3);
+    CHECK(cell.wait_timeout == 12.5 && cell.p_first == 10 && cell.p_max == 99);
+    CHECK(cell.approach_z == 20.0 && cell.paper_beam_wait == 1.5 && cell.p_offsets == 60);
+    CHECK(cell.nobstacles == 2 && strcmp(cell.obstacles[1].name, "fence") == 0);
+    CHECK(cell.obstacles[1].size[1] == 2000.0 && cell.obstacles[1].pose[5] == 90.0);
+    return 0;
+}
+
+/* Only the given keys change; explicit empty lists replace defaults; a
+ * BOM, CRLF lines and string escapes are accepted. */
+static int t_partial(void)
+{
+    diag_t d;
+    diag_init(&d);
+    CHECK(cell_load_file(&cell, FX "partial.json", &d) == 0);
+    CHECK(cell.nl == 0 && cell.dbl == 200.0 && cell.pbh == 1000.0);
+    CHECK(cell.thickness == 3.0 && cell.blank[0] == 400.0);
+    CHECK(cell.nobstacles == 0);
+    CHECK(cell.nstations == 3 && cell.nbends == 2);
+    CHECK(cell_load_file(&cell, FX "bom_crlf.json", &d) == 0);
+    CHECK(d.n == 0);
+    CHECK(strcmp(cell.job, "JOB-2") == 0);
+    CHECK(strcmp(cell.comment, "escaped A/B") == 0);
+    CHECK(cell.nstations == 0 && cell.nbends == 0 && cell.nobstacles == 1);
+    return 0;
+}
+
+/* A frames export with an embedded cell: the cell's frame names resolve
+ * against the export (suffixes and case ignored). */
+static int t_embedded(void)
+{
+    diag_t d;
+    diag_init(&d);
+    CHECK(cell_load_file(&cell, FF "with_cell.json", &d) == 0);
+    CHECK(d.n == 0);
+    CHECK(cell.base.frame[0] == 0);
+    CHECK_NEAR(cell.base.v[0], 0.0, 1e-9);
+    CHECK_NEAR(cell.base.v[1], 850.0, 1e-9);
+    CHECK_NEAR(cell.base.v[2], 450.0, 1e-9);
+    CHECK_NEAR(cell.base.v[5], -90.0, 1e-9);
+    CHECK(cell.pallet.frame[0] == 0);
+    CHECK_NEAR(cell.pallet.v[0], 700.0, 1e-9);
+    CHECK_NEAR(cell.stack.v[2], 300.0, 1e-9);
+    CHECK(cell.batch == 2 && cell.pallet_rows == 2);
+    /* no "regrasp" frame: optional, left for the generator */
+    CHECK(strcmp(cell.regrasp.frame, "regrasp") == 0);
+    /* an export without a cell: defaults, resolved */
+    CHECK(cell_load_file(&cell, FF "cell_v3_mm.json", &d) == 0);
+    CHECK(cell.regrasp.frame[0] == 0);
+    CHECK_NEAR(cell.regrasp.v[5], 15.0, 1e-9);
+    CHECK(cell.nl == 3);
+    return 0;
+}
+
+/* Every failing fixture gives exactly its .expect messages. */
+static int t_errors(void)
+{
+    static const char *const bad[] = {
+        FX "bad_ladder.json", FX "bad_types.json", FX "bad_values.json",
+        FF "with_bad_ladder.json", FF "with_unknown_key.json", FF "with_bad_cell.json",
+        FX "bad_syntax.json", FX "bad_cross.json",
+    };
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++)
+        CHECK(fails_as_expected(bad[i]));
+    diag_t d;
+    diag_init(&d);
+    CHECK(cell_load_file(&cell, FX "missing.json", &d) == -1);
+    CHECK(strcmp(d.msg[0], FX "missing.json: error: cannot open: No such file or directory") == 0);
+    diag_init(&d);
+    CHECK(cell_load_file(&cell, FF "cell_v3_rpy.csv", &d) == -1);
+    CHECK(strcmp(d.msg[0], FF "cell_v3_rpy.csv: error: not a JSON cell file or JSON frames export")
+          == 0);
+    return 0;
+}
+
+/* cell_resolve and cell_check on their own: no locations, file "cell". */
+static int t_resolve_check(void)
+{
+    static frame_t f[4];
+    frames_t fr = {f, 0, 4, 0, "", 0, 0};
+    static const char csv[] = "name,x,y,z,rx,ry,rz\npress_brake,0,0,0,0,0,0\nstack,1,2,3,0,0,0\n"
+                              "PALLET:1,4,5,6,0,0,90\n";
+    diag_t d;
+    diag_init(&d);
+    CHECK(frames_load(&fr, csv, sizeof csv - 1, FRAMES_AUTO, "f.csv", &d) == 0);
+    cell_defaults(&cell);
+    CHECK(cell_resolve(&cell, &fr, NULL, &d) == -1);
+    CHECK(d.n == 1);
+    CHECK(strcmp(d.msg[0], "cell: error: robot.base: no frame 'robot_base' in the export") == 0);
+    CHECK(cell.pallet.frame[0] == 0 && cell.pallet.v[1] == 5.0);
+    CHECK_NEAR(cell.pallet.v[5], 90.0, 1e-9);
+    CHECK(cell.stack.frame[0] == 0 && cell.stack.v[2] == 3.0);
+
+    cell_defaults(&cell);
+    cell.lwa = -125;
+    cell.uwa = 125;
+    diag_init(&d);
+    CHECK(cell_check(&cell, NULL, &d) == -1 && d.n == 1);
+    CHECK(strcmp(d.msg[0], "cell: error: press.ladder: band uwa-lwa = 250 is wider than dbl = 200 "
+                           "(ambiguous ladder)") == 0);
+    cell.nl = 0;                    /* one line: no ambiguity */
+    diag_init(&d);
+    CHECK(cell_check(&cell, "c.json", &d) == 0);
+    cell.nl = 2;
+    cell.dbl = 0;
+    CHECK(cell_check(&cell, "c.json", &d) == -1);
+    CHECK(strcmp(d.msg[0], "c.json: error: press.ladder.dbl: must be > 0 when nl > 0 (got 0)") == 0);
+    cell_defaults(&cell);
+    cell.bends[1].pos = 400;        /* on the edge: outside */
+    cell.sig_udp.n = 2;             /* IN#(2) is vacuum_ok */
+    diag_init(&d);
+    CHECK(cell_check(&cell, NULL, &d) == -1 && d.n == 2);
+    CHECK(strcmp(d.msg[0], "cell: error: io.udp: IN#(2) is already io.vacuum_ok") == 0);
+    CHECK(strcmp(d.msg[1], "cell: error: part.bends[1].pos: 400 is outside the blank (0, 400)")
+          == 0);
+    return 0;
+}
+
+/* Signal syntax. */
+static int t_signals(void)
+{
+    cell_sig_t s;
+    CHECK(cell_sig_parse("OT#(2)", &s) == 0 && s.kind == CELL_SIG_OT && s.n == 2);
+    CHECK(cell_sig_parse("in#(2048)", &s) == 0 && s.kind == CELL_SIG_IN && s.n == 2048);
+    CHECK(cell_sig_parse("IN#(0)", &s) == 0 && s.n == 0);        /* range is cell_check's */
+    CHECK(cell_sig_parse("OT#2", &s) == -1);
+    CHECK(cell_sig_parse("OT#()", &s) == -1);
+    CHECK(cell_sig_parse("OT#(1) ", &s) == -1);
+    CHECK(cell_sig_parse("OT#(123456)", &s) == -1);
+    CHECK(cell_sig_parse("OUT#(1)", &s) == -1);
+    CHECK(cell_sig_parse("", &s) == -1);
+    CHECK(cell_sig_parse("I", &s) == -1);
+    return 0;
+}
+
+/* Rules between keys wait for cell_check, after every source: a batch
+ * larger than the default stack is fine once a second file raises
+ * stack.count; the locations follow the file that gave the key last. */
+static int t_two_sources(void)
+{
+    static const char emb[] = "{\"part\": {\"batch\": 20}, \"pallet\": {\"rows\": 20}}";
+    static const char file[] = "{\"stack\": {\"count\": 15}}";
+    static const char fix[] = "{\"stack\": {\"count\": 30}}";
+    diag_t d;
+    diag_init(&d);
+    cell_defaults(&cell);
+    CHECK(cell_load_json(&cell, emb, 0, sizeof emb - 1, "frames.json", &d) == 0);
+    CHECK(cell_load_json(&cell, file, 0, sizeof file - 1, "cell.json", &d) == 0);
+    CHECK(cell_check(&cell, "cell.json", &d) == -1 && d.n == 1);
+    CHECK(strcmp(d.msg[0], "frames.json:1:20: error: part.batch: 20 parts but stack.count is 15 "
+                           "sheets") == 0);
+    CHECK(cell_load_json(&cell, fix, 0, sizeof fix - 1, "cell.json", &d) == 0);
+    diag_init(&d);
+    CHECK(cell_check(&cell, "cell.json", &d) == 0);
+    cell.lwa = 90;                  /* set by a program: no location */
+    CHECK(cell_check(&cell, "cell.json", &d) == -1);
+    CHECK(strcmp(d.msg[0], "cell.json: error: press.ladder: lwa = 90 must be below uwa = 80") == 0);
+    return 0;
+}
+
+/* cell_load_json on a slice of a buffer reports the buffer's lines. */
+static int t_slice(void)
+{
+    static const char buf[] = "xxxx\nyy {\n \"part\": {\"batch\": 0}} zz";
+    diag_t d;
+    diag_init(&d);
+    cell_defaults(&cell);
+    CHECK(cell_load_json(&cell, buf, 8, sizeof buf - 4, "b.json", &d) == -1);
+    CHECK(strcmp(d.msg[0], "b.json:3:20: error: part.batch: must be >= 1 (got 0)") == 0);
+    return 0;
+}
+
+int main(void)
+{
+    RUN(t_defaults);
+    RUN(t_full);
+    RUN(t_partial);
+    RUN(t_embedded);
+    RUN(t_errors);
+    RUN(t_resolve_check);
+    RUN(t_signals);
+    RUN(t_slice);
+    RUN(t_two_sources);
+    return TEST_END();
+}
