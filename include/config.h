@@ -7,7 +7,7 @@
 #define CADOLP_CONFIG_H
 
 #define NAME_MAX_LEN      48     /* frame, station, obstacle names (with NUL) */
-#define FRAMES_DEFAULT_CAP 4096  /* frames kept from one export by cadolp */
+#define FRAMES_MAX        1000000 /* frames in one export (the table is sized from the input) */
 #define CELL_MAX_STATIONS 16
 #define CELL_MAX_OBSTACLES 64
 #define CELL_MAX_BENDS    32

@@ -33,4 +33,11 @@ void diag_print(const diag_t *d, FILE *f);
 /* Map byte offset off in buf to a 1-based line and column. */
 void diag_loc_from_offset(const char *buf, size_t off, int *line, int *col);
 
+/* The same for many offsets of one buffer: the cursor remembers the last
+ * position, so offsets in increasing order cost one pass over buf in all
+ * (a 100,000-frame export would otherwise be scanned once per frame). */
+typedef struct { const char *buf; size_t off; int line, col; } diag_cursor_t;
+void diag_cursor_init(diag_cursor_t *c, const char *buf);
+void diag_cursor_loc(diag_cursor_t *c, size_t off, int *line, int *col);
+
 #endif

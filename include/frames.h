@@ -34,6 +34,10 @@ typedef struct {
 int frames_load(frames_t *fr, const char *buf, size_t len, frames_format_t fmt,
                 const char *file, diag_t *d);
 
+/* A frame-table capacity that holds every frame of the export in buf: one
+ * per '{' or line, at most FRAMES_MAX (frames_load reports more). */
+int frames_cap_for(const char *buf, size_t len);
+
 /* The frame called name (case-insensitive, suffix-free), or NULL. */
 const frame_t *frames_find(const frames_t *fr, const char *name);
 
@@ -84,6 +88,7 @@ typedef struct {
     const char *file;
     void *tok;                 /* token array (owned, frames_jfree) */
     int ntok;
+    diag_cursor_t *cur;        /* location cursor over buf (owned) */
 } frames_jdoc_t;
 
 int frames_jparse(frames_jdoc_t *doc, const char *buf, size_t off, size_t end,

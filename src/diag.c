@@ -66,15 +66,39 @@ void diag_print(const diag_t *d, FILE *f)
 /* Line and column (1-based, bytes) of offset off in buf. */
 void diag_loc_from_offset(const char *buf, size_t off, int *line, int *col)
 {
-    int l = 1, c = 1;
-    for (size_t i = 0; i < off && buf[i]; i++) {
-        if (buf[i] == '\n') {
+    diag_cursor_t c;
+    diag_cursor_init(&c, buf);
+    diag_cursor_loc(&c, off, line, col);
+}
+
+/* Start a cursor at the beginning of buf. */
+void diag_cursor_init(diag_cursor_t *c, const char *buf)
+{
+    c->buf = buf;
+    c->off = 0;
+    c->line = 1;
+    c->col = 1;
+}
+
+/* Location of off, scanning on from the last position (or from the start
+ * when off lies before it). Stops early at a NUL byte, as before. */
+void diag_cursor_loc(diag_cursor_t *c, size_t off, int *line, int *col)
+{
+    if (off < c->off)
+        diag_cursor_init(c, c->buf);
+    size_t i = c->off;
+    int l = c->line, k = c->col;
+    for (; i < off && c->buf[i]; i++) {
+        if (c->buf[i] == '\n') {
             l++;
-            c = 1;
+            k = 1;
         } else {
-            c++;
+            k++;
         }
     }
+    c->off = i;
+    c->line = l;
+    c->col = k;
     *line = l;
-    *col = c;
+    *col = k;
 }

@@ -110,6 +110,15 @@ int frames_rot_problem(const mat3_t *r, char *msg, size_t cap)
     return 1;
 }
 
+/* Frames are JSON objects or CSV lines: count both, bounded. */
+int frames_cap_for(const char *buf, size_t len)
+{
+    size_t n = 16;
+    for (size_t i = 0; i < len && n < FRAMES_MAX; i++)
+        n += buf[i] == '{' || buf[i] == '\n';
+    return n < FRAMES_MAX ? (int)n : FRAMES_MAX;
+}
+
 /* ==== look-up and resolution ==== */
 
 /* First frame with the normalised name. */
@@ -267,7 +276,7 @@ int cell_load_file(cell_t *c, const char *path, diag_t *d)
     } else {
         frames_t fr;
         memset(&fr, 0, sizeof fr);
-        fr.cap = FRAMES_DEFAULT_CAP;
+        fr.cap = frames_cap_for(buf, len);
         fr.f = calloc((size_t)fr.cap, sizeof *fr.f);
         if (!fr.f) {
             free(buf);

@@ -375,6 +375,7 @@ int frames_jparse(frames_jdoc_t *doc, const char *buf, size_t off, size_t end, c
     doc->file = file;
     doc->tok = NULL;
     doc->ntok = 0;
+    doc->cur = NULL;
     if (end < off || end - off >= JLEN_MAX)
         return diag_error(d, file, 0, 0, "input too large (at most %u bytes)", JLEN_MAX); // [jsmn int offsets]
     if (end - off >= 3 && memcmp(buf + off, "\xEF\xBB\xBF", 3) == 0)
@@ -399,12 +400,20 @@ int frames_jparse(frames_jdoc_t *doc, const char *buf, size_t off, size_t end, c
     jsmntok_t *t = malloc((size_t)r * sizeof *t);
     if (!t)
         return diag_error(d, file, 0, 0, "out of memory (%d JSON tokens)", r); // [alloc failed]
+    diag_cursor_t *cur = malloc(sizeof *cur);
+    if (!cur) {
+        free(t);
+        return diag_error(d, file, 0, 0, "out of memory (JSON cursor)"); // [alloc failed]
+    }
+    diag_cursor_init(cur, buf);
     jsmn_init(&p);
     int r2 = jsmn_parse(&p, js, n, t, (unsigned)r);
     if (r2 < 0) {
         free(t);
+        free(cur);
         return syntax_error(buf, off, n, r2, p.pos, 2, file, d);
     }
+    doc->cur = cur;
     doc->tok = t;
     doc->ntok = r2;
     /* Offsets in tokens are relative to js; make them relative to buf. */
@@ -436,11 +445,13 @@ int frames_jparse(frames_jdoc_t *doc, const char *buf, size_t off, size_t end, c
     return 0;
 }
 
-/* Free the token array. */
+/* Free the token array and the location cursor. */
 void frames_jfree(frames_jdoc_t *doc)
 {
     free(doc->tok);
+    free(doc->cur);
     doc->tok = NULL;
+    doc->cur = NULL;
     doc->ntok = 0;
 }
 
@@ -500,7 +511,10 @@ size_t frames_jend(const frames_jdoc_t *doc, int i)
 /* Line and column of token i. */
 void frames_jloc(const frames_jdoc_t *doc, int i, int *line, int *col)
 {
-    loc_at(doc->buf, tstart(tk(doc, i)), line, col);
+    size_t off = tstart(tk(doc, i));
+    diag_cursor_loc(doc->cur, off, line, col);    /* tokens come in order: one pass */
+    if (*line == 1 && off >= 3 && memcmp(doc->buf, "\xEF\xBB\xBF", 3) == 0)
+        *col -= 3;
 }
 
 /* Error at token i. */
@@ -645,25 +659,42 @@ int frames_jget_str(const frames_jdoc_t *doc, int i, const char *what, char *out
     return 0;
 }
 
-/* Number value: type, range (finite) checks. */
-int frames_jget_num(const frames_jdoc_t *doc, int i, const char *what, double *v, diag_t *d)
+/* Number token i into *v without reporting: 0 ok, 1 not a number, 2 too
+ * long, 3 out of range. Messages are built only on failure (a large export
+ * has a million numbers). */
+static int num_quiet(const frames_jdoc_t *doc, int i, double *v)
 {
     const jsmntok_t *t = tk(doc, i);
     if (t->type != JSMN_PRIMITIVE || strchr("tfn", doc->buf[t->start]))
-        return frames_jerror(doc, d, i, "%s: expected a number, got %s", what,
-                             frames_jtypename(doc, i));
+        return 1;
     size_t n = (size_t)(t->end - t->start);
     char tmp[JNUM_MAX + 1];
     if (n > JNUM_MAX)
-        return frames_jerror(doc, d, i, "%s: number too long", what);
+        return 2;
     memcpy(tmp, doc->buf + t->start, n);
     tmp[n] = 0;
     errno = 0;
     double x = strtod(tmp, NULL);
     if (!isfinite(x) || (errno == ERANGE && fabs(x) > 1.0))
-        return frames_jerror(doc, d, i, "%s: number %s is out of range", what, tmp);
+        return 3;
     *v = x;
     return 0;
+}
+
+/* Number value: type, range (finite) checks. */
+int frames_jget_num(const frames_jdoc_t *doc, int i, const char *what, double *v, diag_t *d)
+{
+    int e = num_quiet(doc, i, v);
+    if (e == 0)
+        return 0;
+    const jsmntok_t *t = tk(doc, i);
+    if (e == 1)
+        return frames_jerror(doc, d, i, "%s: expected a number, got %s", what,
+                             frames_jtypename(doc, i));
+    if (e == 2)
+        return frames_jerror(doc, d, i, "%s: number too long", what);
+    return frames_jerror(doc, d, i, "%s: number %.*s is out of range", what,
+                         (int)(t->end - t->start), doc->buf + t->start);
 }
 
 /* Integer value (a number without fraction, within int). */
@@ -704,15 +735,17 @@ int frames_jget_nums(const frames_jdoc_t *doc, int i, const char *what, double *
     int bad = 0;
     char w[DIAG_MSG_LEN / 2];
     for (int k = 0, j = i + 1; k < n; k++, j++) {   /* elements are scalars when valid */
+        int nested = tk(doc, j)->type == JSMN_OBJECT || tk(doc, j)->type == JSMN_ARRAY;
+        if (!nested && num_quiet(doc, j, &v[k]) == 0)
+            continue;
         snprintf(w, sizeof w, "%s[%d]", what, k);
-        if (tk(doc, j)->type == JSMN_OBJECT || tk(doc, j)->type == JSMN_ARRAY) {
+        if (nested) {
             bad = frames_jerror(doc, d, j, "%s: expected a number, got %s", w,
                                 frames_jtypename(doc, j));
             j = frames_jnext(doc, j) - 1;
             continue;
         }
-        if (frames_jget_num(doc, j, w, &v[k], d))
-            bad = -1;
+        bad = frames_jget_num(doc, j, w, &v[k], d);
     }
     return bad;
 }

@@ -285,14 +285,14 @@ int main(int argc, char **argv)
     }
     frames_t fr;
     memset(&fr, 0, sizeof fr);
-    fbuf = calloc(FRAMES_DEFAULT_CAP, sizeof *fbuf);
+    fr.cap = frames_cap_for(in, len);
+    fbuf = calloc((size_t)fr.cap, sizeof *fbuf);
     if (!fbuf) {
         fprintf(stderr, "cadolp: error: out of memory\n");
         rc = 3;
         goto out;
     }
     fr.f = fbuf;
-    fr.cap = FRAMES_DEFAULT_CAP;
     if (o.units)
         fr.unit = !strcmp(o.units, "cm") ? 10.0 : !strcmp(o.units, "m") ? 1000.0
                 : !strcmp(o.units, "in") ? 25.4 : 1.0;
