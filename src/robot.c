@@ -63,6 +63,7 @@ int robot_model_get(const char *name, robot_model_t *out)
  * branch there would be mispredicted half of the time. */
 typedef double v2d __attribute__((vector_size(16)));
 typedef int64_t v2i __attribute__((vector_size(16)));
+typedef uint64_t v2u __attribute__((vector_size(16)));
 
 static inline v2d vpair(double a, double b)
 {
@@ -70,6 +71,9 @@ static inline v2d vpair(double a, double b)
     return r;
 }
 static inline v2d vb(double a) { return vpair(a, a); }
+/* A constant in both lanes: a compound literal, which the compiler keeps
+ * as one 16-byte constant (vb of a constant is built at run time). */
+#define VC(c) ((v2d){ (c), (c) })
 /* m ? a : b per lane, m all ones or all zeros */
 static inline v2d vsel(v2i m, v2d a, v2d b)
 {
@@ -90,21 +94,22 @@ static inline v2d vsqrt(v2d a) { return vpair(sqrt(a[0]), sqrt(a[1])); }
  * fdlibm's __kernel_sin/cos polynomials on [-pi/4, pi/4]. */
 static inline void vsincos_deg(v2d a, v2d *s, v2d *c)
 {
-    v2d kq = a * vb(1.0 / 90.0) + vb(ROUND_MAGIC);
-    v2i q = (v2i)kq & 3;            /* quadrant: low bits of the integer */
-    v2d x = (a - vb(90.0) * (kq - vb(ROUND_MAGIC))) * vb(VM_DEG);
+    v2d kq = a * VC(1.0 / 90.0) + VC(ROUND_MAGIC);
+    v2d x = (a - VC(90.0) * (kq - VC(ROUND_MAGIC))) * VC(VM_DEG);
     v2d z = x * x;
-    v2d sp = x + x * z * (vb(-1.66666666666666324348e-01) + z * (vb(8.33333333332248946124e-03)
-           + z * (vb(-1.98412698298579493134e-04) + z * (vb(2.75573137070700676789e-06)
-           + z * (vb(-2.50507602534068634195e-08) + z * vb(1.58969099521155010221e-10))))));
-    v2d cp = vb(1.0) - vb(0.5) * z + z * z * (vb(4.16666666666666019037e-02)
-           + z * (vb(-1.38888888888741095749e-03) + z * (vb(2.48015872894767294178e-05)
-           + z * (vb(-2.75573143513906633035e-07) + z * (vb(2.08757232129817482790e-09)
-           + z * vb(-1.13596475577881948265e-11))))));
-    /* quadrant q: (s, c) = (sp, cp), (cp, -sp), (-sp, -cp), (-cp, sp) */
-    v2i swap = -(q & 1);
-    *s = (v2d)((v2i)vsel(swap, cp, sp) ^ (((q >> 1) & 1) << 63));
-    *c = (v2d)((v2i)vsel(swap, sp, cp) ^ ((((q + 1) >> 1) & 1) << 63));
+    v2d sp = x + x * z * (VC(-1.66666666666666324348e-01) + z * (VC(8.33333333332248946124e-03)
+           + z * (VC(-1.98412698298579493134e-04) + z * (VC(2.75573137070700676789e-06)
+           + z * (VC(-2.50507602534068634195e-08) + z * VC(1.58969099521155010221e-10))))));
+    v2d cp = VC(1.0) - VC(0.5) * z + z * z * (VC(4.16666666666666019037e-02)
+           + z * (VC(-1.38888888888741095749e-03) + z * (VC(2.48015872894767294178e-05)
+           + z * (VC(-2.75573143513906633035e-07) + z * (VC(2.08757232129817482790e-09)
+           + z * VC(-1.13596475577881948265e-11))))));
+    /* quadrant q: (s, c) = (sp, cp), (cp, -sp), (-sp, -cp), (-cp, sp);
+     * unsigned lanes: SSE2 has logical but no 64-bit arithmetic shifts */
+    v2u q = (v2u)kq & 3;
+    v2i swap = -(v2i)(q & 1);
+    *s = (v2d)((v2u)vsel(swap, cp, sp) ^ ((q & 2) << 62));
+    *c = (v2d)((v2u)vsel(swap, sp, cp) ^ (((q + 1) & 2) << 62));
 }
 
 /* Scalar sin and cos of a degrees (lane 0). */
@@ -126,21 +131,21 @@ static inline v2d vatan2(v2d y, v2d x)
     v2d ax = vabs(x), ay = vabs(y);
     v2i sw = ax < ay;                               /* octant above 45 deg */
     v2d n = vsel(sw, ax, ay), d = vsel(sw, ay, ax);
-    v2i big = vb(TAN_PI_8) * d < n;
+    v2i big = VC(TAN_PI_8) * d < n;
     /* big: (n - d) / (n + d), else n / d; d = 0 (only atan2(0, 0)) -> 0 / 1 */
     v2d num = n - (v2d)((v2i)d & big);
-    v2d den = d + (v2d)((v2i)n & big) + (v2d)((v2i)vb(1.0) & (d == vb(0.0)));
+    v2d den = d + (v2d)((v2i)n & big) + (v2d)((v2i)VC(1.0) & (d == VC(0.0)));
     v2d t = num / den;
     v2d z = t * t, w = z * z;
-    v2d s1 = z * (vb(3.33333333333329318027e-01) + w * (vb(1.42857142725034663711e-01)
-           + w * (vb(9.09088713343650656196e-02) + w * (vb(6.66107313738753120669e-02)
-           + w * (vb(4.97687799461593236017e-02) + w * vb(1.62858201153657823623e-02))))));
-    v2d s2 = w * (vb(-1.99999999998764832476e-01) + w * (vb(-1.11111104054623557880e-01)
-           + w * (vb(-7.69187620504482999495e-02) + w * (vb(-5.83357013379057348645e-02)
-           + w * vb(-3.65315727442169155270e-02)))));
-    v2d r = (v2d)((v2i)vb(0.25 * VM_PI) & big) + (t - t * (s1 + s2));
-    r = vsel(sw, vb(0.5 * VM_PI) - r, r);
-    r = vsel(x < vb(0.0), vb(VM_PI) - r, r);
+    v2d s1 = z * (VC(3.33333333333329318027e-01) + w * (VC(1.42857142725034663711e-01)
+           + w * (VC(9.09088713343650656196e-02) + w * (VC(6.66107313738753120669e-02)
+           + w * (VC(4.97687799461593236017e-02) + w * VC(1.62858201153657823623e-02))))));
+    v2d s2 = w * (VC(-1.99999999998764832476e-01) + w * (VC(-1.11111104054623557880e-01)
+           + w * (VC(-7.69187620504482999495e-02) + w * (VC(-5.83357013379057348645e-02)
+           + w * VC(-3.65315727442169155270e-02)))));
+    v2d r = (v2d)((v2i)VC(0.25 * VM_PI) & big) + (t - t * (s1 + s2));
+    r = vsel(sw, VC(0.5 * VM_PI) - r, r);
+    r = vsel(x < VC(0.0), VC(VM_PI) - r, r);
     return (v2d)((v2i)r | ((v2i)y & (v2i){ INT64_MIN, INT64_MIN }));
 }
 
@@ -149,16 +154,15 @@ static inline double atan2_fast(double y, double x)
 {
     return vatan2(vb(y), vb(x))[0];
 }
-/* A constant in both lanes. */
-#define VC(c) ((v2d){ (c), (c) })
 
 /* Wrap degrees to (-180, 180] per lane for |a| < 1e12 (the IK's own
  * angles), -0 becoming 0; vm_wrap_deg without fmod and branches. */
 static inline v2d vwrap180(v2d a)
 {
-    a -= vb(360.0) * ((a * vb(1.0 / 360.0) + vb(ROUND_MAGIC)) - vb(ROUND_MAGIC));
-    a = vsel(a == vb(-180.0), vb(180.0), a);        /* [-180, 180] -> (-180, 180] */
-    return a + vb(0.0);
+    a -= VC(360.0) * ((a * VC(1.0 / 360.0) + VC(ROUND_MAGIC)) - VC(ROUND_MAGIC));
+    /* [-180, 180] -> (-180, 180]: -180 + 360 is exactly 180, and adding
+     * +0 elsewhere turns -0 into 0 */
+    return a + (v2d)((v2i)VC(360.0) & (a == VC(-180.0)));
 }
 
 /* Scalar wrap (lane 0). */
@@ -182,41 +186,49 @@ static inline double clamp_cos(double u)
 
 /* ==== forward kinematics ==== */
 
-/* Flange pose: sincos of the six opw angles, the rest is products. */
+/* Flange pose: sincos of the six opw angles, the rest is products. The
+ * first two columns of the rotation are computed as lane pairs, row by row;
+ * every entry keeps the order of operations of the plain products. */
 void robot_fk(const robot_model_t *m, const double q[ROBOT_NJ], xform_t *f)
 {
     v2d sa, ca, sb, cb, sc, cc;     /* the joints in pairs (S,L) (U,R) (B,T) */
     vsincos_deg(vpair(m->sign[0] * q[0] - m->offset[0], m->sign[1] * q[1] - m->offset[1]), &sa, &ca);
     vsincos_deg(vpair(m->sign[2] * q[2] - m->offset[2], m->sign[3] * q[3] - m->offset[3]), &sb, &cb);
     vsincos_deg(vpair(m->sign[4] * q[4] - m->offset[4], m->sign[5] * q[5] - m->offset[5]), &sc, &cc);
-    double s[ROBOT_NJ] = { sa[0], sa[1], sb[0], sb[1], sc[0], sc[1] };
-    double c[ROBOT_NJ] = { ca[0], ca[1], cb[0], cb[1], cc[0], cc[1] };
-    double s23 = s[1] * c[2] + c[1] * s[2], c23 = c[1] * c[2] - s[1] * s[2];
+    double s0 = sa[0], s1 = sa[1], s2 = sb[0], s3 = sb[1], s4 = sc[0], s5 = sc[1];
+    double c0 = ca[0], c1 = ca[1], c2 = cb[0], c3 = cb[1], c4 = cc[0], c5 = cc[1];
+    double s23 = s1 * c2 + c1 * s2, c23 = c1 * c2 - s1 * s2;
     /* wrist centre in the S frame, then the base frame */
-    double x1 = m->a1 + m->c2 * s[1] + m->c3 * s23 + m->a2 * c23;
-    double z1 = m->c2 * c[1] + m->c3 * c23 - m->a2 * s23;
+    double x1 = m->a1 + m->c2 * s1 + m->c3 * s23 + m->a2 * c23;
+    double z1 = m->c2 * c1 + m->c3 * c23 - m->a2 * s23;
     /* R_0c = Rz(t1) Ry(t23) */
-    double a00 = c[0] * c23, a01 = -s[0], a02 = c[0] * s23;
-    double a10 = s[0] * c23, a11 = c[0], a12 = s[0] * s23;
+    double a00 = c0 * c23, a01 = -s0, a02 = c0 * s23;
+    double a10 = s0 * c23, a11 = c0, a12 = s0 * s23;
     double a20 = -s23, /* a21 = 0 */ a22 = c23;
-    /* R_ce = Rz(t4) Ry(t5) Rz(t6) */
-    double b00 = c[3] * c[4] * c[5] - s[3] * s[5], b01 = -c[3] * c[4] * s[5] - s[3] * c[5];
-    double b02 = c[3] * s[4];
-    double b10 = s[3] * c[4] * c[5] + c[3] * s[5], b11 = -s[3] * c[4] * s[5] + c[3] * c[5];
-    double b12 = s[3] * s[4];
-    double b20 = -s[4] * c[5], b21 = s[4] * s[5], b22 = c[4];
+    /* R_ce = Rz(t4) Ry(t5) Rz(t6), rows as pairs (b_i0, b_i1) and b_i2:
+     * b00 = c3 c4 c5 - s3 s5, b01 = -c3 c4 s5 - s3 c5,
+     * b10 = s3 c4 c5 + c3 s5, b11 = -s3 c4 s5 + c3 c5, b20 = -s4 c5, b21 = s4 s5
+     * (negating a factor is exact, so (c3 c4)(-s5) is -c3 c4 s5) */
+    v2d cs5 = vpair(c5, -s5), sc5 = vpair(s5, c5);
+    v2d b0 = vb(c3 * c4) * cs5 - vb(s3) * sc5;
+    v2d b1 = vb(s3 * c4) * cs5 + vb(c3) * sc5;
+    v2d b2 = vb(s4) * vpair(-c5, s5);
+    double b02 = c3 * s4, b12 = s3 * s4, b22 = c4;
     double (*r)[3] = f->r.m;
-    r[0][0] = a00 * b00 + a01 * b10 + a02 * b20;
-    r[0][1] = a00 * b01 + a01 * b11 + a02 * b21;
+    v2d r0 = vb(a00) * b0 + vb(a01) * b1 + vb(a02) * b2;
+    v2d r1 = vb(a10) * b0 + vb(a11) * b1 + vb(a12) * b2;
+    v2d r2 = vb(a20) * b0 + vb(a22) * b2;
+    r[0][0] = r0[0];
+    r[0][1] = r0[1];
+    r[1][0] = r1[0];
+    r[1][1] = r1[1];
+    r[2][0] = r2[0];
+    r[2][1] = r2[1];
     r[0][2] = a00 * b02 + a01 * b12 + a02 * b22;
-    r[1][0] = a10 * b00 + a11 * b10 + a12 * b20;
-    r[1][1] = a10 * b01 + a11 * b11 + a12 * b21;
     r[1][2] = a10 * b02 + a11 * b12 + a12 * b22;
-    r[2][0] = a20 * b00 + a22 * b20;
-    r[2][1] = a20 * b01 + a22 * b21;
     r[2][2] = a20 * b02 + a22 * b22;
-    f->p.x = x1 * c[0] - m->b * s[0] + m->c4 * r[0][2];
-    f->p.y = x1 * s[0] + m->b * c[0] + m->c4 * r[1][2];
+    f->p.x = x1 * c0 - m->b * s0 + m->c4 * r[0][2];
+    f->p.y = x1 * s0 + m->b * c0 + m->c4 * r[1][2];
     f->p.z = z1 + m->c1 + m->c4 * r[2][2];
 }
 
@@ -274,65 +286,111 @@ int robot_limit_violation(const robot_model_t *m, const double q[ROBOT_NJ])
  * side. */
 #define LIM_EPS 1e-9
 
-/* One joint's limits prepared for the IK: the limits widened by LIM_EPS,
- * and how many 360-degree neighbours of a base angle in (-180, 180] can lie
- * inside them. */
+/* The joint limits prepared for the IK, per joint j: the limits, the
+ * limits widened by LIM_EPS, and how many 360-degree neighbours of a base
+ * angle in (-180, 180] can lie inside them. */
 typedef struct {
-    double lo, hi, loe, hie;
-    int kind;           /* 0: only the base; 1: base and +-360; 2: a loop */
-} jlim_t;
+    double lo[ROBOT_NJ], hi[ROBOT_NJ], loe[ROBOT_NJ], hie[ROBOT_NJ];
+    int64_t kind[ROBOT_NJ];     /* 0: only the base; 1: base and +-360; 2: a loop */
+} lims_t;
 
-/* Prepare the limits of model m. */
-static void lims_init(const robot_model_t *m, jlim_t l[ROBOT_NJ])
+/* Store a lane pair at q[0], q[1] (unaligned). */
+static inline void put2(double *q, v2d a)
 {
-    for (int j = 0; j < ROBOT_NJ; j++) {
-        double lo = m->lim_lo[j], hi = m->lim_hi[j];
-        l[j].lo = lo;
-        l[j].hi = hi;
-        l[j].loe = lo - LIM_EPS;
-        l[j].hie = hi + LIM_EPS;
-        l[j].kind = lo < -540.0 + LIM_EPS || hi > 540.0 - LIM_EPS ? 2
-                  : lo < -180.0 + LIM_EPS || hi > 180.0 - LIM_EPS ? 1 : 0;
+    memcpy(q, &a, sizeof a);
+}
+
+/* 1 when limits lo, hi reach within LIM_EPS of +-180 (kind 1 or 2). */
+static inline int64_t lim_wide(double lo, double hi)
+{
+    return (lo < -180.0 + LIM_EPS) | (hi > 180.0 - LIM_EPS);
+}
+
+/* The kind of limits lo, hi (see lims_t): the sum of two tests, the
+ * second implying the first. */
+static inline int64_t lim_kind(double lo, double hi)
+{
+    return lim_wide(lo, hi) + ((lo < -540.0 + LIM_EPS) | (hi > 540.0 - LIM_EPS));
+}
+
+/* Prepare the limits of model m; returns the largest kind of S, L, U and
+ * B: 0 the usual arm (one value each, tested without a list), 1 limits
+ * reaching +-180 (a neighbour only at the edge, as on a +-180 box), 2 wider
+ * (the general lists). */
+static inline int lims_init(const robot_model_t *m, lims_t *l)
+{
+    const double *lo = m->lim_lo, *hi = m->lim_hi;
+    for (int j = 0; j < ROBOT_NJ; j += 2) {
+        v2d vlo = vpair(lo[j], lo[j + 1]), vhi = vpair(hi[j], hi[j + 1]);
+        put2(l->lo + j, vlo);
+        put2(l->hi + j, vhi);
+        put2(l->loe + j, vlo - VC(LIM_EPS));
+        put2(l->hie + j, vhi + VC(LIM_EPS));
     }
+    int64_t wide = lim_wide(lo[0], hi[0]) | lim_wide(lo[1], hi[1]) | lim_wide(lo[2], hi[2])
+                 | lim_wide(lo[4], hi[4]);
+    l->kind[0] = l->kind[1] = l->kind[2] = l->kind[4] = 0;
+    if (wide)
+        for (int j = 0; j < 5; j++)
+            l->kind[j] = lim_kind(lo[j], hi[j]);
+    l->kind[3] = lim_kind(lo[3], hi[3]);
+    l->kind[5] = lim_kind(lo[5], hi[5]);
+    int64_t k = l->kind[0] | l->kind[1] | l->kind[2] | l->kind[4];
+    return k > 1 ? 2 : (int)k;
 }
 
-/* Snap v onto [lo, hi] (maxsd, minsd). */
-static inline double snap(double v, const jlim_t *l)
+/* Snap v onto the limits of joint j (maxsd, minsd). */
+static inline double snap(double v, const lims_t *l, int j)
 {
-    v = v > l->lo ? v : l->lo;
-    return v < l->hi ? v : l->hi;
+    v = v > l->lo[j] ? v : l->lo[j];
+    return v < l->hi[j] ? v : l->hi[j];
 }
 
-/* The values base + k*360 inside limits l (base in (-180, 180]), snapped
- * onto [lo, hi]; at most 4 (limits spanning more than three turns lose the
- * highest). Returns how many. */
-static inline int cands(double base, const jlim_t *l, double out[4])
+/* snap per lane */
+static inline v2d vsnap(v2d v, const lims_t *l, int j)
 {
-    if (l->kind == 0) {             /* the usual joint: one test */
-        out[0] = snap(base, l);
-        return (base >= l->loe) & (base <= l->hie);
+    v = vsel(v > vb(l->lo[j]), v, vb(l->lo[j]));
+    return vsel(v < vb(l->hi[j]), v, vb(l->hi[j]));
+}
+
+/* The values base + k*360 inside the limits of joint j (base in
+ * (-180, 180]), snapped onto [lo, hi]; at most 4 (limits spanning more
+ * than three turns lose the highest). Returns how many. */
+static inline int cands(double base, const lims_t *l, int j, double out[4])
+{
+    if (l->kind[j] == 0) {          /* the usual joint: one test */
+        out[0] = snap(base, l, j);
+        return (base >= l->loe[j]) & (base <= l->hie[j]);
     }
     int n = 0;
-    if (l->kind == 1) {
-        out[0] = snap(base - 360.0, l);
-        n = base - 360.0 >= l->loe;
-        out[n] = snap(base, l);
-        n += (base >= l->loe) & (base <= l->hie);
-        out[n] = snap(base + 360.0, l);
-        n += base + 360.0 <= l->hie;
+    if (l->kind[j] == 1) {
+        out[0] = snap(base - 360.0, l, j);
+        n = base - 360.0 >= l->loe[j];
+        out[n] = snap(base, l, j);
+        n += (base >= l->loe[j]) & (base <= l->hie[j]);
+        out[n] = snap(base + 360.0, l, j);
+        n += base + 360.0 <= l->hie[j];
         return n;
     }
-    double v = base - 360.0 * (double)(long)((base - l->lo) / 360.0 + 1.0);
-    for (; v <= l->hie && n < 4; v += 360.0)
-        if (v >= l->loe)
-            out[n++] = snap(v, l);
+    double v = base - 360.0 * (double)(long)((base - l->lo[j]) / 360.0 + 1.0);
+    for (; v <= l->hie[j] && n < 4; v += 360.0)
+        if (v >= l->loe[j])
+            out[n++] = snap(v, l, j);
     return n;
 }
 
-/* Per lane: all ones when a lies within limits l (widened by LIM_EPS). */
-static inline v2i vin(v2d a, const jlim_t *l)
+/* Per lane: all ones when a + 360 or a - 360 lies within the limits of
+ * joint j (widened by LIM_EPS); never for a joint of kind 0. */
+static inline v2i vnb(v2d a, const lims_t *l, int j)
 {
-    return (a >= vb(l->loe)) & (a <= vb(l->hie));
+    return (a - VC(360.0) >= vb(l->loe[j])) | (a + VC(360.0) <= vb(l->hie[j]));
+}
+
+/* Per lane: all ones when a lies within the limits of joint j (widened by
+ * LIM_EPS). */
+static inline v2i vin(v2d a, const lims_t *l, int j)
+{
+    return (a >= vb(l->loe[j])) & (a <= vb(l->hie[j]));
 }
 
 /* ==== inverse kinematics ==== */
@@ -372,6 +430,73 @@ static int emit(const cset_t *c, double sols[ROBOT_IK_MAX][ROBOT_NJ], int n)
     return n;
 }
 
+/* Append the rows (S, L, U, R, B, T) of a branch whose S, L, U and B have
+ * one value each (sl = S, L), for every candidate of R and T, R outer and T
+ * fastest (the order of emit); returns the new count, at most
+ * ROBOT_IK_MAX. T with at most one neighbour each side (kind 0 or 1) is
+ * written without branches: all three rows are stored and the count moves
+ * on past the valid ones, as cands() fills its list. */
+static inline int emit_rt(double sols[ROBOT_IK_MAX][ROBOT_NJ], int n, v2d sl, double u,
+                          double b, double rbase, double tbase, const lims_t *l)
+{
+    double rv[4], tv[4];
+    int nr = cands(rbase, l, 3, rv);
+    if (l->kind[5] == 2) {
+        int nt = cands(tbase, l, 5, tv);
+        for (int i = 0; i < nr; i++)
+            for (int k = 0; k < nt; k++) {
+                if (n >= ROBOT_IK_MAX)
+                    return n;       // [capacity: ROBOT_IK_MAX]
+                double *q = sols[n++];
+                put2(q, sl);
+                put2(q + 2, vpair(u, rv[i]));
+                put2(q + 4, vpair(b, tv[k]));
+            }
+        return n;
+    }
+    /* T - 360, T, T + 360 and whether each is inside */
+    int k1 = l->kind[5] == 1;
+    double tl = tbase - 360.0, th = tbase + 360.0;
+    int okl = (tl >= l->loe[5]) & k1, okh = (th <= l->hie[5]) & k1;
+    int okm = (tbase >= l->loe[5]) & (tbase <= l->hie[5]);
+    v2d bl = vpair(b, snap(tl, l, 5)), bm = vpair(b, snap(tbase, l, 5));
+    v2d bh = vpair(b, snap(th, l, 5));
+    for (int i = 0; i < nr; i++) {
+        v2d ur = vpair(u, rv[i]);
+        if (n <= ROBOT_IK_MAX - 3) {
+            double *q = sols[n];
+            put2(q, sl);
+            put2(q + 2, ur);
+            put2(q + 4, bl);
+            n += okl;
+            q = sols[n];
+            put2(q, sl);
+            put2(q + 2, ur);
+            put2(q + 4, bm);
+            n += okm;
+            q = sols[n];
+            put2(q, sl);
+            put2(q + 2, ur);
+            put2(q + 4, bh);
+            n += okh;
+            continue;
+        }
+        const v2d *bt[3] = { &bl, &bm, &bh };
+        const int ok[3] = { okl, okm, okh };
+        for (int k = 0; k < 3; k++) {
+            if (!ok[k])
+                continue;
+            if (n >= ROBOT_IK_MAX)
+                return n;           // [capacity: ROBOT_IK_MAX]
+            double *q = sols[n++];
+            put2(q, sl);
+            put2(q + 2, ur);
+            put2(q + 4, *bt[k]);
+        }
+    }
+    return n;
+}
+
 /* Every solution inside the limits, in the order: side (S from the wrist
  * centre, then S + 180), arm (upper before lower, opw i/ii and iii/iv),
  * wrist (t5 >= 0 first, then the flipped form), 360-degree equivalents
@@ -384,13 +509,14 @@ static int ik_solve(const robot_model_t *m, const xform_t *f, const double *qref
                     double sols[ROBOT_IK_MAX][ROBOT_NJ])
 {
     const double (*r)[3] = f->r.m;
-    for (int i = 0; i < 3; i++)
-        if (!isfinite(r[i][0] + r[i][1] + r[i][2]))
-            return 0;               // [NaN or infinite pose]
-    if (!isfinite(f->p.x + f->p.y + f->p.z))
-        return 0;
-    jlim_t lim[ROBOT_NJ];
-    lims_init(m, lim);
+    /* the sums as before (a sum that overflows rejects the pose), tested
+     * together: one branch */
+    if (!(isfinite(r[0][0] + r[0][1] + r[0][2]) & isfinite(r[1][0] + r[1][1] + r[1][2])
+          & isfinite(r[2][0] + r[2][1] + r[2][2]) & isfinite(f->p.x + f->p.y + f->p.z)))
+        return 0;                   // [NaN or infinite pose]
+    lims_t lim;
+    /* the usual arm: only R and T can have 360-degree equivalents */
+    int mode = lims_init(m, &lim);
     /* q = (theta + offset) * sign in degrees: q = theta_rad * ks + kb */
     double ks[ROBOT_NJ], kb[ROBOT_NJ];
     for (int j = 0; j < ROBOT_NJ; j++) {
@@ -435,29 +561,33 @@ static int ik_solve(const robot_model_t *m, const xform_t *f, const double *qref
     double tz = cz - m->c1;
     double k2 = m->a2 * m->a2 + m->c3 * m->c3, k = sqrt(k2), c2sq = m->c2 * m->c2;
     double psi = psi_t1[0], spsi = m->a2 / k, cpsi = m->c3 / k;
+    double c2k = 2.0 * m->c2 * k;
     double t4ref = (m->sign[3] * (qref ? qref[3] : 0.0) - m->offset[3]) * VM_DEG;
     /* the angle of the wrist centre seen from the L axis, both sides */
     v2d gams = vatan2(vpair(nx1, nx1 + 2.0 * m->a1), vb(tz));
     cset_t cs;
     int n = 0;
-    /* the usual arm: only R and T can have 360-degree equivalents */
-    int fast = (lim[0].kind | lim[1].kind | lim[2].kind | lim[4].kind) == 0;
     for (int side = 0; side < 2; side++) {
-        cs.n[0] = cands(wrap180(t1[side] * ks[0] + kb[0]), &lim[0], cs.v[0]);
+        cs.n[0] = cands(wrap180(t1[side] * ks[0] + kb[0]), &lim, 0, cs.v[0]);
         if (cs.n[0] == 0)
             continue;               // [S outside its limits]
-        /* L and U: the triangle L axis - elbow - wrist centre (opw) */
+        /* L and U: the triangle L axis - elbow - wrist centre (opw); the
+         * two cosines as one lane pair (u2, u3) */
         double nx = side == 0 ? nx1 : nx1 + 2.0 * m->a1;
         double d2 = nx * nx + tz * tz, d = sqrt(d2);
-        double u2 = clamp_cos((d2 + c2sq - k2) / (2.0 * d * m->c2));
-        double u3 = clamp_cos((d2 - c2sq - k2) / (2.0 * m->c2 * k));
+        v2d uq = vpair(d2 + c2sq - k2, d2 - c2sq - k2) / vpair(2.0 * d * m->c2, c2k);
+        double u2 = clamp_cos(uq[0]);
+        double u3 = clamp_cos(uq[1]);
         if (!(fabs(u2) <= 1.0) || !(fabs(u3) <= 1.0))
             continue;               // [out of reach]
-        double v2 = sqrt((1.0 - u2) * (1.0 + u2)), v3 = sqrt((1.0 - u3) * (1.0 + u3));
-        v2d acs = vatan2(vpair(v3, v2), vpair(u3, u2));   /* acos(u3), acos(u2) */
+        v2d u32 = vpair(u3, u2);
+        v2d v32 = vsqrt((VC(1.0) - u32) * (VC(1.0) + u32));
+        double v3 = v32[0], v2 = v32[1];
+        v2d acs = vatan2(v32, u32);                 /* acos(u3), acos(u2) */
         double a_u = acs[0], a_el = acs[1];
         double gam = gams[side];
-        double sg = nx / d, cg = tz / d, sgn = side == 0 ? 1.0 : -1.0, sb = sgn * sg;
+        v2d sgcg = vpair(nx, tz) / vb(d);
+        double sg = sgcg[0], cg = sgcg[1], sgn = side == 0 ? 1.0 : -1.0, sb = sgn * sg;
         /* Both arms are computed at once, as the two lanes, and with their
          * wrists before any limit test: independent chains keep the
          * pipeline full, where a test after each step would wait for it
@@ -503,48 +633,71 @@ static int ik_solve(const robot_model_t *m, const xform_t *f, const double *qref
         v2d qt = vwrap180(t6 * vb(ks[5]) + vb(kb[5]));
         /* the flipped wrist (t4 + pi, -t5, t6 - pi) moves R and T by 180 */
         v2d qb1 = vwrap180(qbb + vb(kb[4])), qb2 = vwrap180(vb(kb[4]) - qbb);
-        v2d qr2 = vwrap180(qr + vb(180.0)), qt2 = vwrap180(qt + vb(180.0));
+        v2d qr2 = vwrap180(qr + VC(180.0)), qt2 = vwrap180(qt + VC(180.0));
         /* A straight elbow (v2 = v3 = 0) makes the two arms one. */
         int ne = v2 == 0.0 && v3 == 0.0 ? 1 : 2;
-        if (fast) {
+        if (mode == 0) {
             /* S, L, U, B have one value each: test both lanes at once and
              * list only the values of R and T */
-            v2i ok1 = vin(ql, &lim[1]) & vin(qu, &lim[2]);
-            v2i okb[2] = { ok1 & vin(qb1, &lim[4]), ok1 & vin(qb2, &lim[4]) };
+            v2i ok1 = vin(ql, &lim, 1) & vin(qu, &lim, 2);
+            v2i oka = ok1 & vin(qb1, &lim, 4), okb = ok1 & vin(qb2, &lim, 4);
+            v2d sl = vsnap(ql, &lim, 1), su = vsnap(qu, &lim, 2);
+            v2d sb1 = vsnap(qb1, &lim, 4), sb2 = vsnap(qb2, &lim, 4);
             double qs = cs.v[0][0];
-            for (int e = 0; e < ne; e++)
-                for (int w = 0; w < 2; w++) {
-                    if (!okb[w][e])
-                        continue;   // [L, U or B outside its limits]
-                    double rv[4], tv[4];
-                    int nr = cands(w ? qr2[e] : qr[e], &lim[3], rv);
-                    int nt = cands(w ? qt2[e] : qt[e], &lim[5], tv);
-                    double ql1 = snap(ql[e], &lim[1]), qu1 = snap(qu[e], &lim[2]);
-                    double qb = snap(w ? qb2[e] : qb1[e], &lim[4]);
-                    for (int i = 0; i < nr; i++)
-                        for (int it = 0; it < nt && n < ROBOT_IK_MAX; it++) {
-                            double *q = sols[n++];
-                            q[0] = qs;
-                            q[1] = ql1;
-                            q[2] = qu1;
-                            q[3] = rv[i];
-                            q[4] = qb;
-                            q[5] = tv[it];
-                        }
-                }
+            for (int e = 0; e < ne; e++) {
+                v2d pl = vpair(qs, sl[e]);
+                if (oka[e])         // [L, U or B outside its limits: skipped]
+                    n = emit_rt(sols, n, pl, su[e], sb1[e], qr[e], qt[e], &lim);
+                if (okb[e])
+                    n = emit_rt(sols, n, pl, su[e], sb2[e], qr2[e], qt2[e], &lim);
+            }
             continue;
         }
+        /* Per branch (arm e, wrist w): "in" when the base values of L, U
+         * and B lie inside their limits, "nb" when a 360-degree neighbour
+         * of one of them does (kind 1 only). In and no neighbour, with one
+         * S (the usual case), is a branch of one value each: only R and T
+         * are listed. Neither in nor a neighbour: no solution. Otherwise
+         * (and for kind 2) the branch takes the general lists. The same
+         * as the block above, which is the HP6's and kept apart for speed. */
+        v2i in1 = vin(ql, &lim, 1) & vin(qu, &lim, 2);
+        v2i ina = in1 & vin(qb1, &lim, 4), inb = in1 & vin(qb2, &lim, 4);
+        v2i nba = { 0, 0 }, nbb = { 0, 0 };
+        if (mode == 1) {
+            v2i nb1 = vnb(ql, &lim, 1) | vnb(qu, &lim, 2);
+            nba = nb1 | vnb(qb1, &lim, 4);
+            nbb = nb1 | vnb(qb2, &lim, 4);
+        }
+        v2d sl = vsnap(ql, &lim, 1), su = vsnap(qu, &lim, 2);
+        v2d sb1 = vsnap(qb1, &lim, 4), sb2 = vsnap(qb2, &lim, 4);
+        int s1v = cs.n[0] == 1;
         for (int e = 0; e < ne; e++) {
-            cs.n[1] = cands(ql[e], &lim[1], cs.v[1]);
-            cs.n[2] = cands(qu[e], &lim[2], cs.v[2]);
-            if (cs.n[1] * cs.n[2] == 0)
-                continue;           // [L or U outside its limits]
+            v2d pl = vpair(cs.v[0][0], sl[e]);
             for (int w = 0; w < 2; w++) {
-                cs.n[4] = cands(w ? qb2[e] : qb1[e], &lim[4], cs.v[4]);
-                if (cs.n[4] == 0)
-                    continue;       // [B outside its limits]
-                cs.n[3] = cands(w ? qr2[e] : qr[e], &lim[3], cs.v[3]);
-                cs.n[5] = cands(w ? qt2[e] : qt[e], &lim[5], cs.v[5]);
+                double rb = w ? qr2[e] : qr[e], tb = w ? qt2[e] : qt[e];
+                if (mode == 1) {
+                    int in = (int)((w ? inb : ina)[e] & 1), nb = (int)((w ? nbb : nba)[e] & 1);
+                    if (in & !nb & s1v) {
+                        n = emit_rt(sols, n, pl, su[e], w ? sb2[e] : sb1[e], rb, tb, &lim);
+                        continue;
+                    }
+                    if (!in & !nb)
+                        continue;   // [L, U or B outside its limits]
+                }
+                cs.n[1] = cands(ql[e], &lim, 1, cs.v[1]);
+                cs.n[2] = cands(qu[e], &lim, 2, cs.v[2]);
+                cs.n[4] = cands(w ? qb2[e] : qb1[e], &lim, 4, cs.v[4]);
+                if (cs.n[1] * cs.n[2] * cs.n[4] == 0)
+                    continue;       // [L, U or B outside its limits]
+                if ((cs.n[0] & cs.n[1] & cs.n[2] & cs.n[4]) == 1
+                    && cs.n[0] + cs.n[1] + cs.n[2] + cs.n[4] == 4) {
+                    /* one value each */
+                    n = emit_rt(sols, n, vpair(cs.v[0][0], cs.v[1][0]), cs.v[2][0], cs.v[4][0],
+                                rb, tb, &lim);
+                    continue;
+                }
+                cs.n[3] = cands(rb, &lim, 3, cs.v[3]);
+                cs.n[5] = cands(tb, &lim, 5, cs.v[5]);
                 n = emit(&cs, sols, n);
             }
         }
@@ -559,29 +712,22 @@ int robot_ik(const robot_model_t *m, const xform_t *flange,
     return ik_solve(m, flange, NULL, sols);
 }
 
-/* Distance of two joint vectors: the time of the slowest joint (max of
- * |dq|/vmax), ties broken by the weighted sum of squares. */
-static void joint_dist(const robot_model_t *m, const double *a, const double *b,
-                       double *dmax, double *dsum)
-{
-    *dmax = 0.0;
-    *dsum = 0.0;
-    for (int j = 0; j < ROBOT_NJ; j++) {
-        double v = m->vmax[j] > 0.0 ? m->vmax[j] : 1.0;
-        double d = fabs(a[j] - b[j]) / v;
-        if (d > *dmax)
-            *dmax = d;
-        *dsum += d * d;
-    }
-}
-
 /* Index of the solution nearest qref among sols[0..n) whose flags equal c
- * (c NULL: any); -1 when none. */
+ * (c NULL: any); -1 when none. The distance of two joint vectors is the
+ * time of the slowest joint (max of |dq|/vmax), ties broken by the
+ * weighted sum of squares (summed in joint order). The divisions run on
+ * lane pairs; the maximum ignores NaN as a compare-and-keep loop does. */
 static int pick(const robot_model_t *m, double sols[][ROBOT_NJ], int n,
                 const robot_conf_t *c, const double *qref)
 {
     static const double zero[ROBOT_NJ] = { 0 };
     const double *ref = qref ? qref : zero;
+    v2d v[3], rf[3];
+    for (int p = 0; p < 3; p++) {
+        double v0 = m->vmax[2 * p], v1 = m->vmax[2 * p + 1];
+        v[p] = vpair(v0 > 0.0 ? v0 : 1.0, v1 > 0.0 ? v1 : 1.0);
+        rf[p] = vpair(ref[2 * p], ref[2 * p + 1]);
+    }
     int best = -1;
     double bmax = 0.0, bsum = 0.0;
     for (int i = 0; i < n; i++) {
@@ -591,8 +737,19 @@ static int pick(const robot_model_t *m, double sols[][ROBOT_NJ], int n,
             if (memcmp(ci.f, c->f, sizeof ci.f) != 0)
                 continue;
         }
-        double dmax, dsum;
-        joint_dist(m, sols[i], ref, &dmax, &dsum);
+        const double *a = sols[i];
+        v2d d0 = vabs(vpair(a[0], a[1]) - rf[0]) / v[0];
+        v2d d1 = vabs(vpair(a[2], a[3]) - rf[1]) / v[1];
+        v2d d2 = vabs(vpair(a[4], a[5]) - rf[2]) / v[2];
+        v2d q0 = d0 * d0, q1 = d1 * d1, q2 = d2 * d2;
+        double dmax = 0.0;
+        dmax = d0[0] > dmax ? d0[0] : dmax;
+        dmax = d0[1] > dmax ? d0[1] : dmax;
+        dmax = d1[0] > dmax ? d1[0] : dmax;
+        dmax = d1[1] > dmax ? d1[1] : dmax;
+        dmax = d2[0] > dmax ? d2[0] : dmax;
+        dmax = d2[1] > dmax ? d2[1] : dmax;
+        double dsum = 0.0 + q0[0] + q0[1] + q1[0] + q1[1] + q2[0] + q2[1];
         if (best < 0 || dmax < bmax - 1e-12 || (dmax <= bmax + 1e-12 && dsum < bsum)) {
             best = i;
             bmax = dmax;

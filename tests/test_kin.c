@@ -589,6 +589,141 @@ static int test_limit_violation(void)
     return 0;
 }
 
+/* ==== the solver against a plain reference ==== */
+
+/* The joint values base + k*360 inside limits [lo, hi] (each widened by
+ * 1e-9 deg and snapped onto it), ascending. */
+static int ref_cands(double base, double lo, double hi, double out[8])
+{
+    int n = 0;
+    for (int k = -3; k <= 3; k++) {
+        double v = base + 360.0 * k;
+        if (v >= lo - 1e-9 && v <= hi + 1e-9 && n < 8)
+            out[n++] = fmin(fmax(v, lo), hi);
+    }
+    return n;
+}
+
+/* Every solution of an opw arm with b = 0 as doc/kinematics.md describes
+ * it (order, singular choices, limits), written plainly: libm's
+ * trigonometry, one branch at a time, candidates by a loop over turns. */
+static int ref_ik(const robot_model_t *m, const xform_t *f, double sols[ROBOT_IK_MAX][6])
+{
+    const double (*r)[3] = f->r.m;
+    double cx = f->p.x - m->c4 * r[0][2], cy = f->p.y - m->c4 * r[1][2];
+    double cz = f->p.z - m->c4 * r[2][2];
+    double rho = hypot(cx, cy), tz = cz - m->c1;
+    double k = hypot(m->a2, m->c3), psi = atan2(m->a2, m->c3);
+    double t4ref = (0.0 - m->offset[3]) * VM_DEG;
+    int n = 0;
+    for (int side = 0; side < 2; side++) {
+        double t1 = rho < 1e-9 ? -m->offset[0] * m->sign[0] * VM_DEG : atan2(cy, cx);
+        double nx = rho - m->a1;
+        if (side == 1) {
+            t1 -= VM_PI;
+            nx = rho + m->a1;
+        }
+        double d2 = nx * nx + tz * tz, d = sqrt(d2);
+        double u2 = (d2 + m->c2 * m->c2 - k * k) / (2.0 * d * m->c2);
+        double u3 = (d2 - m->c2 * m->c2 - k * k) / (2.0 * m->c2 * k);
+        if (fabs(u2) > 1.0 + 1e-12 || fabs(u3) > 1.0 + 1e-12)
+            continue;
+        if (fabs(u2) >= 1.0 - 1e-12)
+            u2 = u2 > 0.0 ? 1.0 : -1.0;
+        if (fabs(u3) >= 1.0 - 1e-12)
+            u3 = u3 > 0.0 ? 1.0 : -1.0;
+        double gam = atan2(nx, tz), sgn = side == 0 ? 1.0 : -1.0;
+        int straight = fabs(u2) == 1.0 && fabs(u3) == 1.0;
+        for (int arm = 0; arm < (straight ? 1 : 2); arm++) {
+            double e = arm == 0 ? -1.0 : 1.0;
+            double t2 = sgn * gam + e * acos(u2), t3 = -e * acos(u3) - psi;
+            mat3_t rz = vm_rotz(t1), ry = vm_roty(t2 + t3);
+            mat3_t r0c = vm_mat3_mul(&rz, &ry), r0ct = vm_mat3_transpose(&r0c);
+            mat3_t w = vm_mat3_mul(&r0ct, &f->r);
+            double (*q)[3] = w.m;
+            double s5 = hypot(q[0][2], q[1][2]);
+            double t5 = atan2(s5, q[2][2]);
+            double t4 = s5 <= 1e-10 ? t4ref : atan2(q[1][2], q[0][2]);
+            double t6 = q[2][2] >= 0.0 ? atan2(q[1][0] - q[0][1], q[0][0] + q[1][1]) - t4
+                                       : t4 - atan2(-(q[0][1] + q[1][0]), q[1][1] - q[0][0]);
+            for (int flip = 0; flip < 2; flip++) {
+                double th[6] = { t1, t2, t3, t4 + flip * VM_PI, flip ? -t5 : t5, t6 + flip * VM_PI };
+                double c[6][8];
+                int nc[6], total = 1;
+                for (int j = 0; j < 6; j++) {
+                    double qj = vm_wrap_deg((th[j] / VM_DEG + m->offset[j]) * m->sign[j]);
+                    nc[j] = ref_cands(qj, m->lim_lo[j], m->lim_hi[j], c[j]);
+                    total *= nc[j];
+                }
+                for (int i = 0; i < total && n < ROBOT_IK_MAX; i++) {
+                    int rest = i;
+                    for (int j = 5; j >= 0; j--) {   /* T fastest */
+                        sols[n][j] = c[j][rest % nc[j]];
+                        rest /= nc[j];
+                    }
+                    n++;
+                }
+            }
+        }
+    }
+    return n;
+}
+
+/* 100 000 poses, a quarter of them at or near a singularity (straight or
+ * almost straight wrist, straight elbow, wrist centre on the S axis), on
+ * the HP6 and on the +-180 limit box: robot_ik gives the reference's
+ * solutions in its order. S, L, U, B agree within 1e-9 deg; R and T, which
+ * alone are ill-conditioned by 1 / sin(B) near a straight wrist, within
+ * 1e-9 + 1e-10 / |sin B| deg; the poses within 1e-7 mm and 1e-9 rad. */
+static int test_ik_reference(void)
+{
+    robot_model_t hp = hp6(), wide = hp6();
+    for (int j = 0; j < 5; j++) {
+        wide.lim_lo[j] = -180.0;
+        wide.lim_hi[j] = 180.0;
+    }
+    static const double tiny_b[] = { 0.0, 1e-7, -1e-6, 1e-4, 0.01 };
+    double ustar = atan2(635.0, 155.0) / VM_DEG;
+    unsigned long long seed = 0xD1B54A32D192ED03ULL;
+    long total = 0, bad = 0;
+    for (int t = 0; t < 100000; t++) {
+        const robot_model_t *m = t & 1 ? &wide : &hp;
+        double q[6];
+        random_joints(m, &seed, q);
+        int kind = t % 16;
+        if (kind == 1 || kind == 2) {
+            q[4] = tiny_b[(t / 16) % 5];
+        } else if (kind == 3) {
+            q[2] = ustar;
+        }
+        xform_t f;
+        robot_fk(m, q, &f);
+        if (kind == 4) {        /* flange up above the base: centre on the S axis */
+            double p[6] = { 0, 0, 300 + 700 * rnd(&seed), 0, 0, 360 * rnd(&seed) - 180 };
+            f = vm_xf_from_pose(p);
+        }
+        double a[ROBOT_IK_MAX][6], b[ROBOT_IK_MAX][6];
+        int na = robot_ik(m, &f, a), nb = ref_ik(m, &f, b);
+        total += na;
+        int ok = na == nb;
+        for (int k = 0; k < na && ok; k++) {
+            /* R and T alone are ill-conditioned by 1 / sin(B) */
+            double rt_tol = 1e-9 + 1e-10 / fmax(fabs(sin(a[k][4] * VM_DEG)), 1e-12);
+            for (int j = 0; j < 6; j++)
+                ok &= fabs(a[k][j] - b[k][j]) <= (j == 3 || j == 5 ? rt_tol : 1e-9);
+            xform_t ga, gb;
+            robot_fk(m, a[k], &ga);
+            robot_fk(m, b[k], &gb);
+            ok &= pos_err(&ga, &gb) < 1e-7 && rot_err(&ga, &gb) < 1e-9;
+        }
+        if (!ok && bad++ < 5)
+            fprintf(stderr, "reference pose %d: %d solutions, reference %d\n", t, na, nb);
+    }
+    CHECK(bad == 0);
+    CHECK(total > 100000L * 6);   /* about 8 per pose: the comparison is not empty */
+    return 0;
+}
+
 /* ==== command line functions ==== */
 
 /* A cell with the HP6 and a tool-down home, built by hand. */
@@ -723,6 +858,7 @@ int main(void)
     RUN(test_ik_elbow_singular);
     RUN(test_conf);
     RUN(test_limit_violation);
+    RUN(test_ik_reference);
     RUN(test_cli_fk);
     RUN(test_cli_ik);
     return TEST_END();
