@@ -44,7 +44,7 @@ BENCHES  := $(BENCH_SRC:tests/%.c=$(BUILD)/tests/%)
 TOOLS    := $(TOOL_SRC:tests/%.c=$(BUILD)/tests/%)
 
 .SECONDARY:
-.PHONY: all test test-plain test-san bench fuzz clean check-globals
+.PHONY: all test test-plain test-san bench fuzz clean check-globals lint
 all: $(PROGS) $(TESTS) $(BENCHES) $(TOOLS)
 
 $(BUILD)/%.o: %.c
@@ -73,7 +73,7 @@ test-san:
 	$(Q)$(MAKE) --no-print-directory BUILD=build/san SAN=1 all
 	$(Q)ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 sh tests/run.sh build/san
 
-test: check-globals
+test: check-globals lint
 	$(Q)$(MAKE) --no-print-directory all
 	$(Q)$(MAKE) --no-print-directory BUILD=build/san SAN=1 all
 	$(Q)ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 sh tests/run.sh $(BUILD) build/san
@@ -89,6 +89,14 @@ check-globals: all
 	  awk -v o=$$o '$$3 == "O" && ($$4 == ".data" || $$4 == ".bss" || $$4 ~ /^\.(data|bss)\./ && $$4 !~ /rel\.ro/) {print o": "$$NF}'; done); \
 	if [ -n "$$bad" ]; then echo "$$bad"; echo "check-globals: mutable globals found"; exit 1; fi; \
 	echo "check-globals: ok"
+
+# Every header compiles on its own (includes what it uses).
+lint:
+	@mkdir -p $(BUILD)/lint
+	$(Q)for h in include/*.h emu/*.h; do \
+	  printf '#include "%s"\n' $$(basename $$h) > $(BUILD)/lint/h.c; \
+	  $(CC) $(filter-out -MMD -MP,$(CPPFLAGS)) $(CFLAGS) -fsyntax-only $(BUILD)/lint/h.c || { echo "lint: $$h"; exit 1; }; \
+	done; echo "lint: headers ok"
 
 FUZZ_SRC := $(wildcard tests/fuzz_*.c)
 fuzz:
