@@ -13,10 +13,12 @@
 #include <errno.h>    /* errno */
 #include <math.h>     /* isfinite */
 #include <stdarg.h>   /* va_list */
-#include <stdio.h>    /* fopen, vsnprintf */
+#include <stdio.h>    /* vsnprintf */
 #include <stdlib.h>   /* malloc, calloc, free, strtod */
 #include <string.h>   /* memcpy, strlen, strcmp */
 #include <strings.h>  /* strcasecmp */
+
+#include "fileio.h"   /* fileio_read */
 
 /* A job of JBI_MAX_LINES lines of JBI_LINE_MAX bytes is about 1 MB; a
  * larger file is refused before it is parsed. */
@@ -1564,50 +1566,15 @@ static void parse_job(pctx_t *c, const char *buf, size_t len)
 
 /* ==== files and the call tree ==== */
 
-/* The one heap buffer per input file that STYLE 2.5 allows. */
-/* Read a whole file into a new buffer; 0, -1 cannot open/read, -2 memory. */
+/* Read a whole job file; 0, -1 cannot open/read (errno set), -2 memory. */
 static int read_file(const char *path, char **out, size_t *len)
 {
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return -1;
-    size_t cap = 8192, n = 0;
-    char *b = malloc(cap);
-    if (!b) {
-        fclose(f);
-        return -2;
-    }
-    for (;;) {
-        if (n == cap) {
-            if (cap >= (size_t)MAX_FILE_BYTES) {
-                free(b);
-                fclose(f);
-                errno = EFBIG;
-                return -1;
-            }
-            char *nb = realloc(b, cap * 2);
-            if (!nb) {
-                free(b);
-                fclose(f);
-                return -2;
-            }
-            b = nb;
-            cap *= 2;
-        }
-        size_t k = fread(b + n, 1, cap - n, f);
-        n += k;
-        if (k == 0)
-            break;
-    }
-    int bad = ferror(f);
-    fclose(f);
-    if (bad) {
-        free(b);
-        return -1;
-    }
-    *out = b;
-    *len = n;
-    return 0;
+    int err;
+    *out = fileio_read(path, (size_t)MAX_FILE_BYTES, len, &err);
+    if (*out)
+        return 0;
+    errno = err;
+    return err == ENOMEM ? -2 : -1;
 }
 
 /* Free one job. */

@@ -6,7 +6,7 @@
  * Exit: 0 the job reached END without alarm, 1 alarm, 2 rejected job or
  * bad input, 3 internal error (memory, writing a result file).
  */
-#include <errno.h>    /* errno */
+#include <errno.h>    /* errno, ENOMEM */
 #include <stdio.h>    /* FILE, fprintf */
 #include <stdlib.h>   /* strtod, malloc */
 #include <string.h>   /* strcmp, strrchr */
@@ -17,6 +17,7 @@
 #include "emu_job.h"      /* emu_job_load_buf, emu_vm_* */
 #include "emu_report.h"   /* emu_report_* */
 #include "emu_run.h"      /* emu_run */
+#include "fileio.h"       /* fileio_read */
 #include "frames.h"       /* cell_load_file */
 #include "jbi.h"          /* jbi_profile */
 
@@ -66,44 +67,6 @@ static int six(const char *s, double v[6])
         }
     }
     return 0;
-}
-
-/* Read a whole file; NULL when it cannot be read (*oom on memory). */
-static char *slurp(const char *path, size_t *len, int *oom)
-{
-    *oom = 0;
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    size_t cap = 1 << 16, n = 0;
-    char *buf = malloc(cap + 1);
-    while (buf) {
-        size_t r = fread(buf + n, 1, cap - n, f);
-        n += r;
-        if (n < cap)
-            break;
-        char *nb = realloc(buf, cap * 2 + 1);
-        if (!nb) {
-            free(buf);
-            buf = NULL;
-            break;
-        }
-        buf = nb;
-        cap *= 2;
-    }
-    int err = ferror(f);
-    fclose(f);
-    if (!buf) {
-        *oom = 1;
-        return NULL;
-    }
-    if (err) {
-        free(buf);
-        return NULL;
-    }
-    buf[n] = 0;
-    *len = n;
-    return buf;
 }
 
 /* Print the messages of a rejected input and return exit status 2. */
@@ -222,14 +185,14 @@ int main(int argc, char **argv)
         goto out;
     }
     size_t len = 0;
-    int oom;
-    src = slurp(job_path, &len, &oom);
+    int err;
+    src = fileio_read(job_path, 0, &len, &err);
     if (!src) {
-        if (oom) {
+        if (err == ENOMEM) {
             fprintf(stderr, "%s: error: out of memory\n", job_path);
             rc = 3;
         } else {
-            diag_error(d, job_path, 0, 0, "cannot read: %s", strerror(errno));
+            diag_error(d, job_path, 0, 0, "cannot read: %s", strerror(err));
             rc = rejected(d, json, &info);
         }
         goto out;
@@ -256,6 +219,7 @@ int main(int argc, char **argv)
     }
     info.job_name = prog->jobs[0]->name;
 
+    int oom;
     c = emu_cell_create(cell, &co, d, &oom);
     if (!c) {
         if (oom) {

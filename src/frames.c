@@ -4,12 +4,12 @@
  */
 #include "frames.h"
 
-#include <errno.h>    /* errno */
+#include <errno.h>    /* ENOMEM, EFBIG */
 #include <math.h>     /* fabs, sqrt, isfinite */
-#include <stdio.h>    /* FILE, fopen, fread */
-#include <stdlib.h>   /* malloc, realloc, free, calloc */
+#include <stdlib.h>   /* calloc, free */
 #include <string.h>   /* strerror, memcpy, strcmp */
-#include <sys/stat.h> /* fstat */
+
+#include "fileio.h"   /* fileio_read */
 
 #define ROT_TOL 1e-6   /* DESIGN 2.1: orthonormal and right-handed within 1e-6 */
 
@@ -181,68 +181,21 @@ int cell_resolve(cell_t *c, const frames_t *fr, const char *file, diag_t *d)
 
 /* ==== files ==== */
 
-/* Read all of f into a NUL-terminated heap buffer. */
-static char *read_stream(FILE *f, const char *name, size_t *len, diag_t *d)
-{
-    struct stat st;
-    size_t cap = 1 << 16, n = 0;
-    if (fstat(fileno(f), &st) == 0 && S_ISREG(st.st_mode)) {
-        if ((unsigned long long)st.st_size >= (unsigned long long)((size_t)-1 / 2)) {
-            diag_error(d, name, 0, 0, "file too large");   // [size_t overflow]
-            return NULL;
-        }
-        cap = (size_t)st.st_size + 1;
-    }
-    char *buf = malloc(cap);
-    if (!buf) {
-        diag_error(d, name, 0, 0, "out of memory (reading %zu bytes)", cap); // [alloc failed]
-        return NULL;
-    }
-    for (;;) {
-        if (n + 1 >= cap) {         /* full: grow only when more data comes */
-            int ch = fgetc(f);
-            if (ch == EOF)
-                break;
-            size_t nc = cap * 2;
-            char *nb = nc > cap ? realloc(buf, nc) : NULL;
-            if (!nb) {
-                free(buf);
-                diag_error(d, name, 0, 0, "out of memory (reading %zu bytes)", nc);
-                return NULL;
-            }
-            buf = nb;
-            cap = nc;
-            buf[n++] = (char)ch;
-            continue;
-        }
-        size_t k = fread(buf + n, 1, cap - 1 - n, f);
-        n += k;
-        if (k == 0)
-            break;
-    }
-    if (ferror(f)) {
-        diag_error(d, name, 0, 0, "read error: %s", strerror(errno));
-        free(buf);
-        return NULL;
-    }
-    buf[n] = 0;
-    *len = n;
-    return buf;
-}
-
-/* Read path ("-" = standard input) whole. */
+/* Read path ("-" = standard input) whole, with the error in d. */
 char *frames_read_file(const char *path, size_t *len, diag_t *d)
 {
-    if (strcmp(path, "-") == 0)
-        return read_stream(stdin, "<stdin>", len, d);
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        diag_error(d, path, 0, 0, "cannot open: %s", strerror(errno));
-        return NULL;
-    }
-    char *buf = read_stream(f, path, len, d);
-    fclose(f);
-    return buf;
+    int err;
+    const char *name = strcmp(path, "-") == 0 ? "<stdin>" : path;
+    char *buf = fileio_read(path, 0, len, &err);
+    if (buf)
+        return buf;
+    if (err == ENOMEM)
+        diag_error(d, name, 0, 0, "out of memory (reading the file)"); // [alloc failed]
+    else if (err == EFBIG)
+        diag_error(d, name, 0, 0, "file too large");                   // [size_t overflow]
+    else
+        diag_error(d, name, 0, 0, "cannot open: %s", strerror(err));
+    return NULL;
 }
 
 /* Defaults, then a cell file or an export with an embedded cell, then
