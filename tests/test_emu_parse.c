@@ -3,6 +3,7 @@
  * JBI corpus (expected outcome per file), and hostile input (truncations
  * and seeded byte flips of every corpus file). */
 #include "emu_job.h"
+#include "fileio.h"
 #include "test.h"
 
 #include <dirent.h>   /* opendir */
@@ -17,31 +18,8 @@
 /* Read a file into a new NUL-terminated buffer (NULL when missing). */
 static char *slurp(const char *path, size_t *len)
 {
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    size_t cap = 1 << 16, n = 0;
-    char *b = malloc(cap + 1);
-    while (b) {
-        size_t k = fread(b + n, 1, cap - n, f);
-        n += k;
-        if (n < cap)
-            break;
-        char *nb = realloc(b, cap * 2 + 1);
-        if (!nb) {
-            free(b);
-            b = NULL;
-            break;
-        }
-        b = nb;
-        cap *= 2;
-    }
-    fclose(f);
-    if (b) {
-        b[n] = '\0';
-        *len = n;
-    }
-    return b;
+    int err;
+    return fileio_read(path, 0, len, &err);
 }
 
 /* LF -> CRLF where the LF has no CR before it (the corpus blobs are LF). */
