@@ -4,9 +4,8 @@
 #   cadolp_sample_ms       median wall time of cadolp on samples/paper (21 runs)
 #   import_frames_per_s    frames per second on a synthetic export: the
 #                          minimal sample with N decoration frames (ignored
-#                          by the generator) spliced in, N = 100000, or the
-#                          generator's frame capacity when it refuses more
-#                          (then a note says so on stderr); median of 5 runs
+#                          by the generator) spliced in, N = 100000;
+#                          median of 5 runs
 B=${1:-build}
 GEN=$B/cadolp
 [ -x "$GEN" ] || { echo "bench_gen: no $GEN" >&2; exit 1; }
@@ -50,12 +49,8 @@ synth() {
 N=100000
 synth $N "$W/big.json"
 if ! "$GEN" --date "2026/12/12 10:30" "$W/big.json" > /dev/null 2> "$W/err"; then
-    cap=$(awk '$2 == "FRAMES_DEFAULT_CAP" { print $3 }' include/config.h)
-    echo "bench_gen: cadolp refuses $N frames ($(head -n 1 "$W/err" | sed 's/.*error: //')); measuring at its capacity" >&2
-    # the sample's own frames count against the capacity too
-    own=$(grep -c '^    {"name"' samples/minimal/frames.json)
-    N=$((cap - own))
-    synth $N "$W/big.json"
+    echo "bench_gen: cadolp refuses $N frames: $(head -n 1 "$W/err")" >&2
+    exit 1
 fi
 total=$((N + $(grep -c '^    {"name"' samples/minimal/frames.json)))
 i=0
