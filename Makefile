@@ -32,6 +32,7 @@ EMU_SRC  := $(filter-out emu/main_%.c,$(wildcard emu/*.c))
 TEST_SRC := $(wildcard tests/test_*.c)
 BENCH_SRC:= $(wildcard tests/bench_*.c)
 TOOL_SRC := $(wildcard tests/tool_*.c)
+FUZZ_SRC := $(wildcard tests/fuzz_*.c)
 
 LIB_OBJ  := $(LIB_SRC:%.c=$(BUILD)/%.o)
 EMU_OBJ  := $(EMU_SRC:%.c=$(BUILD)/%.o)
@@ -42,10 +43,11 @@ PROGS    := $(if $(wildcard src/main_gen.c),$(BUILD)/cadolp) $(if $(wildcard emu
 TESTS    := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
 BENCHES  := $(BENCH_SRC:tests/%.c=$(BUILD)/tests/%)
 TOOLS    := $(TOOL_SRC:tests/%.c=$(BUILD)/tests/%)
+REPLAYS  := $(patsubst tests/fuzz_%.c,$(BUILD)/tests/replay_%,$(filter-out tests/fuzz_replay.c,$(FUZZ_SRC)))
 
 .SECONDARY:
 .PHONY: all test test-plain test-san bench fuzz clean check-globals lint
-all: $(PROGS) $(TESTS) $(BENCHES) $(TOOLS)
+all: $(PROGS) $(TESTS) $(BENCHES) $(TOOLS) $(REPLAYS)
 
 $(BUILD)/%.o: %.c
 	@mkdir -p $(dir $@)
@@ -61,6 +63,9 @@ $(BUILD)/cadolp: $(BUILD)/src/main_gen.o $(LIBCAD)
 $(BUILD)/nx100emu: $(BUILD)/emu/main_emu.o $(LIBEMU) $(LIBCAD)
 	$(Q)$(CC) $(LDFLAGS) -o $@ $^ $(LDLIBS)
 $(BUILD)/pressbrake: $(BUILD)/emu/main_press.o $(LIBEMU) $(LIBCAD)
+	$(Q)$(CC) $(LDFLAGS) -o $@ $^ $(LDLIBS)
+# A fuzz target linked with the replay driver instead of libFuzzer.
+$(BUILD)/tests/replay_%: $(BUILD)/tests/fuzz_%.o $(BUILD)/tests/fuzz_replay.o $(LIBEMU) $(LIBCAD)
 	$(Q)$(CC) $(LDFLAGS) -o $@ $^ $(LDLIBS)
 $(BUILD)/tests/%: $(BUILD)/tests/%.o $(LIBEMU) $(LIBCAD)
 	$(Q)$(CC) $(LDFLAGS) -o $@ $^ $(LDLIBS)
@@ -98,17 +103,16 @@ lint:
 	  $(CC) $(filter-out -MMD -MP,$(CPPFLAGS)) $(CFLAGS) -fsyntax-only $(BUILD)/lint/h.c || { echo "lint: $$h"; exit 1; }; \
 	done; echo "lint: headers ok"
 
-FUZZ_SRC := $(wildcard tests/fuzz_*.c)
 fuzz:
 	@mkdir -p $(BUILD)/fuzz
-	$(Q)for f in $(FUZZ_SRC); do n=$$(basename $$f .c); \
+	$(Q)for f in $(filter-out tests/fuzz_replay.c,$(FUZZ_SRC)); do n=$$(basename $$f .c); \
 	  clang -std=c11 -g -O1 -fsanitize=fuzzer,address,undefined -D_POSIX_C_SOURCE=200809L -Iinclude -Iemu \
 	    $$f $(LIB_SRC) $(EMU_SRC) -lm -o $(BUILD)/fuzz/$$n || exit 1; done
 
 clean:
 	rm -rf build
 
--include $(LIB_OBJ:.o=.d) $(EMU_OBJ:.o=.d) $(TESTS:=.d) $(BENCHES:=.d) $(TOOLS:=.d) $(BUILD)/src/main_gen.d $(BUILD)/emu/main_emu.d
+-include $(LIB_OBJ:.o=.d) $(EMU_OBJ:.o=.d) $(TESTS:=.d) $(BENCHES:=.d) $(TOOLS:=.d) $(FUZZ_SRC:tests/%.c=$(BUILD)/tests/%.d) $(BUILD)/src/main_gen.d $(BUILD)/emu/main_emu.d
 
 # The main job on the sample cell: generate, emulate, report, SVG.
 DEMO ?= samples/paper
