@@ -996,6 +996,15 @@ static void emit_body(gen_t *g)
     g->nwaits = 0;
     g->part = 0;
     gen_w_line(g->w, "NOP");
+    /* press outputs OFF first: a job restarted after an aborted run must not
+     * leave the press told to close or to skip a hold point. The gripper is
+     * left alone (the job expects it empty; switching it off could drop a
+     * part wherever the robot stands). */
+    dout(g, &c->sig_beam_down, 0);
+    dout(g, &c->sig_beam_up, 0);
+    dout(g, &c->sig_reset_cp, 0);
+    dout(g, &c->sig_reset_eob, 0);
+    dout(g, &c->sig_change_step, 0);
     movj(g, g->p_home, V0, 0);
     /* resets: every P and I variable the job changes, before the first part */
     if (g->multi) {

@@ -8,6 +8,8 @@
 #include <stdio.h>    /* fprintf, fwrite */
 #include <stdlib.h>   /* malloc, free, getenv, strtoll */
 #include <string.h>   /* strcmp, strncmp, strerror */
+#include <fcntl.h>    /* open, O_WRONLY */
+#include <sys/stat.h> /* stat, fchmod, umask */
 #include <time.h>     /* time, localtime_r */
 #include <unistd.h>   /* write, close, unlink, fsync */
 
@@ -127,6 +129,8 @@ static int parse_args(int argc, char **argv, opts_t *o)
         return arg_error("--profile \"%s\": use NX100 or DX100", o->profile);
     if (o->fk && o->ik)
         return arg_error("%s", "--fk and --ik exclude each other");
+    if (o->out && !o->out[0])
+        return arg_error("%s", "-o needs a file name (or - for standard output)");
     return -1;
 }
 
@@ -181,9 +185,26 @@ static int write_all(int fd, const char *p, size_t len)
     return 0;
 }
 
-/* -o FILE: a temporary file in the same directory, renamed on success. */
+/* -o FILE: a temporary file in the same directory, renamed on success,
+ * with the mode an ordinary new file (or the file it replaces) would have.
+ * A path that exists and is not a regular file (a device such as
+ * /dev/null, a FIFO) is written in place: renaming over it would replace
+ * the device. "-" is standard output. */
 static int write_file(const char *path, const char *buf, size_t len)
 {
+    struct stat st;
+    int exists = stat(path, &st) == 0;
+    if (strcmp(path, "-") == 0 || (exists && !S_ISREG(st.st_mode))) {
+        int fd = strcmp(path, "-") == 0 ? STDOUT_FILENO : open(path, O_WRONLY);
+        if (fd < 0 || write_all(fd, buf, len) != 0 || (fd != STDOUT_FILENO && close(fd) != 0)) {
+            fprintf(stderr, "%s: error: cannot write: %s\n", path, strerror(errno));
+            return 3;
+        }
+        return 0;
+    }
+    mode_t um = umask(0);
+    umask(um);
+    mode_t mode = exists ? (st.st_mode & 07777) : (0666 & ~um);
     size_t n = strlen(path);
     char *tmp = malloc(n + 16);
     if (!tmp) {
@@ -198,6 +219,7 @@ static int write_file(const char *path, const char *buf, size_t len)
         return 3;
     }
     int bad = write_all(fd, buf, len) != 0;
+    bad |= fchmod(fd, mode) != 0;
     bad |= fsync(fd) != 0;
     bad |= close(fd) != 0;
     if (!bad && rename(tmp, path) != 0)
