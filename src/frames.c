@@ -30,7 +30,9 @@ int frames_load(frames_t *fr, const char *buf, size_t len, frames_format_t fmt, 
             i++;
         if (i == len)
             return diag_error(d, file, 0, 0, "empty input");
-        fmt = buf[i] == '{' ? FRAMES_JSON : FRAMES_CSV;
+        /* '{' is JSON (DESIGN 2.2); so is '[': no CSV header starts with
+         * one, and "not an object" says more than "unknown column '[1'" */
+        fmt = (buf[i] == '{' || buf[i] == '[') ? FRAMES_JSON : FRAMES_CSV;
     }
     if (fmt == FRAMES_JSON)
         return frames_load_json(fr, buf, len, file, d);

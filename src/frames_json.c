@@ -390,6 +390,27 @@ int frames_jparse(frames_jdoc_t *doc, const char *buf, size_t off, size_t end, c
         k++;
     if (k == n)
         return diag_error(d, file, 0, 0, "empty input");
+    /* Depth first: jsmn walks back through the open containers for every
+     * token, so 100,000 nested '[' would take minutes before check_value()
+     * could refuse them. Strings are skipped; unbalanced input is left to
+     * jsmn's own errors. */
+    int depth = 0, instr = 0;
+    for (size_t q = 0; q < n; q++) {
+        char ch = js[q];
+        if (instr) {
+            if (ch == '\\')
+                q++;
+            else if (ch == '"')
+                instr = 0;
+        } else if (ch == '"') {
+            instr = 1;
+        } else if (ch == '[' || ch == '{') {
+            if (++depth > JDEPTH_MAX)
+                return err_at(buf, off + q, file, d, "nesting deeper than %d levels", JDEPTH_MAX);
+        } else if (ch == ']' || ch == '}') {
+            depth--;
+        }
+    }
     jsmn_parser p;
     jsmn_init(&p);
     int r = jsmn_parse(&p, js, n, NULL, 0);

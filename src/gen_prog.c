@@ -150,8 +150,11 @@ static int pv_pose(gen_t *g, const xform_t *x, const char *what, int step)
     vm_pose_from_xf(x, v);
     for (int k = 0; k < 3; k++)
         p->v[k] = rnd(v[k], 3);
-    for (int k = 3; k < 6; k++)
+    for (int k = 3; k < 6; k++) {
         p->v[k] = rnd(v[k], g->prof->angle_decimals);
+        if (p->v[k] <= -180.0)      /* -179.996 rounds to -180: keep (-180, 180] */
+            p->v[k] = 180.0;
+    }
     p->xf = vm_xf_from_pose(p->v);
     return g->npv++;
 }
@@ -1139,11 +1142,17 @@ static int check_cell(gen_t *g)
         bad |= diag_error(d, f, 0, 0, "process.paper_beam_wait %g: T= must be in 0.01..655.35", c->paper_beam_wait);
     if (c->batch < 1)
         bad |= diag_error(d, f, 0, 0, "part.batch %d must be at least 1", c->batch);
+    else if (c->batch > 32767)      /* the part counter is an I variable (int16) */
+        bad |= diag_error(d, f, 0, 0, "part.batch %d: at most 32767 parts per run (I variable range)",
+                          c->batch);
     else if (c->batch > c->stack_count)
         bad |= diag_error(d, f, 0, 0, "part.batch %d is larger than stack.count %d", c->batch, c->stack_count);
     if (c->pallet_rows < 1 || c->pallet_cols < 1 || c->pallet_layers < 1)
         bad |= diag_error(d, f, 0, 0, "pallet.rows, cols and layers must be at least 1");
-    else if (c->batch > c->pallet_rows * c->pallet_cols * c->pallet_layers)
+    else if (c->pallet_rows > 32767 || c->pallet_cols > 32767 || c->pallet_layers > 32767)
+        bad |= diag_error(d, f, 0, 0, "pallet.rows, cols and layers: at most 32767 each "
+                          "(I variable range)");
+    else if ((double)c->batch > (double)c->pallet_rows * c->pallet_cols * c->pallet_layers)
         bad |= diag_error(d, f, 0, 0, "part.batch %d does not fit the pallet (%d x %d x %d places)",
                           c->batch, c->pallet_rows, c->pallet_cols, c->pallet_layers);
     if (c->work_speed <= 0.0)

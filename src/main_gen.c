@@ -340,7 +340,7 @@ int main(int argc, char **argv)
     if (o.verbose)
         gen_list_ignored(&fr, c, file, stderr);
     const char *cfile = o.cell ? o.cell : file;
-    if (cell_check(c, cfile, d) != 0 || cell_resolve(c, &fr, cfile, d) != 0) {
+    if (cell_check(c, cfile, d) != 0 || cell_resolve(c, &fr, file, d) != 0) {
         rc = finish(d, 2);
         goto out;
     }
