@@ -90,4 +90,38 @@ ok "--handshake paper" grep -q "^'+++ON/OFF++++" "$T/p.jbi"
 t_check "--help exits 0" "$([ $? -eq 0 ] && grep -q '^usage: cadolp' "$T/o"; echo $?)"
 "$C" --version > "$T/o" 2>&1
 t_check "--version exits 0" "$([ $? -eq 0 ] && grep -q '^cadolp ' "$T/o"; echo $?)"
+# -o onto things that are not regular files, and the mode of the result
+"$C" --date "2026/12/12 10:30" -o /dev/null < "$T/f.json" 2>/dev/null
+t_check "-o /dev/null exits 0" "$?"
+t_check "-o /dev/null leaves the device a device" "$([ -c /dev/null ]; echo $?)"
+"$C" --date "2026/12/12 10:30" -o - < "$T/f.json" > "$T/dash.jbi" 2>/dev/null
+ok "-o - writes standard output" cmp -s "$T/a.jbi" "$T/dash.jbi"
+t_check "-o - creates no file named -" "$([ ! -e ./- ] && [ ! -e "$T/-" ]; echo $?)"
+cp "$T/a.jbi" "$T/out/keep.jbi" && chmod 640 "$T/out/keep.jbi"
+"$C" --date "2026/12/12 10:30" -o "$T/out/keep.jbi" < "$T/f.json" 2>/dev/null
+t_check "-o keeps the mode of the file it replaces" "$([ "$(stat -c %a "$T/out/keep.jbi")" = 640 ]; echo $?)"
+rm -f "$T/out/fresh.jbi"
+(umask 022 && "$C" --date "2026/12/12 10:30" -o "$T/out/fresh.jbi" < "$T/f.json" 2>/dev/null)
+t_check "-o creates a file with 0666 less the umask" "$([ "$(stat -c %a "$T/out/fresh.jbi")" = 644 ]; echo $?)"
+"$C" -o "" < "$T/f.json" > "$T/o" 2> "$T/e"
+t_check "-o with an empty name is an argument error" "$([ $? -eq 2 ] && [ ! -s "$T/o" ]; echo $?)"
+
+# every job generated here passes the independent lint (the golden jobs are
+# linted in t_samples.sh; these are the variants)
+L="$B/tests/tool_jbilint"
+ok "lint: default job" "$L" "$T/a.jbi"
+ok "lint: -o - job" "$L" "$T/dash.jbi"
+ok "lint: paper handshake job" "$L" --paper "$T/p.jbi"
+# the paper sample with a pallet pattern and a larger batch
+python3 - samples/paper/frames.json "$T/pal.json" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+d["cell"]["part"]["batch"] = 6
+d["cell"].setdefault("pallet", {}).update({"rows": 1, "cols": 2, "layers": 3, "pitch": [0, 400, 2]})
+json.dump(d, open(sys.argv[2], "w"))
+PY
+"$C" --date "2026/12/12 10:30" "$T/pal.json" > "$T/pal.jbi" 2> "$T/pal.err"
+t_check "batch 6 on a 1x2x3 pallet generates" "$?"
+ok "lint: pallet pattern job" "$L" "$T/pal.jbi"
+ok "pallet job counts rows and columns" grep -q '^JUMP \*PART IF I000<6' "$T/pal.jbi"
 t_end
