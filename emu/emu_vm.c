@@ -86,6 +86,8 @@ int emu_vm_pending(const emu_vm_t *vm)
 
 void emu_vm_resume(emu_vm_t *vm)
 {
+    if (vm->paused)
+        vm->pc++;           /* past the PAUSE it stopped on */
     vm->paused = 0;
 }
 
@@ -593,11 +595,11 @@ int emu_vm_step(emu_vm_t *vm, emu_cell_t *cell)
             c = cond_true(vm, cell, &in->cond);
             if (c < 0)
                 return EMU_VM_ALARM;
-            vm->pc++;
-            if (c) {
-                vm->paused = 1;
+            if (c) {                /* pc stays on the PAUSE: alarms and the */
+                vm->paused = 1;     /* report name its line; resume steps on */
                 return EMU_VM_PAUSE;
             }
+            vm->pc++;
             break;
         case EMU_OP_DOUT: {
             int n = io_number(vm, &in->a[0]);

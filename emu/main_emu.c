@@ -123,15 +123,15 @@ int main(int argc, char **argv)
             co.period = x / 1000.0;
             i++;
         } else if (!strcmp(a, "--max-time")) {
-            if (num(v, &x) != 0 || !(x > 0.0)) {
-                fprintf(stderr, "nx100emu: error: --max-time: expected seconds > 0, got '%s'\n", v);
+            if (num(v, &x) != 0 || !(x > 0.0 && x <= 1e7)) {
+                fprintf(stderr, "nx100emu: error: --max-time: expected seconds in (0, 1e7], got '%s'\n", v);
                 return 2;
             }
             ro.max_time = x;
             i++;
         } else if (!strcmp(a, "--resume-after")) {
-            if (num(v, &x) != 0 || !(x >= 0.0)) {
-                fprintf(stderr, "nx100emu: error: --resume-after: expected seconds >= 0, got '%s'\n", v);
+            if (num(v, &x) != 0 || !(x >= 0.0 && x <= 1e7)) {
+                fprintf(stderr, "nx100emu: error: --resume-after: expected seconds in [0, 1e7], got '%s'\n", v);
                 return 2;
             }
             ro.resume_after = x;
@@ -260,6 +260,10 @@ int main(int argc, char **argv)
         emu_report_json(stdout, c, &info);
     else if (!quiet)
         emu_report_text(stdout, c, &info);
+    if (fflush(stdout) != 0 || ferror(stdout)) {
+        fprintf(stderr, "nx100emu: error: cannot write the report: %s\n", strerror(errno));
+        rc = 3;
+    }
     if (c->nalarms > 0) {       /* the alarm line on stderr, diag style */
         const emu_alarm_t *a = &c->alarms[0];
         fprintf(stderr, "%s:%d:1: alarm[%s]: %s at t=%.3fs\n", job_path, a->line, a->code,

@@ -876,10 +876,11 @@ static void check_process(val_t *v, const cell_t *c)
     positive(v, "process.lift", c->lift);
     if (!(c->vj > 0.0 && c->vj <= 100.0))
         verr(v, "process.vj", "%g is outside (0, 100] %%", c->vj);
-    if (!(c->v_fast > 0.0 && c->v_fast <= 9999.9))
-        verr(v, "process.v_fast", "%g is outside (0, 9999.9] mm/s", c->v_fast);
-    if (!(c->v_slow > 0.0 && c->v_slow <= 9999.9))
-        verr(v, "process.v_slow", "%g is outside (0, 9999.9] mm/s", c->v_slow);
+    /* the MOVL V= range the emulator's loader accepts (doc/emulator-jobs.md) */
+    if (!(c->v_fast >= 0.1 && c->v_fast <= 1500.0))
+        verr(v, "process.v_fast", "%g is outside 0.1..1500 mm/s", c->v_fast);
+    if (!(c->v_slow >= 0.1 && c->v_slow <= 1500.0))
+        verr(v, "process.v_slow", "%g is outside 0.1..1500 mm/s", c->v_slow);
     if (c->pl < 0 || c->pl > 8)
         verr(v, "process.pl", "%d is outside 0..8", c->pl);
     if (!(c->wait_timeout >= 0.01 && c->wait_timeout <= 655.35))

@@ -172,6 +172,10 @@ done
 # the job's own alarm branch (controller behaviour): MSG + PAUSE, resumed until the limit
 "$E" --json --wait-continue --cell "$T/io9.json" "$J" > "$T/pause.json" 2> /dev/null
 [ "$(jget "$T/pause.json" alarms.0.code)" = A_PAUSE ]; t_check "wait-continue: PAUSE alarm" $?
+pl=$(jget "$T/pause.json" alarms.0.line)
+[ "$(sed -n "${pl}p" "$J" | tr -d '\r')" = PAUSE ]; t_check "PAUSE alarm names the PAUSE line ($pl)" $?
+"$E" --max-time 1e300 "$J" > /dev/null 2>&1; [ $? -eq 2 ]; t_check "--max-time beyond 1e7 s is refused" $?
+"$E" --resume-after 1e300 "$J" > /dev/null 2>&1; [ $? -eq 2 ]; t_check "--resume-after beyond 1e7 s is refused" $?
 "$E" --json --wait-continue --resume-after 5 --max-time 120 --cell "$T/io9.json" "$J" > "$T/limit.json" 2> /dev/null
 [ "$(jget "$T/limit.json" alarms.0.code)" = A_TIME_LIMIT ]; t_check "resume-after: time limit" $?
 python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert abs(d["alarms"][0]["time_s"]-120)<0.01' "$T/limit.json"
