@@ -1409,14 +1409,14 @@ static void finish_job(pctx_t *c)
             return;
     }
     if (!c->have_date)
-        err(c, c->last_line, 0, "missing ///DATE");
+        err(c, c->last_line, 1, "missing ///DATE");
     if (!c->have_attr)
-        err(c, c->last_line, 0, "missing ///ATTR");
+        err(c, c->last_line, 1, "missing ///ATTR");
     if (j->ninsn == 0 || j->insn[0].op != EMU_OP_NOP)
         err(c, j->ninsn ? j->insn[0].line : c->last_line, j->ninsn ? 1 : 0,
             "the first instruction must be NOP (ERROR 3200: NOP or END instruction not found)");
     if (!c->end_line)
-        err(c, c->last_line, 0, "the job must end with END (ERROR 3200: NOP or END "
+        err(c, c->last_line, 1, "the job must end with END (ERROR 3200: NOP or END "
             "instruction not found)");
     for (int k = 0; k < j->ninsn; k++) {
         emu_insn_t *in = &j->insn[k];
@@ -1707,7 +1707,7 @@ static void check_pvars(const emu_prog_t *p, diag_t *d)
                 if (in->op == EMU_OP_SET && a == 0)
                     continue;                       /* [written, not read] */
                 if (!p_known(p, g->index))
-                    diag_error(d, j->file, in->line, 0, "P%03d is not defined in //POS and "
+                    diag_error(d, j->file, in->line, 1, "P%03d is not defined in //POS and "
                                "never SET", g->index);
             }
         }
