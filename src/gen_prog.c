@@ -536,6 +536,31 @@ static double seg_speed(gen_t *g, int s, double len, double dt)
     return (a * T - sqrt(disc)) / 2.0;
 }
 
+/* How high the robot-side flange of step s's bend rises, at the end of
+ * forming, above the point where the TCP released it: a straight flange at
+ * phi = (180 - a)/2 over the horizontal distance Lg from the bending line
+ * reaches Lg * tan(phi). The clear pose goes that much (plus process.clear)
+ * straight up, so the rising flange passes under the gripper, and the move
+ * from there to B starts above the formed flange. 0 without bend data. */
+static double flange_rise(const gen_t *g, int s)
+{
+    const cell_t *c = g->c;
+    const stp_t *st = &g->st[s];
+    if (st->bend < 0)
+        return 0.0;
+    double phi = (180.0 - c->bends[st->bend].angle) / 2.0;
+    if (phi <= 0.0)
+        return 0.0;
+    xform_t af = g->a_p;            /* press axes, origin on the real line */
+    vec3_t zpa = vm_v3(g->a_p.r.m[0][2], g->a_p.r.m[1][2], g->a_p.r.m[2][2]);
+    if (fabs(zpa.z) > 1e-9)
+        af.p = vm_add(af.p, vm_scale(zpa, (c->pbh - af.p.z) / zpa.z));
+    xform_t ifr = vm_xf_inv(&af);
+    xform_t ta = vm_xf_mul(&g->a_r, &st->t1);
+    xform_t xf0 = vm_xf_mul(&ifr, &ta);
+    return fabs(xf0.p.y) * tan(phi * VM_DEG);
+}
+
 /* The bend-following points between A and B (DESIGN 6.2, doc/conventions.md):
  * the TCP turns with the robot-side flange about the bending line while the
  * punch goes from the clamping point to depth d at the working speed. */
@@ -671,7 +696,7 @@ static void plan_vars(gen_t *g)
             if (st->follow) {
                 plan_arc(g, s);
             } else {
-                x = shifted(&st->t1, vm_scale(g->zp, c->clear));
+                x = shifted(&st->t1, vm_scale(g->zp, flange_rise(g, s) + c->clear));
                 st->clr = pv_pose(g, &x, "clear pose", s);
             }
             if (g->steps[s].f2) {
@@ -795,7 +820,7 @@ static void emit_bend_mid(gen_t *g, int s)
 {
     const cell_t *c = g->c;
     stp_t *st = &g->st[s];
-    /* move up clear of the rising flange, then let the press form */
+    /* straight up above where the flange will be, then let the press form */
     movl(g, st->clr, V0, c->v_slow);
     dout(g, &c->sig_reset_cp, 1);
     /* 4. the ram holds at depth d (end_bend) until reset_eob */

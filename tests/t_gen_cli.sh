@@ -124,4 +124,28 @@ PY
 t_check "batch 6 on a 1x2x3 pallet generates" "$?"
 ok "lint: pallet pattern job" "$L" "$T/pal.jbi"
 ok "pallet job counts rows and columns" grep -q '^JUMP \*PART IF I000<6' "$T/pal.jbi"
+# after the release the gripper goes straight up above where the formed
+# flange will be: |y of A from the bending line| * tan(phi) + process.clear
+# (minimal sample: A at press y = 450 mm, a 90-degree bend, clear 50 -> 500)
+"$C" --date "2026/12/12 10:30" samples/minimal/frames.json > "$T/min.jbi" 2>/dev/null
+python3 - samples/minimal/frames.json "$T/min.jbi" <<'PY'
+import json, math, sys
+d = json.load(open(sys.argv[1]))
+unit = {"mm": 1.0, "cm": 10.0, "m": 1000.0, "in": 25.4}[d["units"]]
+a = [f for f in d["frames"] if f["name"].lower().startswith("step_2a")][0]
+y = (a.get("workpoint") or [a["matrix"][3], a["matrix"][7], a["matrix"][11]])[1] * unit
+phi = math.radians((180 - d["cell"]["part"]["bends"][0]["angle"]) / 2)
+clear = d["cell"].get("process", {}).get("clear", 50.0)
+want = abs(y) * math.tan(phi) + clear
+lines = open(sys.argv[2], newline="").read().split("\r\n")
+pos = {l.split("=")[0]: [float(v) for v in l.split("=")[1].split(",")] for l in lines if l[:1] == "P" and "=" in l}
+body = lines[lines.index("NOP"):]
+k = body.index("DOUT OT#(1) OFF", body.index("'***** STEP 2 *******"))
+assert body[k + 1].startswith("TIMER") and body[k + 2].startswith("MOVL"), body[k:k + 3]
+clr = pos[body[k + 2].split()[1]]
+apose = pos[[l for l in body[:k] if l.startswith("MOVL")][-1].split()[1]]
+dz = clr[2] - apose[2]
+assert abs(dz - want) < 0.01 and clr[:2] == apose[:2], (dz, want, clr, apose)
+PY
+t_check "clear pose rises above the formed flange" $?
 t_end
