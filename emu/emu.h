@@ -60,6 +60,9 @@ void emu_cell_msg(emu_cell_t *c, const char *text, int line);       /* MSG */
 void emu_cell_alarm(emu_cell_t *c, int line, const char *code, const char *fmt, ...)
     __attribute__((format(printf, 4, 5)));
 int  emu_cell_alarmed(const emu_cell_t *c);
+/* The job now running: NULL for the main job, else the called job's file,
+ * so that alarms name the file their line belongs to. */
+void emu_cell_job(emu_cell_t *c, const char *file);
 void emu_cell_tick(emu_cell_t *c);                      /* advance one period */
 
 /* ---------- job side (emu_parse.c, emu_vm.c) ---------- */

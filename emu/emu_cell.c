@@ -84,6 +84,13 @@ void emu_cell_alarm(emu_cell_t *c, int line, const char *code, const char *fmt, 
     a->tcp[0] = w.p.x;
     a->tcp[1] = w.p.y;
     a->tcp[2] = w.p.z;
+    a->file = c->job_file;
+}
+
+/* Which job's lines the VM is running (see emu.h). */
+void emu_cell_job(emu_cell_t *c, const char *file)
+{
+    c->job_file = file;
 }
 
 /* 1 once an alarm was raised. */

@@ -52,6 +52,7 @@ typedef struct {
     char code[24];
     char msg[256];
     double tcp[3];        /* TCP in A when raised */
+    const char *file;     /* called job's file the line is in; NULL: the main job */
 } emu_alarm_t;
 
 /* Time breakdown categories (report "motion", "wait_press", ...). */
@@ -116,6 +117,7 @@ struct emu_cell {
     emu_part_t part;
 
     int line;                 /* current job line (last call of the VM) */
+    const char *job_file;     /* file of the called job running, NULL: main job */
     int act, act_arg, act_line;   /* what the VM is blocked on */
     int grip_changed;         /* the last IO action changed the gripper */
     int grip_timer;           /* the running TIMER follows a gripper change */

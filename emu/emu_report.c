@@ -104,10 +104,11 @@ void emu_report_text(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
     fprintf(f, "cycle time: %.3f s\n", emu_report_cycle_time(c));
     if (c->nalarms > 0) {
         const emu_alarm_t *a = &c->alarms[0];
-        emu_report_src_line(in ? in->src : NULL, in ? in->srclen : 0, a->line, text,
+        emu_report_src_line(in && !a->file ? in->src : NULL, in ? in->srclen : 0, a->line, text,
                             sizeof text);
         fprintf(f, "alarm: %s:%d: alarm[%s]: %s at t=%.3fs\n",
-                in && in->job_file ? in->job_file : "job", a->line, a->code, a->msg, a->t);
+                a->file ? a->file : in && in->job_file ? in->job_file : "job", a->line, a->code,
+                a->msg, a->t);
         if (text[0])
             fprintf(f, "  instruction: %s\n", text);
         fprintf(f, "  TCP in the cell: (%.1f, %.1f, %.1f)\n", a->tcp[0], a->tcp[1], a->tcp[2]);
@@ -228,10 +229,12 @@ void emu_report_json(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
     fputs("],\n \"alarms\": [", f);
     for (int i = 0; i < c->nalarms; i++) {
         const emu_alarm_t *a = &c->alarms[i];
-        emu_report_src_line(in ? in->src : NULL, in ? in->srclen : 0, a->line, text,
+        /* the source text is the main job's; a called job's line has none */
+        emu_report_src_line(in && !a->file ? in->src : NULL, in ? in->srclen : 0, a->line, text,
                             sizeof text);
-        fprintf(f, "%s\n  {\"time_s\": %.4f, \"line\": %d, \"code\": ", i ? "," : "", a->t,
-                a->line);
+        fprintf(f, "%s\n  {\"time_s\": %.4f, \"file\": ", i ? "," : "", a->t);
+        jstr(f, a->file ? a->file : in && in->job_file ? in->job_file : "");
+        fprintf(f, ", \"line\": %d, \"code\": ", a->line);
         jstr(f, a->code);
         fputs(", \"message\": ", f);
         jstr(f, a->msg);

@@ -568,6 +568,7 @@ int emu_vm_step(emu_vm_t *vm, emu_cell_t *cell)
             vm->depth--;
             vm->job = vm->stack[vm->depth].job;
             vm->pc = vm->stack[vm->depth].pc;
+            emu_cell_job(cell, vm->depth > 0 ? cur_job(vm)->file : NULL);
             break;
         case EMU_OP_CALL:
             c = cond_true(vm, cell, &in->cond);
@@ -584,6 +585,7 @@ int emu_vm_step(emu_vm_t *vm, emu_cell_t *cell)
             vm->depth++;
             vm->job = in->target;
             vm->pc = 0;
+            emu_cell_job(cell, cur_job(vm)->file);
             break;
         case EMU_OP_JUMP:
             c = cond_true(vm, cell, &in->cond);

@@ -266,8 +266,8 @@ int main(int argc, char **argv)
     }
     if (c->nalarms > 0) {       /* the alarm line on stderr, diag style */
         const emu_alarm_t *a = &c->alarms[0];
-        fprintf(stderr, "%s:%d:1: alarm[%s]: %s at t=%.3fs\n", job_path, a->line, a->code,
-                a->msg, a->t);
+        fprintf(stderr, "%s:%d:1: alarm[%s]: %s at t=%.3fs\n", a->file ? a->file : job_path,
+                a->line, a->code, a->msg, a->t);
     }
     if (trace && fclose(trace) != 0) {
         trace = NULL;

@@ -258,4 +258,15 @@ assert ink > w * h // 100, (ink, w * h)
 EOF
 t_check "svg: the picture is not blank" $?
 
+# an alarm inside a called job names the called job's file and line
+mkdir -p "$T/call"
+printf '/JOB\r\n//NAME CALLW\r\n//POS\r\n///NPOS 0,0,0,0,0,0\r\n//INST\r\n///DATE 2026/12/12 10:30\r\n///ATTR SC,RW\r\n///GROUP1 RB1\r\nNOP\r\nCALL JOB:SUBW\r\nEND\r\n' > "$T/call/CALLW.JBI"
+printf '/JOB\r\n//NAME SUBW\r\n//POS\r\n///NPOS 0,0,0,0,0,0\r\n//INST\r\n///DATE 2026/12/12 10:30\r\n///ATTR SC,RW\r\n///GROUP1 RB1\r\nNOP\r\nTIMER T=0.10\r\nWAIT IN#(9)=ON T=0.50\r\nEND\r\n' > "$T/call/SUBW.JBI"
+"$E" --json "$T/call/CALLW.JBI" > "$T/call.json" 2> "$T/call.err"
+python3 -c '
+import json, sys
+a = json.load(open(sys.argv[1]))["alarms"][0]
+assert a["code"] == "A_WAIT_TIMEOUT" and a["line"] == 11 and a["file"].endswith("SUBW.JBI"), a' "$T/call.json"
+t_check "alarm in a called job names its file and line" $?
+grep -q "SUBW.JBI:11:1: alarm\[A_WAIT_TIMEOUT\]" "$T/call.err"; t_check "called-job alarm on stderr names the called file" $?
 t_end

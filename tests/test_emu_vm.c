@@ -38,6 +38,7 @@ struct emu_cell {
     int comment_line[8], ncomments, nmsgs;
     emu_act_t act;
     int act_arg, act_line, nact[4];
+    const char *job_file;       /* emu_cell_job: the called job running */
 };
 
 /* Reset the cell: t = 0, period 4 ms, moves of 0.2 s. */
@@ -54,6 +55,7 @@ int emu_cell_in(const emu_cell_t *c, int n) { return n > 0 && n < NIO ? c->in[n]
 int emu_cell_out_get(const emu_cell_t *c, int n) { return n > 0 && n < NIO ? c->out[n] : 0; }
 int emu_cell_busy(const emu_cell_t *c) { return c->t + 1e-9 < c->busy_until; }
 int emu_cell_alarmed(const emu_cell_t *c) { return c->alarmed; }
+void emu_cell_job(emu_cell_t *c, const char *file) { c->job_file = file; }
 
 void emu_cell_out(emu_cell_t *c, int n, int on, int line)
 {
@@ -272,6 +274,7 @@ static int test_call_ret(void)
     CHECK(strcmp(emu_vm_job_name(&vm), "CALLSUB") == 0);
     CHECK(strstr(emu_vm_file(&vm), "callsub.jbi") != NULL);
     CHECK(emu_vm_line(&vm) == 16 && vm.depth == 1 && vm.i[0] == 1);
+    CHECK(c.job_file && strstr(c.job_file, "callsub.jbi") != NULL);   /* alarms would name it */
     CHECK(c.act == EMU_ACT_TIMER && c.act_line == 16);
     CHECK(c.ncomments == 1 && strcmp(c.comments[0], "***** STEP 1 *******") == 0);
     CHECK(c.comment_line[0] == 16);
@@ -279,6 +282,7 @@ static int test_call_ret(void)
     /* call 1: 1, TIMER, 2, END; call 2 (I000=2): 3, TIMER, RET; call 3 skipped */
     CHECK(vm.i[0] == 3 && vm.b[1] == 3 && vm.depth == 0);
     CHECK(strcmp(emu_vm_job_name(&vm), "CALLMAIN") == 0);
+    CHECK(c.job_file == NULL);                                        /* back in the main job */
     /* the move goes to P0020 of the called job's //POS */
     CHECK(c.nmv == 1 && c.mv[0].kind == 'J' && c.mv[0].line == 22);
     CHECK_NEAR(c.mv[0].t.v[0], 700.0, 1e-9);
