@@ -240,10 +240,17 @@ static void why_unreachable(const gen_t *g, const xform_t *x, char *out, size_t 
 /* "approach pose (P0014)" [" for part 3"]: the visited pose in messages. */
 static void what_text(const gen_t *g, const pvar_t *p, vec3_t sh, char *out, size_t cap)
 {
-    if (g->c->batch > 1 && (sh.x != 0.0 || sh.y != 0.0 || sh.z != 0.0))
-        snprintf(out, cap, "%s (P%04d) for part %d", p->what, p->num, g->part + 1);
-    else
+    /* a shifted visit (stack increment, pallet pattern, the paper form's
+     * approach offsets) says by how much: the variable alone is reachable */
+    if (sh.x != 0.0 || sh.y != 0.0 || sh.z != 0.0) {
+        char part[32] = "";
+        if (g->c->batch > 1)
+            snprintf(part, sizeof part, " for part %d", g->part + 1);
+        snprintf(out, cap, "%s (P%04d)%s moved by (%.1f, %.1f, %.1f)", p->what, p->num, part,
+                 sh.x, sh.y, sh.z);
+    } else {
         snprintf(out, cap, "%s (P%04d)", p->what, p->num);
+    }
 }
 
 /* Error about variable p at its step's frame. */
