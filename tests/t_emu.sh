@@ -230,7 +230,7 @@ while pos < len(data):
 raw = zlib.decompress(idat)
 stride = w * bpp
 prev = bytearray(stride)
-ink = 0
+ink = blue = 0
 for y in range(h):
     f = raw[y * (stride + 1)]
     line = bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
@@ -251,10 +251,15 @@ for y in range(h):
             continue
         if min(px) < 200:
             ink += 1
+        # the TCP path is drawn in #1f5fd0: strongly blue pixels (the IO
+        # timeline and the outlines are orange, teal, grey and brown)
+        if px[2] > 150 and px[2] > px[0] + 90 and px[2] > px[1] + 40:
+            blue += 1
     prev = line
 # lines, labels and the path cover well over 1 % of the picture
 assert ink > w * h // 100, (ink, w * h)
-# the TCP path (blue) is there
+# the TCP path (blue) is there (about 350 pixels for the minimal job at this size; 1 without it)
+assert blue > 150, blue
 EOF
 t_check "svg: the picture is not blank" $?
 
