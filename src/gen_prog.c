@@ -1002,8 +1002,15 @@ static void emit_part(gen_t *g)
     const cell_t *c = g->c;
     for (int s = 0; s < g->nsteps; s++) {
         const stp_t *st = &g->st[s];
-        if (g->steps[s].kind == GEN_BEND && st->paper)
-            wait_in(g, s, &c->sig_gauge_ok, "GAUGE_OK");   /* at the end of the previous step */
+        if (g->steps[s].kind == GEN_BEND && st->paper) {
+            /* at the end of the previous step (the 16 listing lines must
+             * stay whole). Right after that step's change-step PULSE the
+             * gauge has not yet dropped gauge_ok, so the WAIT would pass on
+             * the old position: let the pulse run out first. */
+            if (s > 0 && g->steps[s - 1].kind == GEN_BEND)
+                timer(g, GEN_PULSE_T);
+            wait_in(g, s, &c->sig_gauge_ok, "GAUGE_OK");
+        }
         switch (g->steps[s].kind) {
         case GEN_PICK: emit_pick(g, s); break;
         case GEN_BEND:
