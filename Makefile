@@ -11,6 +11,10 @@ CC    ?= cc
 WARN   = -Wall -Wextra -Wpedantic -Wshadow -Wundef -Wwrite-strings -Wstrict-prototypes \
          -Wmissing-prototypes -Wold-style-definition -Wdouble-promotion -Wformat=2 -Wvla
 OPT   ?= -O2 -g
+# CI (CI=true in its environment) treats warnings as errors.
+ifeq ($(CI),true)
+WERROR ?= 1
+endif
 ifeq ($(WERROR),1)
 WARN  += -Werror
 endif
