@@ -539,8 +539,17 @@ static int apply_value(ld_t *a, int ki, int v)
                                  frames_jtypename(a->doc, v));
         apply_obj(a, v, k->path);
         return 0;
-    case K_NUM:
-        return frames_jget_num(a->doc, v, k->path, (double *)(void *)field, a->d);
+    case K_NUM: {
+        /* every cell number is a length, angle, time or speed of a real
+         * cell: beyond 1e7 it is a typo (and would print as 300 digits) */
+        double x;
+        if (frames_jget_num(a->doc, v, k->path, &x, a->d))
+            return -1;
+        if (fabs(x) > FRAMES_LEN_MAX)
+            return frames_jerror(a->doc, a->d, v, "%s: %g is out of range (|v| <= 1e7)", k->path, x);
+        *(double *)(void *)field = x;
+        return 0;
+    }
     case K_INT:
         return frames_jget_int(a->doc, v, k->path, (int *)(void *)field, a->d);
     case K_VEC: {

@@ -197,7 +197,7 @@ static int t_errors(void)
     static const char *const bad[] = {
         FX "bad_ladder.json", FX "bad_types.json", FX "bad_values.json",
         FF "with_bad_ladder.json", FF "with_unknown_key.json", FF "with_bad_cell.json",
-        FX "bad_syntax.json", FX "bad_cross.json",
+        FX "bad_syntax.json", FX "bad_cross.json", FX "bad_huge.json",
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++)
         CHECK(fails_as_expected(bad[i]));
