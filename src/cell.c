@@ -155,21 +155,28 @@ static void pose_name(cell_pose_t *p, const char *name, double x, double y, doub
 /* The sample cell (doc/cell-file.md). */
 void cell_defaults(cell_t *c)
 {
-    static const double tool[6] = {0, 0, 250, 0, 0, 0};
+    static const double tool[6] = {0, 0, 200, 0, 0, 0};
     static const double home[6] = {0, 0, 0, 0, -90, 0};
     /* capsule radii, mm: base, S column, lower arm, U housing, forearm,
      * wrist (R/B), flange (T), gripper body */
     static const double radius[8] = {150, 120, 90, 80, 60, 50, 40, 60};
     static const cell_station_t st[3] = {
-        {"T1", {-900, -500}}, {"T2", {-300, 300}}, {"T3", {500, 900}},
+        {"T1", {-750, -350}}, {"T2", {-200, 200}}, {"T3", {350, 750}},
     };
-    static const cell_bend_t bends[2] = {{40, 90, 0}, {360, 90, 0}};
-    static const cell_obstacle_t beam = {"upper_beam", {3000, 200, 600}, {0, 0, 1400, 0, 0, 0}};
+    /* the sample part (samples/paper): a lipped channel, lips first */
+    static const cell_bend_t bends[4] = {{40, 90, 0}, {140, 90, 0}, {860, 90, 0}, {760, 90, 0}};
+    static const cell_obstacle_t obst[5] = {
+        {"upper_beam", {3000, 120, 500}, {0, 0, 1500, 0, 0, 0}},
+        {"lower_beam", {3000, 120, 980}, {0, 0, 490, 0, 0, 0}},
+        {"stack_table", {1000, 400, 900}, {-918, 904, 450, 0, 0, 15}},
+        {"regrasp_table", {600, 300, 950}, {-425, 414, 475, 0, 0, -30}},
+        {"pallet", {600, 800, 900}, {890, 750, 450, 0, 0, 0}},
+    };
 
     memset(c, 0, sizeof *c);
     if (robot_model_get("HP6", &c->model) != 0)
         snprintf(c->model.model, sizeof c->model.model, "HP6");    // [table always has HP6]
-    pose_name(&c->base, "robot_base", 0, 850, 450, -90);
+    pose_name(&c->base, "robot_base", 0, 1150, 1200, -90);
     memcpy(c->tool, tool, sizeof tool);
     c->tool_no = 1;
     memcpy(c->home, home, sizeof home);
@@ -177,10 +184,10 @@ void cell_defaults(cell_t *c)
 
     pose_name(&c->press_frame, "press_brake", 0, 0, 0, 0);
     c->pbh = 1000.0;
-    c->dbl = 200.0;
-    c->nl = 3;
-    c->lwa = -80.0;
-    c->uwa = 80.0;
+    c->dbl = 550.0;            /* B poses ride the rising flange: the band */
+    c->nl = 3;                 /* covers their rise (samples/README.md) */
+    c->lwa = -60.0;
+    c->uwa = 460.0;
     memcpy(c->stations, st, sizeof st);
     c->nstations = 3;
     c->die_v = 16.0;
@@ -208,19 +215,22 @@ void cell_defaults(cell_t *c)
     c->grip_reach = 5.0;
 
     c->thickness = 2.0;
-    c->blank[0] = 400.0;
-    c->blank[1] = 200.0;
-    c->batch = 1;
+    c->blank[0] = 900.0;
+    c->blank[1] = 300.0;
+    c->batch = 2;
     memcpy(c->bends, bends, sizeof bends);
-    c->nbends = 2;
+    c->nbends = 4;
 
-    pose_name(&c->stack, "stack", -700, 850, 300, 0);
+    pose_name(&c->stack, "stack", -918, 904, 900, 15);
     c->stack_count = 10;
-    pose_name(&c->regrasp, "regrasp", -600, 400, 700, 0);
-    pose_name(&c->pallet, "pallet", 700, 850, 300, 0);
-    c->pallet_rows = c->pallet_cols = c->pallet_layers = 1;
+    pose_name(&c->regrasp, "regrasp", -425, 414, 950, -30);
+    pose_name(&c->pallet, "pallet", 890, 550, 900, 0);
+    c->pallet_rows = c->pallet_layers = 1;
+    c->pallet_cols = 2;
+    c->pallet_pitch[1] = 400.0;
 
-    snprintf(c->job, sizeof c->job, "BENDJOB");
+    snprintf(c->job, sizeof c->job, "PAPERJOB");
+    snprintf(c->comment, sizeof c->comment, "FIG 9 CHANNEL 4 BENDS");
     snprintf(c->handshake, sizeof c->handshake, "default");
     c->approach = 100.0;
     c->clear = 50.0;
@@ -233,8 +243,8 @@ void cell_defaults(cell_t *c)
     c->p_first = 0;
     c->p_max = 127;
 
-    c->obstacles[0] = beam;
-    c->nobstacles = 1;
+    memcpy(c->obstacles, obst, sizeof obst);
+    c->nobstacles = 5;
 }
 
 /* "OT#(n)" / "IN#(n)", case-insensitive, n of 1..5 digits. */

@@ -148,4 +148,12 @@ dz = clr[2] - apose[2]
 assert abs(dz - want) < 0.01 and clr[:2] == apose[:2], (dz, want, clr, apose)
 PY
 t_check "clear pose rises above the formed flange" $?
+# the defaults are the sample cell (DESIGN 3): the paper export without its
+# embedded cell gives the same job, and nx100emu runs it with no --cell
+python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); del d["cell"]; json.dump(d, open(sys.argv[2], "w"))' \
+    samples/paper/frames.json "$T/nocell.json"
+"$C" --date "2026/12/12 10:30" "$T/nocell.json" > "$T/nocell.jbi" 2>/dev/null
+ok "export without a cell = the golden paper job" cmp -s "$T/nocell.jbi" tests/expected/paper.jbi
+"$B/nx100emu" -q "$T/nocell.jbi"
+t_check "nx100emu runs it on the default cell" $?
 t_end

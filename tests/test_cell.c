@@ -57,18 +57,18 @@ static int t_defaults(void)
     CHECK(strcmp(cell.model.model, "HP6") == 0);
     CHECK(cell.model.a1 == 150.0 && cell.model.c3 == 635.0);
     CHECK(strcmp(cell.base.frame, "robot_base") == 0);
-    CHECK(cell.tool[2] == 250.0 && cell.tool_no == 1);
+    CHECK(cell.tool[2] == 200.0 && cell.tool_no == 1);
     CHECK(cell.home[4] == -90.0);
     CHECK(strcmp(cell.press_frame.frame, "press_brake") == 0);
-    CHECK(cell.pbh == 1000.0 && cell.dbl == 200.0 && cell.nl == 3);
-    CHECK(cell.lwa == -80.0 && cell.uwa == 80.0);
+    CHECK(cell.pbh == 1000.0 && cell.dbl == 550.0 && cell.nl == 3);
+    CHECK(cell.lwa == -60.0 && cell.uwa == 460.0);
     CHECK(cell.nstations == 3);
-    CHECK(strcmp(cell.stations[0].name, "T1") == 0 && cell.stations[0].x[0] == -900.0
-          && cell.stations[0].x[1] == -500.0);
-    CHECK(strcmp(cell.stations[1].name, "T2") == 0 && cell.stations[1].x[0] == -300.0
-          && cell.stations[1].x[1] == 300.0);
-    CHECK(strcmp(cell.stations[2].name, "T3") == 0 && cell.stations[2].x[0] == 500.0
-          && cell.stations[2].x[1] == 900.0);
+    CHECK(strcmp(cell.stations[0].name, "T1") == 0 && cell.stations[0].x[0] == -750.0
+          && cell.stations[0].x[1] == -350.0);
+    CHECK(strcmp(cell.stations[1].name, "T2") == 0 && cell.stations[1].x[0] == -200.0
+          && cell.stations[1].x[1] == 200.0);
+    CHECK(strcmp(cell.stations[2].name, "T3") == 0 && cell.stations[2].x[0] == 350.0
+          && cell.stations[2].x[1] == 750.0);
     CHECK(cell.die_v == 16.0 && cell.udp_open == 150.0 && cell.mute == 10.0);
     CHECK(cell.fast_speed == 120.0 && cell.work_speed == 10.0 && cell.return_speed == 150.0);
     CHECK(cell.decompress_time == 0.3 && cell.gauge_time == 1.0);
@@ -78,20 +78,21 @@ static int t_defaults(void)
     CHECK(cell.sig_vacuum_ok.kind == CELL_SIG_IN && cell.sig_vacuum_ok.n == 2);
     CHECK(cell.sig_gauge_ok.kind == CELL_SIG_IN && cell.sig_gauge_ok.n == 6);
     CHECK(cell.grip_time == 0.3 && cell.release_time == 0.2 && cell.grip_reach == 5.0);
-    CHECK(cell.thickness == 2.0 && cell.blank[0] == 400.0 && cell.blank[1] == 200.0);
-    CHECK(cell.batch == 1 && cell.nbends == 2);
+    CHECK(cell.thickness == 2.0 && cell.blank[0] == 900.0 && cell.blank[1] == 300.0);
+    CHECK(cell.batch == 2 && cell.nbends == 4);
     CHECK(cell.bends[0].pos == 40.0 && cell.bends[0].angle == 90.0 && !cell.bends[0].follow);
-    CHECK(cell.bends[1].pos == 360.0 && cell.bends[1].angle == 90.0);
+    CHECK(cell.bends[3].pos == 760.0 && cell.bends[3].angle == 90.0);
     CHECK(strcmp(cell.stack.frame, "stack") == 0 && cell.stack_count == 10);
     CHECK(strcmp(cell.regrasp.frame, "regrasp") == 0 && strcmp(cell.pallet.frame, "pallet") == 0);
-    CHECK(cell.pallet_rows == 1 && cell.pallet_cols == 1 && cell.pallet_layers == 1);
-    CHECK(strcmp(cell.job, "BENDJOB") == 0 && cell.comment[0] == 0);
+    CHECK(cell.pallet_rows == 1 && cell.pallet_cols == 2 && cell.pallet_layers == 1);
+    CHECK(cell.pallet_pitch[1] == 400.0);
+    CHECK(strcmp(cell.job, "PAPERJOB") == 0 && strcmp(cell.comment, "FIG 9 CHANNEL 4 BENDS") == 0);
     CHECK(strcmp(cell.handshake, "default") == 0);
     CHECK(cell.approach == 100.0 && cell.clear == 50.0 && cell.lift == 80.0);
     CHECK(cell.vj == 25.0 && cell.v_fast == 500.0 && cell.v_slow == 100.0 && cell.pl == 0);
     CHECK(cell.wait_timeout == 10.0 && cell.p_first == 0 && cell.p_max == 127);
-    CHECK(cell.nobstacles == 1 && strcmp(cell.obstacles[0].name, "upper_beam") == 0);
-    CHECK(cell.obstacles[0].size[0] == 3000.0 && cell.obstacles[0].pose[2] == 1400.0);
+    CHECK(cell.nobstacles == 5 && strcmp(cell.obstacles[0].name, "upper_beam") == 0);
+    CHECK(cell.obstacles[0].size[0] == 3000.0 && cell.obstacles[0].pose[2] == 1500.0);
     /* path NULL: defaults only */
     memset(&cell, 0x55, sizeof cell);
     CHECK(cell_load_file(&cell, NULL, &d) == 0 && cell.nl == 3);
@@ -152,15 +153,15 @@ static int t_partial(void)
     diag_t d;
     diag_init(&d);
     CHECK(cell_load_file(&cell, FX "partial.json", &d) == 0);
-    CHECK(cell.nl == 0 && cell.dbl == 200.0 && cell.pbh == 1000.0);
-    CHECK(cell.thickness == 3.0 && cell.blank[0] == 400.0);
+    CHECK(cell.nl == 0 && cell.dbl == 550.0 && cell.pbh == 1000.0);
+    CHECK(cell.thickness == 3.0 && cell.blank[0] == 900.0);
     CHECK(cell.nobstacles == 0);
-    CHECK(cell.nstations == 3 && cell.nbends == 2);
+    CHECK(cell.nstations == 3 && cell.nbends == 4);
     CHECK(cell_load_file(&cell, FX "bom_crlf.json", &d) == 0);
     CHECK(d.n == 0);
     CHECK(strcmp(cell.job, "JOB-2") == 0);
     CHECK(strcmp(cell.comment, "escaped A/B") == 0);
-    CHECK(cell.nstations == 0 && cell.nbends == 0 && cell.nobstacles == 1);
+    CHECK(cell.nstations == 0 && cell.nbends == 0 && cell.nobstacles == 5);
     return 0;
 }
 
@@ -231,11 +232,11 @@ static int t_resolve_check(void)
     CHECK(cell.stack.frame[0] == 0 && cell.stack.v[2] == 3.0);
 
     cell_defaults(&cell);
-    cell.lwa = -125;
-    cell.uwa = 125;
+    cell.lwa = -300;
+    cell.uwa = 300;
     diag_init(&d);
     CHECK(cell_check(&cell, NULL, &d) == -1 && d.n == 1);
-    CHECK(strcmp(d.msg[0], "cell: error: press.ladder: band uwa-lwa = 250 is wider than dbl = 200 "
+    CHECK(strcmp(d.msg[0], "cell: error: press.ladder: band uwa-lwa = 600 is wider than dbl = 550 "
                            "(ambiguous ladder)") == 0);
     cell.nl = 0;                    /* one line: no ambiguity */
     diag_init(&d);
@@ -245,12 +246,12 @@ static int t_resolve_check(void)
     CHECK(cell_check(&cell, "c.json", &d) == -1);
     CHECK(strcmp(d.msg[0], "c.json: error: press.ladder.dbl: must be > 0 when nl > 0 (got 0)") == 0);
     cell_defaults(&cell);
-    cell.bends[1].pos = 400;        /* on the edge: outside */
+    cell.bends[1].pos = 900;        /* on the edge: outside */
     cell.sig_udp.n = 2;             /* IN#(2) is vacuum_ok */
     diag_init(&d);
     CHECK(cell_check(&cell, NULL, &d) == -1 && d.n == 2);
     CHECK(strcmp(d.msg[0], "cell: error: io.udp: IN#(2) is already io.vacuum_ok") == 0);
-    CHECK(strcmp(d.msg[1], "cell: error: part.bends[1].pos: 400 is outside the blank (0, 400)")
+    CHECK(strcmp(d.msg[1], "cell: error: part.bends[1].pos: 900 is outside the blank (0, 900)")
           == 0);
     return 0;
 }
@@ -291,9 +292,9 @@ static int t_two_sources(void)
     CHECK(cell_load_json(&cell, fix, 0, sizeof fix - 1, "cell.json", &d) == 0);
     diag_init(&d);
     CHECK(cell_check(&cell, "cell.json", &d) == 0);
-    cell.lwa = 90;                  /* set by a program: no location */
+    cell.lwa = 500;                 /* set by a program: no location */
     CHECK(cell_check(&cell, "cell.json", &d) == -1);
-    CHECK(strcmp(d.msg[0], "cell.json: error: press.ladder: lwa = 90 must be below uwa = 80") == 0);
+    CHECK(strcmp(d.msg[0], "cell.json: error: press.ladder: lwa = 500 must be below uwa = 460") == 0);
     return 0;
 }
 
