@@ -527,6 +527,7 @@ int emu_vm_step(emu_vm_t *vm, emu_cell_t *cell)
         vm->state = ST_RUN;
         vm->pc++;
     }
+    int jpc = -1, jjob = 0;     /* the last JUMP taken: what a runaway loop names */
     for (int budget = 0; budget < EMU_STEP_BUDGET; budget++) {
         j = cur_job(vm);
         if (vm->pc >= j->ninsn) {
@@ -591,6 +592,10 @@ int emu_vm_step(emu_vm_t *vm, emu_cell_t *cell)
             c = cond_true(vm, cell, &in->cond);
             if (c < 0)
                 return EMU_VM_ALARM;
+            if (c) {
+                jpc = vm->pc;
+                jjob = vm->job;
+            }
             vm->pc = c ? in->target : vm->pc + 1;
             break;
         case EMU_OP_PAUSE:
@@ -686,6 +691,10 @@ int emu_vm_step(emu_vm_t *vm, emu_cell_t *cell)
             vm->pc++;
             break;
         }
+    }
+    if (jpc >= 0) {             /* name the JUMP that closes the loop */
+        vm->pc = jpc;
+        vm->job = jjob;
     }
     return raise_alarm(vm, cell, "A_LOOP", "more than 100000 instructions without a move, WAIT "
                  "or TIMER (endless loop?)");

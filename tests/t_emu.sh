@@ -274,4 +274,8 @@ a = json.load(open(sys.argv[1]))["alarms"][0]
 assert a["code"] == "A_WAIT_TIMEOUT" and a["line"] == 11 and a["file"].endswith("SUBW.JBI"), a' "$T/call.json"
 t_check "alarm in a called job names its file and line" $?
 grep -q "SUBW.JBI:11:1: alarm\[A_WAIT_TIMEOUT\]" "$T/call.err"; t_check "called-job alarm on stderr names the called file" $?
+# a loop without motion is stopped at its JUMP
+printf '/JOB\r\n//NAME LOOPY\r\n//POS\r\n///NPOS 0,0,0,0,0,0\r\n//INST\r\n///DATE 2026/12/12 10:30\r\n///ATTR SC,RW\r\n///GROUP1 RB1\r\nNOP\r\n*LOOP\r\nINC B001\r\nSET B001 0\r\nJUMP *LOOP\r\nEND\r\n' > "$T/loop.jbi"
+"$E" -q "$T/loop.jbi" 2> "$T/loop.err"
+grep -q "loop.jbi:13:1: alarm\[A_LOOP\]" "$T/loop.err"; t_check "A_LOOP names the JUMP line" $?
 t_end
