@@ -588,10 +588,18 @@ static int trailing(pctx_t *c, int line, const emu_tok_t *t, int n, int i)
         unsup(c, line, t[i].col, "coordinated motion", t[i].s, t[i].len);
     else if (al > 0 && al < t[i].len && all_digits(t[i].s + al, t[i].len - al))
         unsup(c, line, t[i].col, "operand", t[i].s, t[i].len);     /* EC00000, BP001 */
-    else if (al > 0)
+    else if (al > 0) {
+        /* T=1.00 T=2.00: the second is a repeat, not an unknown tag */
+        for (int k = 0; k < i; k++)
+            if (t[k].kind == EMU_TOK_WORD && t[k].len == t[i].len &&
+                memcmp(t[k].s, t[i].s, (size_t)t[i].len) == 0) {
+                err(c, line, t[i].col, "tag '%.*s' given twice", t[i].len, t[i].s);
+                return -1;
+            }
         unsup(c, line, t[i].col, "tag", t[i].s, t[i].len);
-    else
+    } else {
         err(c, line, t[i].col, "unexpected '%.*s'", t[i].len, t[i].s);
+    }
     return -1;
 }
 
