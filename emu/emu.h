@@ -3,7 +3,7 @@
  * IO, motion, press brake, gripper, part, report: emu_cell and friends).
  *
  * Run loop (emu_run.c):
- *     emu_cell_init(cell, cfg);  emu_vm_init(vm, job, cell);
+ *     c = emu_cell_create(cell, &opts, d, &oom);  emu_vm_init(vm, prog, NULL);
  *     for (;;) {
  *         int r = emu_vm_step(vm, cell);      zero-time instructions until blocked
  *         if (r != EMU_VM_BLOCKED) break;      END, ALARM or PAUSE
