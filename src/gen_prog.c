@@ -50,7 +50,7 @@ typedef struct {
     int bend;                      /* index into c->bends, -1 none */
     int follow, grasp;             /* bend following; grip in the press first */
     int p1, p2;                    /* main and second pose (pvar index) */
-    int app, clr, bapp, bret, rtr; /* bend derived poses */
+    int app, clr, bapp, bup, bret, rtr; /* bend derived poses */
     int ab1, ab2;                  /* above poses (pick/place/regrasp) */
     int arc0, narc;                /* bend following points */
     int copy;                      /* paper form: pristine copy of p1 */
@@ -676,7 +676,7 @@ static void plan_vars(gen_t *g)
     for (int s = 0; s < g->nsteps; s++) {
         stp_t *st = &g->st[s];
         xform_t x;
-        st->app = st->clr = st->bapp = st->bret = st->rtr = st->ab1 = st->ab2 = -1;
+        st->app = st->clr = st->bapp = st->bup = st->bret = st->rtr = st->ab1 = st->ab2 = -1;
         st->arc0 = -1;
         st->copy = -1;
         switch (g->steps[s].kind) {
@@ -714,7 +714,14 @@ static void plan_vars(gen_t *g)
                     if (st->bapp >= 0)
                         g->pv[st->bapp].second = 1;
                 }
-                x = shifted(&st->t2, front);
+                /* out with the part: first straight up, lifting the formed
+                 * bend out of the die V, then back along press y */
+                vec3_t up = vm_scale(g->zp, c->clear);
+                x = shifted(&st->t2, up);
+                st->bup = pv_pose(g, &x, "lift out of the die", s);
+                if (st->bup >= 0)
+                    g->pv[st->bup].second = 1;
+                x = shifted(&st->t2, vm_add(up, front));
                 st->bret = pv_pose(g, &x, "retract pose", s);
                 if (st->bret >= 0)
                     g->pv[st->bret].second = 1;
@@ -814,8 +821,10 @@ static void emit_bend_end(gen_t *g, int s)
     /* the resets are levels: clear them for the next stroke */
     dout(g, &c->sig_reset_cp, 0);
     dout(g, &c->sig_reset_eob, 0);
-    if (g->steps[s].f2)
+    if (g->steps[s].f2) {
+        movl(g, st->bup, V0, c->v_slow);          /* the bend up out of the V */
         movl(g, st->bret, V0, c->v_slow);         /* out with the part */
+    }
     else
         movl(g, st->rtr, V0, c->v_fast);          /* out empty, part stays */
     /* the back gauge goes to the next bend: a rising edge at UDP */

@@ -476,16 +476,17 @@ static int test_p_range(void)
     c.p_max = 12;
     CHECK(run(&c, &x.fr, &d, &len) == -1);
     CHECK(len == 0);
-    /* 0..11 steps, 12 B, 13 above pick, 14..16 bend, 17 above place,
-     * 18..19 offsets, 20 the copy of P0010 */
-    CHECK(has_msg(&d, "t.json: error: too many P variables: the job needs P0000..P0020 (21), "
+    /* 0..11 steps, 12 B, 13 above pick, 14..17 bend (clear, B approach,
+     * lift out of the die, retract), 18 above place, 19..20 offsets, 21
+     * the copy of P0010 */
+    CHECK(has_msg(&d, "t.json: error: too many P variables: the job needs P0000..P0021 (22), "
                       "process.p_max is 12"));
-    c.p_max = 20;
+    c.p_max = 21;
     CHECK(run(&c, &x.fr, &d, &len) == 0);
     paper_cell(&c);
     c.p_offsets = 5;                               /* inside the pose block */
     CHECK(run(&c, &x.fr, &d, &len) == -1);
-    CHECK(has_msg(&d, "t.json: error: process.p_offsets P0005 overlaps the pose variables P0000..P0017"));
+    CHECK(has_msg(&d, "t.json: error: process.p_offsets P0005 overlaps the pose variables P0000..P0018"));
     return 0;
 }
 
