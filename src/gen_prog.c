@@ -543,6 +543,19 @@ static double seg_speed(gen_t *g, int s, double len, double dt)
     return (a * T - sqrt(disc)) / 2.0;
 }
 
+/* Step s's A pose in the forming frame F (press axes, origin on the real
+ * bending line, assembly z = pbh); *af gets F in the assembly. */
+static xform_t a_in_forming(const gen_t *g, int s, xform_t *af)
+{
+    *af = g->a_p;
+    vec3_t zpa = vm_v3(g->a_p.r.m[0][2], g->a_p.r.m[1][2], g->a_p.r.m[2][2]);
+    if (fabs(zpa.z) > 1e-9)
+        af->p = vm_add(af->p, vm_scale(zpa, (g->c->pbh - af->p.z) / zpa.z));
+    xform_t ifr = vm_xf_inv(af);
+    xform_t ta = vm_xf_mul(&g->a_r, &g->st[s].t1);     /* A in the assembly */
+    return vm_xf_mul(&ifr, &ta);
+}
+
 /* How high the robot-side flange of step s's bend rises, at the end of
  * forming, above the point where the TCP released it: a straight flange at
  * phi = (180 - a)/2 over the horizontal distance Lg from the bending line
@@ -558,13 +571,7 @@ static double flange_rise(const gen_t *g, int s)
     double phi = (180.0 - c->bends[st->bend].angle) / 2.0;
     if (phi <= 0.0)
         return 0.0;
-    xform_t af = g->a_p;            /* press axes, origin on the real line */
-    vec3_t zpa = vm_v3(g->a_p.r.m[0][2], g->a_p.r.m[1][2], g->a_p.r.m[2][2]);
-    if (fabs(zpa.z) > 1e-9)
-        af.p = vm_add(af.p, vm_scale(zpa, (c->pbh - af.p.z) / zpa.z));
-    xform_t ifr = vm_xf_inv(&af);
-    xform_t ta = vm_xf_mul(&g->a_r, &st->t1);
-    xform_t xf0 = vm_xf_mul(&ifr, &ta);
+    xform_t af, xf0 = a_in_forming(g, s, &af);
     return fabs(xf0.p.y) * tan(phi * VM_DEG);
 }
 
@@ -587,14 +594,7 @@ static void plan_arc(gen_t *g, int s)
         K = 2;
     if (K > 60)
         K = 60;
-    /* forming frame F: press axes, origin on the real line (A z = pbh) */
-    xform_t af = g->a_p;
-    vec3_t zpa = vm_v3(g->a_p.r.m[0][2], g->a_p.r.m[1][2], g->a_p.r.m[2][2]);
-    if (fabs(zpa.z) > 1e-9)
-        af.p = vm_add(af.p, vm_scale(zpa, (c->pbh - af.p.z) / zpa.z));
-    xform_t ir = g->a_r, ifr = vm_xf_inv(&af);
-    xform_t ta = vm_xf_mul(&ir, &st->t1);          /* A in the assembly */
-    xform_t xf0 = vm_xf_mul(&ifr, &ta);
+    xform_t af, xf0 = a_in_forming(g, s, &af);
     double sgn = xf0.p.y >= 0.0 ? 1.0 : -1.0;
     xform_t ira = vm_xf_inv(&g->a_r);
     vec3_t prev = st->t1.p;
