@@ -16,7 +16,8 @@
 #include <stdio.h>    /* snprintf */
 #include <string.h>   /* memset, strcmp, memcpy */
 
-#include "frames.h"   /* frames_j* (the JSON reader), frames_name_norm, FRAMES_LEN_MAX */
+#include "frames.h"   /* frames_name_norm, FRAMES_LEN_MAX */
+#include "json.h"     /* json_doc_t, json_* (the JSON reader) */
 
 /* ==== the key table ==== */
 
@@ -275,7 +276,7 @@ int cell_sig_parse(const char *s, cell_sig_t *out)
 /* ==== loading ==== */
 
 typedef struct {
-    const frames_jdoc_t *doc;
+    const json_doc_t *doc;
     cell_t *c;
     const char *file;
     diag_t *d;
@@ -286,35 +287,35 @@ typedef struct {
 static void mark(const ld_t *a, int i, lc_t *lc)
 {
     lc->file = a->file;
-    frames_jloc(a->doc, i, &lc->line, &lc->col);
+    json_loc(a->doc, i, &lc->line, &lc->col);
 }
 
 /* pose -> [x,y,z,rx,ry,rz] | "frame name" */
 static int get_pose(ld_t *a, int v, const char *what, cell_pose_t *p)
 {
-    if (frames_jtype(a->doc, v) == FRAMES_J_STRING) {
+    if (json_type(a->doc, v) == JSON_STRING) {
         char raw[NAME_MAX_LEN * 2];
         size_t len;
-        int r = frames_jstr(a->doc, v, raw, sizeof raw, &len);
+        int r = json_str(a->doc, v, raw, sizeof raw, &len);
         if (r == 0)
             r = frames_name_norm(raw, len, p->frame);
         else
             r = -2;
         if (r == -1)
-            return frames_jerror(a->doc, a->d, v, "%s: empty frame name", what);
+            return json_error(a->doc, a->d, v, "%s: empty frame name", what);
         if (r == -2)
-            return frames_jerror(a->doc, a->d, v, "%s: frame name too long (at most %d bytes)",
+            return json_error(a->doc, a->d, v, "%s: frame name too long (at most %d bytes)",
                                  what, NAME_MAX_LEN - 1);
         if (r == -3)
-            return frames_jerror(a->doc, a->d, v, "%s: control character in frame name", what);
+            return json_error(a->doc, a->d, v, "%s: control character in frame name", what);
         return 0;
     }
-    if (frames_jtype(a->doc, v) != FRAMES_J_ARRAY)
-        return frames_jerror(a->doc, a->d, v,
+    if (json_type(a->doc, v) != JSON_ARRAY)
+        return json_error(a->doc, a->d, v,
                              "%s: expected a pose [x,y,z,rx,ry,rz] or a frame name, got %s", what,
-                             frames_jtypename(a->doc, v));
+                             json_typename(a->doc, v));
     double t[6];
-    if (frames_jget_nums(a->doc, v, what, t, 6, a->d))
+    if (json_get_nums(a->doc, v, what, t, 6, a->d))
         return -1;
     memcpy(p->v, t, sizeof t);
     p->frame[0] = 0;
@@ -324,31 +325,31 @@ static int get_pose(ld_t *a, int v, const char *what, cell_pose_t *p)
 /* A list element must be an object with known keys; 0 or -1. */
 static int elem_obj(ld_t *a, int e, const char *what, const char *const *known)
 {
-    if (frames_jtype(a->doc, e) != FRAMES_J_OBJECT)
-        return frames_jerror(a->doc, a->d, e, "%s: expected an object, got %s", what,
-                             frames_jtypename(a->doc, e));
-    return frames_jcheck_keys(a->doc, e, known, what, a->d) ? -1 : 0;
+    if (json_type(a->doc, e) != JSON_OBJECT)
+        return json_error(a->doc, a->d, e, "%s: expected an object, got %s", what,
+                             json_typename(a->doc, e));
+    return json_check_keys(a->doc, e, known, what, a->d) ? -1 : 0;
 }
 
 /* Value of a required member, or -1 with an error. */
 static int need(ld_t *a, int obj, const char *key, const char *what)
 {
-    int v = frames_jfind(a->doc, obj, key, NULL);
+    int v = json_find(a->doc, obj, key, NULL);
     if (v < 0)
-        frames_jerror(a->doc, a->d, obj, "%s: missing \"%s\"", what, key);
+        json_error(a->doc, a->d, obj, "%s: missing \"%s\"", what, key);
     return v;
 }
 
 /* A list value: an array of at most max elements. Returns its size or -1. */
 static int list_head(ld_t *a, int v, const char *path, int max)
 {
-    if (frames_jtype(a->doc, v) != FRAMES_J_ARRAY)
-        return frames_jerror(a->doc, a->d, v, "%s: expected an array, got %s", path,
-                             frames_jtypename(a->doc, v));
-    if (frames_jsize(a->doc, v) > max)
-        return frames_jerror(a->doc, a->d, v, "%s: %d entries, at most %d", path,
-                             frames_jsize(a->doc, v), max);
-    return frames_jsize(a->doc, v);
+    if (json_type(a->doc, v) != JSON_ARRAY)
+        return json_error(a->doc, a->d, v, "%s: expected an array, got %s", path,
+                             json_typename(a->doc, v));
+    if (json_size(a->doc, v) > max)
+        return json_error(a->doc, a->d, v, "%s: %d entries, at most %d", path,
+                             json_size(a->doc, v), max);
+    return json_size(a->doc, v);
 }
 
 /* stations -> [ {"name": s, "x": [x0, x1]} ... ] */
@@ -360,7 +361,7 @@ static int get_stations(ld_t *a, int v)
         return -1;
     a->c->nstations = 0;
     memset(LOC_ST(a->c, 0), 0, CELL_MAX_STATIONS * 3 * sizeof(lc_t));
-    for (int k = 0, e = v + 1; k < n; k++, e = frames_jnext(a->doc, e)) {
+    for (int k = 0, e = v + 1; k < n; k++, e = json_next(a->doc, e)) {
         char w[64];
         cell_station_t s;
         int vn, vx;
@@ -377,11 +378,11 @@ static int get_stations(ld_t *a, int v)
             continue;
         }
         snprintf(w, sizeof w, "press.stations[%d].name", k);
-        int r = frames_jget_str(a->doc, vn, w, s.name, sizeof s.name, a->d);
+        int r = json_get_str(a->doc, vn, w, s.name, sizeof s.name, a->d);
         if (r == 0 && !s.name[0])
-            r = frames_jerror(a->doc, a->d, vn, "%s: empty name", w);
+            r = json_error(a->doc, a->d, vn, "%s: empty name", w);
         snprintf(w, sizeof w, "press.stations[%d].x", k);
-        r |= frames_jget_nums(a->doc, vx, w, s.x, 2, a->d);
+        r |= json_get_nums(a->doc, vx, w, s.x, 2, a->d);
         if (r) {
             bad = -1;
             continue;
@@ -402,7 +403,7 @@ static int get_bends(ld_t *a, int v)
         return -1;
     a->c->nbends = 0;
     memset(LOC_BD(a->c, 0), 0, CELL_MAX_BENDS * 4 * sizeof(lc_t));
-    for (int k = 0, e = v + 1; k < n; k++, e = frames_jnext(a->doc, e)) {
+    for (int k = 0, e = v + 1; k < n; k++, e = json_next(a->doc, e)) {
         char w[64];
         cell_bend_t b = {0, 0, 0};
         snprintf(w, sizeof w, "part.bends[%d]", k);
@@ -413,20 +414,20 @@ static int get_bends(ld_t *a, int v)
         lc_t *lc = LOC_BD(a->c, a->c->nbends);
         mark(a, e, &lc[0]);
         int vp = need(a, e, "pos", w), va = need(a, e, "angle", w);
-        int vf = frames_jfind(a->doc, e, "follow", NULL), r = vp < 0 || va < 0 ? -1 : 0;
+        int vf = json_find(a->doc, e, "follow", NULL), r = vp < 0 || va < 0 ? -1 : 0;
         if (vp >= 0) {
             snprintf(w, sizeof w, "part.bends[%d].pos", k);
-            r |= frames_jget_num(a->doc, vp, w, &b.pos, a->d);
+            r |= json_get_num(a->doc, vp, w, &b.pos, a->d);
             mark(a, vp, &lc[1]);
         }
         if (va >= 0) {
             snprintf(w, sizeof w, "part.bends[%d].angle", k);
-            r |= frames_jget_num(a->doc, va, w, &b.angle, a->d);
+            r |= json_get_num(a->doc, va, w, &b.angle, a->d);
             mark(a, va, &lc[2]);
         }
         if (vf >= 0) {
             snprintf(w, sizeof w, "part.bends[%d].follow", k);
-            r |= frames_jget_bool(a->doc, vf, w, &b.follow, a->d);
+            r |= json_get_bool(a->doc, vf, w, &b.follow, a->d);
             mark(a, vf, &lc[3]);
         }
         if (r) {
@@ -449,7 +450,7 @@ static int get_obstacles(ld_t *a, int v)
         return -1;
     a->c->nobstacles = 0;
     memset(LOC_OB(a->c, 0), 0, CELL_MAX_OBSTACLES * 4 * sizeof(lc_t));
-    for (int k = 0, e = v + 1; k < n; k++, e = frames_jnext(a->doc, e)) {
+    for (int k = 0, e = v + 1; k < n; k++, e = json_next(a->doc, e)) {
         char w[64];
         cell_obstacle_t o;
         snprintf(w, sizeof w, "obstacles[%d]", k);
@@ -463,9 +464,9 @@ static int get_obstacles(ld_t *a, int v)
             continue;
         }
         snprintf(w, sizeof w, "obstacles[%d].name", k);
-        int r = frames_jget_str(a->doc, vn, w, o.name, sizeof o.name, a->d);
+        int r = json_get_str(a->doc, vn, w, o.name, sizeof o.name, a->d);
         if (r == 0 && !o.name[0])
-            r = frames_jerror(a->doc, a->d, vn, "%s: empty name", w);
+            r = json_error(a->doc, a->d, vn, "%s: empty name", w);
         snprintf(w, sizeof w, "obstacles[%d].box", k);
         if (elem_obj(a, vb, w, kbox)) {
             bad = -1;
@@ -477,9 +478,9 @@ static int get_obstacles(ld_t *a, int v)
             continue;
         }
         snprintf(w, sizeof w, "obstacles[%d].box.size", k);
-        r |= frames_jget_nums(a->doc, vs, w, o.size, 3, a->d);
+        r |= json_get_nums(a->doc, vs, w, o.size, 3, a->d);
         snprintf(w, sizeof w, "obstacles[%d].box.pose", k);
-        r |= frames_jget_nums(a->doc, vp, w, o.pose, 6, a->d);
+        r |= json_get_nums(a->doc, vp, w, o.pose, 6, a->d);
         if (r) {
             bad = -1;
             continue;
@@ -501,13 +502,13 @@ static int apply_value(ld_t *a, int ki, int v);
  * model is applied first so that robot.limits given next to it win. */
 static void apply_obj(ld_t *a, int obj, const char *path)
 {
-    int n = frames_jsize(a->doc, obj);
+    int n = json_size(a->doc, obj);
     unsigned char seen[sizeof keys / sizeof keys[0]] = {0};
     for (int pass = 0; pass < 2; pass++) {
-        for (int m = 0, kt = obj + 1; m < n; m++, kt = frames_jnext(a->doc, kt)) {
+        for (int m = 0, kt = obj + 1; m < n; m++, kt = json_next(a->doc, kt)) {
             char k[64], full[128];
             int ki = -1;
-            if (frames_jstr(a->doc, kt, k, sizeof k, NULL) == 0) {
+            if (json_str(a->doc, kt, k, sizeof k, NULL) == 0) {
                 snprintf(full, sizeof full, "%s%s%s", path ? path : "", path ? "." : "", k);
                 ki = key_index(full);
             }
@@ -515,16 +516,16 @@ static void apply_obj(ld_t *a, int obj, const char *path)
                 continue;
             if (ki < 0) {
                 if (pass == 1) {
-                    int len = (int)(frames_jend(a->doc, kt) - frames_jstart(a->doc, kt)) - 2;
-                    frames_jerror(a->doc, a->d, kt, "unknown key '%s%s%.*s'", path ? path : "",
+                    int len = (int)(json_end(a->doc, kt) - json_start(a->doc, kt)) - 2;
+                    json_error(a->doc, a->d, kt, "unknown key '%s%s%.*s'", path ? path : "",
                                   path ? "." : "", len > 60 ? 60 : len,
-                                  a->doc->buf + frames_jstart(a->doc, kt) + 1);
+                                  a->doc->buf + json_start(a->doc, kt) + 1);
                     a->errs++;
                 }
                 continue;
             }
             if (seen[ki]) {         /* a key given twice: the second is an error */
-                frames_jerror(a->doc, a->d, kt, "%s%sduplicate key '%s'", path ? path : "",
+                json_error(a->doc, a->d, kt, "%s%sduplicate key '%s'", path ? path : "",
                               path ? ": " : "", k);
                 a->errs++;
                 continue;
@@ -544,27 +545,27 @@ static int apply_value(ld_t *a, int ki, int v)
     char *field = (char *)a->c + k->off;
     switch (k->kind) {
     case K_OBJ:
-        if (frames_jtype(a->doc, v) != FRAMES_J_OBJECT)
-            return frames_jerror(a->doc, a->d, v, "%s: expected an object, got %s", k->path,
-                                 frames_jtypename(a->doc, v));
+        if (json_type(a->doc, v) != JSON_OBJECT)
+            return json_error(a->doc, a->d, v, "%s: expected an object, got %s", k->path,
+                                 json_typename(a->doc, v));
         apply_obj(a, v, k->path);
         return 0;
     case K_NUM: {
         /* every cell number is a length, angle, time or speed of a real
          * cell: beyond 1e7 it is a typo (and would print as 300 digits) */
         double x;
-        if (frames_jget_num(a->doc, v, k->path, &x, a->d))
+        if (json_get_num(a->doc, v, k->path, &x, a->d))
             return -1;
         if (fabs(x) > FRAMES_LEN_MAX)
-            return frames_jerror(a->doc, a->d, v, "%s: %g is out of range (|v| <= 1e7)", k->path, x);
+            return json_error(a->doc, a->d, v, "%s: %g is out of range (|v| <= 1e7)", k->path, x);
         *(double *)(void *)field = x;
         return 0;
     }
     case K_INT:
-        return frames_jget_int(a->doc, v, k->path, (int *)(void *)field, a->d);
+        return json_get_int(a->doc, v, k->path, (int *)(void *)field, a->d);
     case K_VEC: {
         double t[8];
-        if (frames_jget_nums(a->doc, v, k->path, t, k->n, a->d))
+        if (json_get_nums(a->doc, v, k->path, t, k->n, a->d))
             return -1;
         memcpy(field, t, (size_t)k->n * sizeof t[0]);
         return 0;
@@ -573,7 +574,7 @@ static int apply_value(ld_t *a, int ki, int v)
         return get_pose(a, v, k->path, (cell_pose_t *)(void *)field);
     case K_STR: {
         char s[64];
-        if (frames_jget_str(a->doc, v, k->path, s, (size_t)k->n, a->d))
+        if (json_get_str(a->doc, v, k->path, s, (size_t)k->n, a->d))
             return -1;              /* the field keeps its value */
         memcpy(field, s, (size_t)k->n);
         return 0;
@@ -581,26 +582,26 @@ static int apply_value(ld_t *a, int ki, int v)
     case K_SIG: {
         char s[24];
         cell_sig_t sig;
-        if (frames_jtype(a->doc, v) != FRAMES_J_STRING)
-            return frames_jerror(a->doc, a->d, v,
+        if (json_type(a->doc, v) != JSON_STRING)
+            return json_error(a->doc, a->d, v,
                                  "%s: expected a signal such as \"OT#(1)\" or \"IN#(2)\", got %s",
-                                 k->path, frames_jtypename(a->doc, v));
-        if (frames_jstr(a->doc, v, s, sizeof s, NULL) || cell_sig_parse(s, &sig))
-            return frames_jerror(a->doc, a->d, v,
+                                 k->path, json_typename(a->doc, v));
+        if (json_str(a->doc, v, s, sizeof s, NULL) || cell_sig_parse(s, &sig))
+            return json_error(a->doc, a->d, v,
                                  "%s: expected a signal such as \"OT#(1)\" or \"IN#(2)\", got \"%.*s\"",
                                  k->path,
-                                 (int)(frames_jend(a->doc, v) - frames_jstart(a->doc, v) - 2 > 20
-                                           ? 20 : frames_jend(a->doc, v) - frames_jstart(a->doc, v) - 2),
-                                 a->doc->buf + frames_jstart(a->doc, v) + 1);
+                                 (int)(json_end(a->doc, v) - json_start(a->doc, v) - 2 > 20
+                                           ? 20 : json_end(a->doc, v) - json_start(a->doc, v) - 2),
+                                 a->doc->buf + json_start(a->doc, v) + 1);
         *(cell_sig_t *)(void *)field = sig;
         return 0;
     }
     case K_MODEL: {
         char s[32];
-        if (frames_jget_str(a->doc, v, k->path, s, sizeof s, a->d))
+        if (json_get_str(a->doc, v, k->path, s, sizeof s, a->d))
             return -1;
         if (robot_model_get(s, &a->c->model) != 0)
-            return frames_jerror(a->doc, a->d, v, "%s: unknown robot model \"%s\"", k->path, s);
+            return json_error(a->doc, a->d, v, "%s: unknown robot model \"%s\"", k->path, s);
         return 0;
     }
     case K_STATIONS:
@@ -965,12 +966,12 @@ static int validate(const cell_t *c, int cross, const char *file, diag_t *d)
 int cell_load_json(cell_t *c, const char *buf, size_t off, size_t end, const char *file,
                    diag_t *d)
 {
-    frames_jdoc_t doc;
-    if (frames_jparse(&doc, buf, off, end, file, d))
+    json_doc_t doc;
+    if (json_parse(&doc, buf, off, end, file, d))
         return -1;
     ld_t a = {&doc, c, file, d, 0};
     apply_obj(&a, 0, NULL);
-    frames_jfree(&doc);
+    json_free(&doc);
     if (a.errs)
         return -1;                  // [no value checks on a half-applied cell]
     return validate(c, 0, file, d);

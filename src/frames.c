@@ -10,6 +10,7 @@
 #include <string.h>   /* strerror, memcpy, strcmp */
 
 #include "fileio.h"   /* fileio_read */
+#include "json.h"     /* json_parse, json_find */
 
 #define ROT_TOL 1e-6   /* DESIGN 2.1: orthonormal and right-handed within 1e-6 */
 
@@ -218,13 +219,13 @@ int cell_load_file(cell_t *c, const char *path, diag_t *d)
         free(buf);
         return diag_error(d, path, 0, 0, "not a JSON cell file or JSON frames export");
     }
-    frames_jdoc_t doc;
-    if (frames_jparse(&doc, buf, 0, len, path, d)) {
+    json_doc_t doc;
+    if (json_parse(&doc, buf, 0, len, path, d)) {
         free(buf);
         return -1;
     }
-    int is_export = frames_jfind(&doc, 0, "frames", NULL) >= 0;
-    frames_jfree(&doc);
+    int is_export = json_find(&doc, 0, "frames", NULL) >= 0;
+    json_free(&doc);
     int rc;
     if (!is_export) {
         rc = cell_load_json(c, buf, 0, len, path, d);
