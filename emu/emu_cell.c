@@ -2,6 +2,8 @@
  * the records of the report (see emu_cell.h). */
 #include "emu_cell.h"
 
+#include "cell_src.h"  /* cell_has_press, cell_has_part */
+
 #include <math.h>     /* INFINITY, fabs */
 #include <stdarg.h>   /* va_list */
 #include <stdio.h>    /* vsnprintf */
@@ -130,6 +132,30 @@ int emu_cell_out_get(const emu_cell_t *c, int n)
     return (n >= 1 && n <= EMU_IO_MAX) ? c->out[n] : 0;
 }
 
+/* A support derived from a step (regrasp.derived, pallet.derived) gets
+ * its height at the first release there: the top is where the part's
+ * lowest point is when the TCP stands at the step's pose. */
+static void place_derived(emu_cell_t *c)
+{
+    cell_t *k = &c->cellv;
+    struct { cell_pose_t *p; int *d; } sup[2] = { {&k->regrasp, &k->regrasp_derived},
+                                                  {&k->pallet, &k->pallet_derived} };
+    xform_t w;
+    emu_cell_tcp(c, NULL, &w);
+    for (int i = 0; i < 2; i++) {
+        if (*sup[i].d != 1 || sup[i].p->frame[0])
+            continue;
+        vec3_t d = vm_sub(w.p, vm_v3(sup[i].p->v[0], sup[i].p->v[1], sup[i].p->v[2]));
+        if (vm_norm(d) > EMU_DERIVED_TOL)
+            continue;
+        vec3_t low = emu_part_lowest_point(&c->part);
+        sup[i].p->v[0] = low.x;
+        sup[i].p->v[1] = low.y;
+        sup[i].p->v[2] = low.z;
+        *sup[i].d = 2;              /* placed */
+    }
+}
+
 /* Set OT#(n) (DOUT, PULSE edges): logs a change, checks the release order. */
 void emu_cell_out(emu_cell_t *c, int n, int on, int line)
 {
@@ -149,8 +175,10 @@ void emu_cell_out(emu_cell_t *c, int n, int on, int line)
     /* DESIGN 6.2 step 3: release only once the punch pins the sheet; a
      * sheet let go on the die before the clamping point loses its place
      * against the back gauge (and its robot side hangs over the die) */
-    if (c->grip_changed && !on && emu_part_held(&c->part) && emu_part_on_die(&c->part) &&
-        !c->press.in[EMU_PIN_CLAMPED])
+    if (c->grip_changed && !on && c->has_part && emu_part_held(&c->part))
+        place_derived(c);
+    if (c->grip_changed && !on && c->has_part && c->has_press && emu_part_held(&c->part)
+        && emu_part_on_die(&c->part) && !c->press.in[EMU_PIN_CLAMPED])
         emu_cell_alarm(c, line, "A_RELEASE_UNCLAMPED", "gripper released on the die before "
                        "the clamping point (press %s): the sheet is not pinched",
                        emu_press_state_name(c->press.state));   /* [handshake order] */
@@ -179,6 +207,8 @@ static void update_inputs(emu_cell_t *c, double t0, double t1, int log)
             continue;
         int v;
         double te;
+        if (pin[i] >= 0 ? !c->has_press : !c->has_part)
+            continue;                           /* no model behind it: the input stays */
         if (pin[i] >= 0) {
             v = c->press.in[pin[i]] ? 1 : 0;
             te = c->press.t_in[pin[i]];
@@ -562,12 +592,12 @@ static void advance_models(emu_cell_t *c, long n)
     c->tick += n;                               /* faults of this tick carry its end time */
     c->t = (double)c->tick * c->opt.period;
     emu_fault_clear(&f);
-    if (emu_part_tick(&c->part, &w, out_sig(c, c->cell->sig_gripper), t0, dt, &f) != 0)
+    if (c->has_part && emu_part_tick(&c->part, &w, out_sig(c, c->cell->sig_gripper), t0, dt, &f) != 0)
         model_fault(c, &f);
     emu_press_cmd_t cmd;
     press_cmd(c, &cmd);
     emu_fault_clear(&f);
-    if (emu_press_tick(&c->press, &cmd, &c->part, t0, dt, &f) != 0)
+    if (c->has_press && emu_press_tick(&c->press, &cmd, c->has_part ? &c->part : NULL, t0, dt, &f) != 0)
         model_fault(c, &f);
     update_inputs(c, t0, c->t, 1);
     record_path(c, &w, 0);
@@ -608,8 +638,9 @@ double emu_cell_next_event(const emu_cell_t *c)
 {
     emu_press_cmd_t cmd;
     press_cmd(c, &cmd);
-    double a = emu_press_next_event(&c->press, &cmd, c->t);
-    double b = emu_part_next_event(&c->part, out_sig(c, c->cell->sig_gripper), c->t);
+    double a = c->has_press ? emu_press_next_event(&c->press, &cmd, c->t) : (double)INFINITY;
+    double b = c->has_part ? emu_part_next_event(&c->part, out_sig(c, c->cell->sig_gripper), c->t)
+                           : (double)INFINITY;
     return a < b ? a : b;
 }
 
@@ -642,7 +673,10 @@ emu_cell_t *emu_cell_create(const cell_t *cell, const emu_cell_opts_t *o, diag_t
         diag_error(d, "nx100emu", 0, 0, "out of memory (cell state)");
         return NULL;                            /* [allocation] */
     }
-    c->cell = cell;
+    c->cellv = *cell;
+    c->cell = cell = &c->cellv;
+    c->has_press = cell_has_press(cell);
+    c->has_part = cell_has_part(cell);
     if (o)
         c->opt = *o;
     else
@@ -663,12 +697,13 @@ emu_cell_t *emu_cell_create(const cell_t *cell, const emu_cell_opts_t *o, diag_t
     c->base = vm_xf_from_pose(cell->base.v);
     emu_fault_t f;
     emu_fault_clear(&f);
-    if (emu_part_init(&c->part, cell, &f) != 0) {
+    if (c->has_part && emu_part_init(&c->part, cell, &f) != 0) {
         diag_error(d, "nx100emu", 0, 0, "cell part: %s", f.msg);
         free(c);
         return NULL;                            /* [part geometry] */
     }
-    emu_press_init(&c->press, cell);
+    if (c->has_press)
+        emu_press_init(&c->press, cell);
     fill_sigmap(c);
     c->path_step = EMU_PATH_STEP;
     c->act = EMU_ACT_NONE;

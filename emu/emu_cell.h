@@ -32,6 +32,8 @@
 #define EMU_MAX_PATH     32768    /* TCP path points for the SVG (resolution
                                      halves when full, nothing is cut) */
 #define EMU_PATH_STEP    1.0      /* mm between recorded path points, at first */
+#define EMU_DERIVED_TOL  1.0      /* mm: a release this near a derived support's
+                                    * step pose places that support */
 #define EMU_CHECK_STEP   5.0      /* mm: the per-tick check hook sees the
                                      robot move at most this far per call */
 #define EMU_NSIG         12       /* signals of the IO map */
@@ -103,7 +105,10 @@ typedef struct {
 } emu_cell_opts_t;
 
 struct emu_cell {
-    const cell_t *cell;       /* not owned; resolved (numeric poses) */
+    const cell_t *cell;       /* &cellv */
+    cell_t cellv;             /* the cell's copy: derived supports get their height at
+                               * the first release on them (doc/own-cell.md) */
+    int has_press, has_part;  /* the cell gives a press / a part: those models run */
     emu_cell_opts_t opt;
     long tick;                /* ticks done; time = tick * period */
     double t;
@@ -150,8 +155,7 @@ struct emu_cell {
 /* Defaults: period 4 ms, start at robot.home. */
 void emu_cell_opts_default(emu_cell_opts_t *o);
 
-/* New cell state for the (resolved, checked) cell description cell, which
- * must outlive it: robot at home (or o->start), part on the stack, press at
+/* New cell state for the (resolved, checked) cell description cell (copied): robot at home (or o->start), part on the stack, press at
  * UDP, t = 0. Returns NULL with an error in d when the start joints are
  * outside the limits, the part cannot be built or memory runs out
  * (*oom set to 1 then; oom may be NULL). */

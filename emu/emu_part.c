@@ -113,12 +113,12 @@ static void part_shift(emu_part_t *pt, vec3_t d)
 
 /* ==== frames of the cell ==== */
 
-/* Die frame: press frame moved up to the real bending line. */
+/* Die frame: the press frame's axes on the real bending line, whose
+ * assembly z is pbh (doc/steps.md; the same ladder cadolp maps to). */
 void emu_die_frame(const cell_t *c, xform_t *out)
 {
-    xform_t pf = xf_pose(&c->press_frame);
-    xform_t up = xf_trans(0, 0, c->pbh);
-    *out = vm_xf_mul(&pf, &up);
+    *out = xf_pose(&c->press_frame);
+    out->p.z = c->pbh;
 }
 
 /* Sheets on the stack, the current one included when it lies there. */
@@ -509,13 +509,14 @@ static int settle(emu_part_t *pt, emu_fault_t *f)
         pt->state = EMU_PART_DIE;
         return 0;
     }
-    xform_t rg = xf_pose(&c->regrasp);
-    if (rest_on_plane(pt, &rg, 0, 0, 0, 0, 0, &gap)) {
+    xform_t rg = xf_pose(&c->regrasp);     /* a support the cell lacks (frame name
+                                            * left) is not there */
+    if (!c->regrasp.frame[0] && rest_on_plane(pt, &rg, 0, 0, 0, 0, 0, &gap)) {
         pt->state = EMU_PART_REGRASP;
         return 0;
     }
     if (fabs(gap) < best) { best = fabs(gap); near = "re-grasp station"; }
-    if (rest_on_pallet(pt, &gap, f, &fault)) {
+    if (!c->pallet.frame[0] && rest_on_pallet(pt, &gap, f, &fault)) {
         pt->state = EMU_PART_PALLET;
         return 0;
     }
@@ -778,4 +779,10 @@ int emu_part_boxes(const emu_part_t *pt, emu_box_t *out, int max)
         out[n].index = j + 1;
     }
     return n;
+}
+
+vec3_t emu_part_lowest_point(const emu_part_t *pt)
+{
+    xform_t id = vm_xf_identity();
+    return part_lowest(pt, &id);
 }

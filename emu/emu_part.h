@@ -244,6 +244,10 @@ void emu_part_form_end(emu_part_t *pt);
  * the number of boxes there are (may exceed max: only max are written). */
 int emu_part_boxes(const emu_part_t *pt, emu_box_t *out, int max);
 
+/* The part's lowest point in A (where it touches a support it is put
+ * down on). */
+vec3_t emu_part_lowest_point(const emu_part_t *pt);
+
 /* Name of a state / grip phase, for reports ("stack", "gripper"...). */
 const char *emu_part_state_name(emu_part_state_t s);
 

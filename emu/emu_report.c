@@ -345,7 +345,7 @@ void emu_trace_row(void *file, const emu_cell_t *c)
         fprintf(f, ",%d", v);
     }
     fprintf(f, ",%s,%s,%d\n", emu_press_state_name(c->press.state),
-            emu_part_state_name(c->part.state), emu_part_on_die(&c->part));
+            emu_part_state_name(c->part.state), c->has_part && emu_part_on_die(&c->part));
 }
 
 /* ==== SVG ==== */
@@ -502,15 +502,21 @@ int emu_report_svg(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
     /* extents: path, press lines, supports, obstacles, robot base */
     for (int i = 0; i < c->npath; i++)
         grow(&b, vm_v3(c->path[i].x, c->path[i].y, c->path[i].z));
-    for (int n = 0; n <= k->nl; n++) {
+    for (int n = 0; c->has_press && n <= k->nl; n++) {
         vec3_t p, q;
         line_ends(k, n, &p, &q);
         grow(&b, p);
         grow(&b, q);
     }
     const double *sup[3] = { k->stack.v, k->regrasp.v, k->pallet.v };
+    /* a support the cell lacks (its frame name left unresolved) is not drawn */
+    const int has_sup[3] = { c->has_part && !k->stack.frame[0],
+                             c->has_part && !k->regrasp.frame[0],
+                             c->has_part && !k->pallet.frame[0] };
     for (int s = 0; s < 3; s++) {
         vec3_t r[4];
+        if (!has_sup[s])
+            continue;
         support_rect(k, sup[s], r);
         for (int i = 0; i < 4; i++)
             grow(&b, r[i]);
@@ -554,7 +560,7 @@ int emu_report_svg(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
     /* press: real (solid) and virtual (dashed) bending lines, stations */
     xform_t die;
     emu_die_frame(k, &die);
-    for (int n = 0; n <= k->nl; n++) {
+    for (int n = 0; c->has_press && n <= k->nl; n++) {
         vec3_t p, q;
         line_ends(k, n, &p, &q);
         seg3(f, &b, p, q, n == 0 ? "stroke:#222;stroke-width:2"
@@ -570,7 +576,7 @@ int emu_report_svg(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
                 label3(f, &b, a, k->stations[s].name, station_colors[s % 4], 3);
         }
     }
-    {
+    if (c->has_press) {
         vec3_t p, q;
         line_ends(k, 0, &p, &q);
         label3(f, &b, q, "press (real line)", "#222", 3);
@@ -578,6 +584,8 @@ int emu_report_svg(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
     static const char sup_names[3][10] = { "stack", "re-grasp", "pallet" };
     for (int s = 0; s < 3; s++) {
         vec3_t r[4];
+        if (!has_sup[s])
+            continue;
         support_rect(k, sup[s], r);
         poly3(f, &b, r, 4, "fill:#dde8f5;fill-opacity:0.6;stroke:#3366aa");
         label3(f, &b, r[3], sup_names[s], "#3366aa", 1);
@@ -593,7 +601,7 @@ int emu_report_svg(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
     }
     /* the part(s) where they are at the end: current part, stack, pallet */
     emu_box_t boxes[64];
-    int nb = emu_part_boxes(&c->part, boxes, 64);
+    int nb = c->has_part ? emu_part_boxes(&c->part, boxes, 64) : 0;
     if (nb > 64)
         nb = 64;
     for (int i = 0; i < nb; i++) {

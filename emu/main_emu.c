@@ -18,12 +18,16 @@
 #include "emu_report.h"   /* emu_report_* */
 #include "emu_run.h"      /* emu_run */
 #include "fileio.h"       /* fileio_read */
-#include "frames.h"       /* cell_load_file */
+#include "cell_src.h"     /* cell_load_files */
+#include "frames.h"       /* frames_t */
 #include "jbi.h"          /* jbi_profile */
 
 static const char usage[] =
     "usage: nx100emu [options] job.jbi\n"
-    "  --cell FILE         cell file or frames export with an embedded cell\n"
+    "  --cell FILE         cell file, or frames export with an embedded cell (default:\n"
+    "                      the cell cadolp wrote beside the job, JOB.cell.json)\n"
+    "  --frames FILE       the frames export (JSON or CSV) the cell's frame names use\n"
+    "  --units mm|cm|m|in  CSV length unit of --frames (default mm)\n"
     "  --profile NAME      controller profile (NX100, DX100)\n"
     "  --period MS         interpolation period in ms (4)\n"
     "  --start S,L,U,R,B,T start joints in degrees (default robot.home)\n"
@@ -78,10 +82,94 @@ static int rejected(const diag_t *d, int json, const emu_report_info_t *info)
     return 2;
 }
 
+/* The fingerprint of the cell a cadolp job was made for: its 'CELL line
+ * (doc/own-cell.md). 0 with id[17], -1 when the job has none. */
+static int job_cell_id(const char *src, size_t len, char id[17])
+{
+    for (size_t i = 0; i + 22 <= len; i++) {
+        if ((i == 0 || src[i - 1] == '\n') && memcmp(src + i, "'CELL ", 6) == 0) {
+            for (int k = 0; k < 16; k++) {
+                char ch = src[i + 6 + k];
+                if (!((ch >= '0' && ch <= '9') || (ch >= 'a' && ch <= 'f')))
+                    return -1;
+                id[k] = ch;
+            }
+            id[16] = 0;
+            return 0;
+        }
+        if ((i == 0 || src[i - 1] == '\n') && memcmp(src + i, "END", 3) == 0)
+            break;
+    }
+    return -1;
+}
+
+/* The cell to run the job against: --cell/--frames; else the cell cadolp
+ * wrote beside the job (its fingerprint checked); else, for a job that
+ * cadolp did not write, a robot-only cell. 0, 2 (bad input, in d) or 3. */
+static int job_cell(cell_t *cell, const char *job_path, const char *src, size_t len,
+                    const char *cell_path, const char *frames_path, double unit, diag_t *d)
+{
+    char id[17], beside[4096];
+    int has_id = job_cell_id(src, len, id) == 0;
+    if (!cell_path && !frames_path && has_id) {
+        snprintf(beside, sizeof beside, "%s", job_path);
+        char *slash = strrchr(beside, '/'), *dot = strrchr(beside, '.');
+        if (dot && (!slash || dot > slash + 1))
+            *dot = 0;
+        size_t n = strlen(beside);
+        if (n + 11 >= sizeof beside) {
+            diag_error(d, job_path, 0, 0, "path too long");
+            return 2;
+        }
+        memcpy(beside + n, ".cell.json", 11);
+        size_t clen;
+        int err;
+        char *cbuf = fileio_read(beside, 0, &clen, &err);
+        if (!cbuf) {
+            diag_error(d, job_path, 0, 0, "made by cadolp for cell %s, but its cell file %s is "
+                       "not there (%s): give the cell with --cell FILE", id, beside, strerror(err));
+            return 2;
+        }
+        char got[17];
+        snprintf(got, sizeof got, "%016llx", (unsigned long long)cell_fingerprint(cbuf, clen));
+        free(cbuf);
+        if (strcmp(got, id) != 0) {
+            diag_error(d, beside, 0, 0, "is not the cell %s was made for (fingerprint %s, the job "
+                       "says %s): write the job again with cadolp, or give --cell FILE", job_path,
+                       got, id);
+            return 2;
+        }
+        cell_path = beside;
+        diag_note(d, job_path, 0, 0, "the job's own cell: %s", beside);
+    } else if (!cell_path && !frames_path) {
+        diag_note(d, job_path, 0, 0, "no cell given and the job names none: a robot-only cell "
+                  "(no press, gripper or part model; IO is logged)");
+    }
+    if (cell_load_files(cell, frames_path, cell_path, unit, 0, d) != 0)
+        return 2;
+    if (has_id && cell_path != beside) {
+        size_t n;
+        char *t = cell_canonical(cell, &n);
+        if (!t) {
+            fprintf(stderr, "nx100emu: error: out of memory\n");
+            return 3;
+        }
+        char got[17];
+        snprintf(got, sizeof got, "%016llx", (unsigned long long)cell_fingerprint(t, n));
+        free(t);
+        if (strcmp(got, id) != 0)
+            diag_warn(d, job_path, 0, 0, "the job was made for cell %s; the cell given is %s "
+                      "(the run shows how the job does in the cell given)", id, got);
+    }
+    return 0;
+}
+
 /* Parse the options, load cell and job, run, report; exit 0/1/2/3. */
 int main(int argc, char **argv)
 {
     const char *cell_path = NULL, *job_path = NULL, *trace_path = NULL, *svg_path = NULL;
+    const char *frames_path = NULL;
+    double unit = 0.0;
     const char *prof_name = "NX100";
     int json = 0, quiet = 0, wait_continue = 0;
     emu_cell_opts_t co;
@@ -108,7 +196,26 @@ int main(int argc, char **argv)
             fprintf(stderr, "nx100emu: error: %s needs a value\n%s", a, usage);
             return 2;
         } else if (!strcmp(a, "--cell")) {
+            if (cell_path) {
+                fprintf(stderr, "nx100emu: error: --cell given twice (%s, %s): one cell file; "
+                        "give the export with --frames\n", cell_path, v);
+                return 2;
+            }
             cell_path = argv[++i];
+        } else if (!strcmp(a, "--frames")) {
+            if (frames_path) {
+                fprintf(stderr, "nx100emu: error: --frames given twice (%s, %s)\n", frames_path, v);
+                return 2;
+            }
+            frames_path = argv[++i];
+        } else if (!strcmp(a, "--units")) {
+            unit = !strcmp(v, "mm") ? 1.0 : !strcmp(v, "cm") ? 10.0 : !strcmp(v, "m") ? 1000.0
+                 : !strcmp(v, "in") ? 25.4 : 0.0;
+            if (unit == 0.0) {
+                fprintf(stderr, "nx100emu: error: --units \"%s\": use mm, cm, m or in\n", v);
+                return 2;
+            }
+            i++;
         } else if (!strcmp(a, "--profile")) {
             prof_name = argv[++i];
         } else if (!strcmp(a, "--trace")) {
@@ -180,10 +287,6 @@ int main(int argc, char **argv)
     emu_vm_t *vm = NULL;
     FILE *trace = NULL;
 
-    if (cell_load_file(cell, cell_path, d) != 0) {
-        rc = rejected(d, json, &info);
-        goto out;
-    }
     size_t len = 0;
     int err;
     src = fileio_read(job_path, 0, &len, &err);
@@ -197,6 +300,13 @@ int main(int argc, char **argv)
         }
         goto out;
     }
+    rc = job_cell(cell, job_path, src, len, cell_path, frames_path, unit, d);
+    if (rc != 0) {
+        rc = rc == 3 ? 3 : rejected(d, json, &info);
+        goto out;
+    }
+    diag_print(d, stderr);          /* notes: derivations, the cell used */
+    diag_init(d);
     info.src = src;
     info.srclen = len;
     char dir[1024];

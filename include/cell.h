@@ -22,6 +22,7 @@
 #ifndef CADOLP_CELL_H
 #define CADOLP_CELL_H
 
+#include <stddef.h>   /* size_t */
 #include "config.h"   /* NAME_MAX_LEN, CELL_MAX_* */
 #include "diag.h"     /* diag_t */
 #include "robot.h"    /* robot_model_t */
@@ -102,7 +103,9 @@ typedef struct {
     cell_pose_t stack;         /* top face of the empty stack table */
     int stack_count;           /* sheets on the stack at start */
     cell_pose_t regrasp;       /* top face of the re-grasp station */
+    int regrasp_derived;       /* regrasp.derived: pose from step_nR, height set by the part */
     cell_pose_t pallet;        /* top face of the output pallet */
+    int pallet_derived;        /* pallet.derived: pose from the place step, likewise */
     int pallet_rows, pallet_cols, pallet_layers;
     double pallet_pitch[3];    /* row (x), column (y), layer (z) steps in A */
 
@@ -135,8 +138,25 @@ typedef struct {
     src_loc_t loc[CELL_NLOC];
 } cell_t;
 
-/* Fill c with the sample cell (every field has a default). */
+/* Fill c with what every cell of this kind shares (doc/cell-file.md): the
+ * HP6 model, signal map, gripper times, press dynamics, process speeds.
+ * The layout has no defaults: robot.tool, press.ladder.pbh,
+ * part.thickness and part.blank are NAN (not given), stations, bends and
+ * obstacles empty; robot.base and press.frame name the export's
+ * "robot_base" and "press_brake" frames, and stack, re-grasp station and
+ * pallet name the optional frames "stack", "regrasp", "pallet"
+ * (cell_assemble derives them from the steps when the export has none). */
 void cell_defaults(cell_t *c);
+
+/* 1 when a cell file or an embedded cell gave the key (dotted path, e.g.
+ * "stack.pose"), 0 when it holds a default or was set by code. */
+int cell_given(const cell_t *c, const char *path);
+
+/* The cell as canonical cell-file text (every key given or defaulted, in
+ * the table's order, 6 decimals) into buf[0..cap), NUL-terminated; *len
+ * gets the length. cell_load_json reads it back to the same values.
+ * 0, or -1 when cap is too small. */
+int cell_write_json(const cell_t *c, char *buf, size_t cap, size_t *len);
 
 /* Apply the JSON object in buf[off..end) to c. Locations are reported
  * relative to the start of buf (so an embedded "cell" object reports the

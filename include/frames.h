@@ -5,7 +5,6 @@
 #define CADOLP_FRAMES_H
 
 #include <stddef.h>   /* size_t */
-#include "cell.h"     /* cell_t */
 #include "config.h"   /* NAME_MAX_LEN */
 #include "diag.h"     /* diag_t */
 #include "vmath.h"    /* xform_t */
@@ -41,18 +40,9 @@ int frames_cap_for(const char *buf, size_t len);
 /* The frame called name (case-insensitive, suffix-free), or NULL. */
 const frame_t *frames_find(const frames_t *fr, const char *name);
 
-/* Replace every frame-name pose of c by the pose of that frame; an unknown
- * name is an error naming the cell field. */
-int cell_resolve(cell_t *c, const frames_t *fr, const char *file, diag_t *d);
-
 /* Read a whole file into a NUL-terminated heap buffer (free() it). NULL
  * with an error in d when it cannot be read. "-" is standard input. */
 char *frames_read_file(const char *path, size_t *len, diag_t *d);
-
-/* Load a cell for the emulator: defaults, then the file at path, which is
- * either a cell file or a frames export with an embedded "cell" (its frames
- * resolve frame names). path NULL: defaults only. 0 or -1. */
-int cell_load_file(cell_t *c, const char *path, diag_t *d);
 
 /* ---- Loaders with a fixed format, and helpers shared by them ---- */
 

@@ -63,6 +63,9 @@ typedef struct {
     const char *file;              /* input name used in diagnostics */
     const jbi_profile_t *prof;     /* NULL: NX100 */
     char date[20];                 /* "YYYY/MM/DD HH:MM" */
+    char cell_id[17];              /* fingerprint of the resolved cell, 16 hex
+                                    * digits, written as 'CELL <id> after NOP
+                                    * ("": none) */
 } gen_opts_t;
 
 /* Generate the job for cell c (resolved and checked) and frames fr into

@@ -21,7 +21,7 @@
 
 /* ==== the key table ==== */
 
-enum { K_OBJ, K_NUM, K_INT, K_VEC, K_POSE, K_STR, K_SIG, K_MODEL, K_STATIONS, K_BENDS, K_OBST };
+enum { K_OBJ, K_NUM, K_INT, K_BOOL, K_VEC, K_POSE, K_STR, K_SIG, K_MODEL, K_STATIONS, K_BENDS, K_OBST };
 
 typedef struct {
     const char *path;      /* dotted key path */
@@ -90,8 +90,10 @@ static const ckey_t keys[] = {
     KF("stack.count", K_INT, 0, stack_count),
     KO("regrasp"),
     KF("regrasp.pose", K_POSE, 0, regrasp),
+    KF("regrasp.derived", K_BOOL, 0, regrasp_derived),
     KO("pallet"),
     KF("pallet.pose", K_POSE, 0, pallet),
+    KF("pallet.derived", K_BOOL, 0, pallet_derived),
     KF("pallet.rows", K_INT, 0, pallet_rows),
     KF("pallet.cols", K_INT, 0, pallet_cols),
     KF("pallet.layers", K_INT, 0, pallet_layers),
@@ -141,56 +143,44 @@ static int key_index(const char *path)
 
 /* ==== defaults ==== */
 
-/* A pose naming a frame, with the sample cell's numbers as fallback. */
-static void pose_name(cell_pose_t *p, const char *name, double x, double y, double z, double rz)
+/* A pose naming an export frame by the convention of the export
+ * (doc/export.md): "robot_base", "press_brake". No numbers stand behind it:
+ * a missing frame is an error, never a sample's position. */
+static void pose_name(cell_pose_t *p, const char *name)
 {
+    memset(p, 0, sizeof *p);
     snprintf(p->frame, sizeof p->frame, "%s", name);
-    p->v[0] = x;
-    p->v[1] = y;
-    p->v[2] = z;
-    p->v[3] = 0.0;
-    p->v[4] = 0.0;
-    p->v[5] = rz;
 }
 
-/* The sample cell (doc/cell-file.md). */
+/* What every cell of this kind shares (doc/cell-file.md): the HP6 model,
+ * the signal map, gripper times, press dynamics, process speeds. Nothing
+ * of a layout: the tool, the ladder height and the part are NAN (not
+ * given), stations, obstacles and bends are empty, and the stack,
+ * re-grasp station and pallet are left to the export or to derivation
+ * (cell_assemble). */
 void cell_defaults(cell_t *c)
 {
-    static const double tool[6] = {0, 0, 200, 0, 0, 0};
     static const double home[6] = {0, 0, 0, 0, -90, 0};
     /* capsule radii, mm: base, S column, lower arm, U housing, forearm,
      * wrist (R/B), flange (T), gripper body */
     static const double radius[8] = {150, 120, 90, 80, 60, 50, 40, 60};
-    static const cell_station_t st[3] = {
-        {"T1", {-750, -350}}, {"T2", {-200, 200}}, {"T3", {350, 750}},
-    };
-    /* the sample part (samples/paper): a lipped channel, lips first */
-    static const cell_bend_t bends[4] = {{40, 90, 0}, {140, 90, 0}, {860, 90, 0}, {760, 90, 0}};
-    static const cell_obstacle_t obst[5] = {
-        {"upper_beam", {3000, 120, 500}, {0, 0, 1500, 0, 0, 0}},
-        {"lower_beam", {3000, 120, 980}, {0, 0, 490, 0, 0, 0}},
-        {"stack_table", {1000, 400, 900}, {-918, 904, 450, 0, 0, 15}},
-        {"regrasp_table", {600, 300, 950}, {-425, 414, 475, 0, 0, -30}},
-        {"pallet", {600, 800, 900}, {890, 750, 450, 0, 0, 0}},
-    };
 
     memset(c, 0, sizeof *c);
     if (robot_model_get("HP6", &c->model) != 0)
         snprintf(c->model.model, sizeof c->model.model, "HP6");    // [table always has HP6]
-    pose_name(&c->base, "robot_base", 0, 1150, 1200, -90);
-    memcpy(c->tool, tool, sizeof tool);
+    pose_name(&c->base, "robot_base");
+    for (int i = 0; i < 6; i++)
+        c->tool[i] = NAN;
     c->tool_no = 1;
     memcpy(c->home, home, sizeof home);
     memcpy(c->link_radius, radius, sizeof radius);
 
-    pose_name(&c->press_frame, "press_brake", 0, 0, 0, 0);
-    c->pbh = 1000.0;
-    c->dbl = 550.0;            /* B poses ride the rising flange: the band */
-    c->nl = 3;                 /* covers their rise (samples/README.md) */
-    c->lwa = -60.0;
-    c->uwa = 460.0;
-    memcpy(c->stations, st, sizeof st);
-    c->nstations = 3;
+    pose_name(&c->press_frame, "press_brake");
+    c->pbh = NAN;
+    c->dbl = 0.0;
+    c->nl = 0;
+    c->lwa = -60.0;            /* B poses ride the rising flange: the band */
+    c->uwa = 460.0;            /* covers their rise (doc/steps.md) */
     c->die_v = 16.0;
     c->udp_open = 150.0;
     c->mute = 10.0;
@@ -215,23 +205,16 @@ void cell_defaults(cell_t *c)
     c->release_time = 0.2;
     c->grip_reach = 5.0;
 
-    c->thickness = 2.0;
-    c->blank[0] = 900.0;
-    c->blank[1] = 300.0;
-    c->batch = 2;
-    memcpy(c->bends, bends, sizeof bends);
-    c->nbends = 4;
+    c->thickness = NAN;
+    c->blank[0] = c->blank[1] = NAN;
+    c->batch = 1;
+    c->stack_count = 1;
+    pose_name(&c->stack, "stack");
+    pose_name(&c->regrasp, "regrasp");
+    pose_name(&c->pallet, "pallet");
+    c->pallet_rows = c->pallet_cols = c->pallet_layers = 1;
 
-    pose_name(&c->stack, "stack", -918, 904, 900, 15);
-    c->stack_count = 10;
-    pose_name(&c->regrasp, "regrasp", -425, 414, 950, -30);
-    pose_name(&c->pallet, "pallet", 890, 550, 900, 0);
-    c->pallet_rows = c->pallet_layers = 1;
-    c->pallet_cols = 2;
-    c->pallet_pitch[1] = 400.0;
-
-    snprintf(c->job, sizeof c->job, "PAPERJOB");
-    snprintf(c->comment, sizeof c->comment, "FIG 9 CHANNEL 4 BENDS");
+    snprintf(c->job, sizeof c->job, "BENDJOB");
     snprintf(c->handshake, sizeof c->handshake, "default");
     c->approach = 100.0;
     c->clear = 50.0;
@@ -243,9 +226,6 @@ void cell_defaults(cell_t *c)
     c->wait_timeout = 10.0;
     c->p_first = 0;
     c->p_max = 127;
-
-    memcpy(c->obstacles, obst, sizeof obst);
-    c->nobstacles = 5;
 }
 
 /* "OT#(n)" / "IN#(n)", case-insensitive, n of 1..5 digits. */
@@ -563,6 +543,8 @@ static int apply_value(ld_t *a, int ki, int v)
     }
     case K_INT:
         return json_get_int(a->doc, v, k->path, (int *)(void *)field, a->d);
+    case K_BOOL:
+        return json_get_bool(a->doc, v, k->path, (int *)(void *)field, a->d);
     case K_VEC: {
         double t[8];
         if (json_get_nums(a->doc, v, k->path, t, k->n, a->d))
@@ -820,8 +802,10 @@ static void check_part(val_t *v, const cell_t *c)
     positive(v, "gripper.grip_time", c->grip_time);
     positive(v, "gripper.release_time", c->release_time);
     positive(v, "gripper.reach", c->grip_reach);
-    positive(v, "part.thickness", c->thickness);
-    if (!(c->blank[0] > 0.0 && c->blank[1] > 0.0))
+    /* NAN: not given (a robot-only cell); cell_assemble says when a job needs it */
+    if (!isnan(c->thickness))
+        positive(v, "part.thickness", c->thickness);
+    if (!(isnan(c->blank[0]) && isnan(c->blank[1])) && !(c->blank[0] > 0.0 && c->blank[1] > 0.0))
         verr(v, "part.blank", "length and width must be > 0 (got [%g, %g])", c->blank[0],
              c->blank[1]);
     if (c->batch < 1)
@@ -830,7 +814,7 @@ static void check_part(val_t *v, const cell_t *c)
         const cell_bend_t *b = &c->bends[i];
         const lc_t *lc = LOC_BD(v->c, i);
         const lc_t *lk = key_loc(v, "part.bends");
-        if (v->cross && !(b->pos > 0.0 && b->pos < c->blank[0]))
+        if (v->cross && !isnan(c->blank[0]) && !(b->pos > 0.0 && b->pos < c->blank[0]))
             verr_at(v, lc && el(v, &lc[1]) ? &lc[1] : lk,
                     "part.bends[%d].pos: %g is outside the blank (0, %g)", i, b->pos, c->blank[0]);
         for (int k = 0; k < i; k++)
@@ -981,4 +965,213 @@ int cell_load_json(cell_t *c, const char *buf, size_t off, size_t end, const cha
 int cell_check(const cell_t *c, const char *file, diag_t *d)
 {
     return validate(c, 1, file, d);
+}
+
+/* ==== given keys and the canonical cell text ==== */
+
+/* 1 when a cell file or an embedded cell gave the key at path. */
+int cell_given(const cell_t *c, const char *path)
+{
+    int i = key_index(path);
+    return i >= 0 && c->loc[i].line > 0;
+}
+
+typedef struct {
+    char *buf;
+    size_t cap, len;
+    int over;
+} cw_t;
+
+static void cw(cw_t *w, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static void cw(cw_t *w, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    size_t room = w->len < w->cap ? w->cap - w->len : 0;
+    int n = vsnprintf(w->buf ? w->buf + w->len : NULL, w->buf ? room : 0, fmt, ap);
+    va_end(ap);
+    if (n < 0 || (size_t)n >= room)
+        w->over = 1;
+    w->len += n > 0 ? (size_t)n : 0;
+}
+
+/* A number as the canonical text writes it: 6 decimals, no "-0". */
+static void cw_num(cw_t *w, double x)
+{
+    char t[64];
+    snprintf(t, sizeof t, "%.6f", x);
+    if (strcmp(t, "-0.000000") == 0)
+        snprintf(t, sizeof t, "0.000000");
+    cw(w, "%s", t);
+}
+
+static void cw_nums(cw_t *w, const double *v, int n)
+{
+    cw(w, "[");
+    for (int i = 0; i < n; i++) {
+        if (i)
+            cw(w, ", ");
+        cw_num(w, v[i]);
+    }
+    cw(w, "]");
+}
+
+/* A JSON string of printable ASCII (the cell's names and texts are). */
+static void cw_str(cw_t *w, const char *s)
+{
+    cw(w, "\"");
+    for (; *s; s++) {
+        unsigned char ch = (unsigned char)*s;
+        if (ch == '"' || ch == '\\')
+            cw(w, "\\%c", ch);
+        else if (ch < 32 || ch > 126)
+            cw(w, "\\u%04x", ch);
+        else
+            cw(w, "%c", ch);
+    }
+    cw(w, "\"");
+}
+
+/* Write the value of key k (never K_OBJ). 0: written, 1: not given (NAN). */
+static int cw_value(cw_t *w, const cell_t *c, const ckey_t *k, int depth)
+{
+    const char *field = (const char *)c + k->off;
+    switch (k->kind) {
+    case K_NUM:
+        if (isnan(*(const double *)(const void *)field))
+            return 1;
+        cw_num(w, *(const double *)(const void *)field);
+        return 0;
+    case K_INT:
+        cw(w, "%d", *(const int *)(const void *)field);
+        return 0;
+    case K_BOOL:
+        cw(w, "%s", *(const int *)(const void *)field ? "true" : "false");
+        return 0;
+    case K_VEC: {
+        const double *v = (const double *)(const void *)field;
+        for (int i = 0; i < k->n; i++)
+            if (isnan(v[i]))
+                return 1;
+        cw_nums(w, v, k->n);
+        return 0;
+    }
+    case K_POSE: {
+        const cell_pose_t *p = (const cell_pose_t *)(const void *)field;
+        if (p->frame[0])
+            cw_str(w, p->frame);
+        else
+            cw_nums(w, p->v, 6);
+        return 0;
+    }
+    case K_STR:
+        cw_str(w, field);
+        return 0;
+    case K_SIG: {
+        const cell_sig_t *s = (const cell_sig_t *)(const void *)field;
+        cw(w, "\"%s#(%d)\"", s->kind == CELL_SIG_OT ? "OT" : "IN", s->n);
+        return 0;
+    }
+    case K_MODEL:
+        cw_str(w, c->model.model);
+        return 0;
+    case K_STATIONS:
+        cw(w, "[");
+        for (int i = 0; i < c->nstations; i++) {
+            cw(w, "%s\n%*s{\"name\": ", i ? "," : "", (depth + 1) * 2, "");
+            cw_str(w, c->stations[i].name);
+            cw(w, ", \"x\": ");
+            cw_nums(w, c->stations[i].x, 2);
+            cw(w, "}");
+        }
+        cw(w, "]");
+        return 0;
+    case K_BENDS:
+        cw(w, "[");
+        for (int i = 0; i < c->nbends; i++) {
+            cw(w, "%s\n%*s{\"pos\": ", i ? "," : "", (depth + 1) * 2, "");
+            cw_num(w, c->bends[i].pos);
+            cw(w, ", \"angle\": ");
+            cw_num(w, c->bends[i].angle);
+            cw(w, ", \"follow\": %s}", c->bends[i].follow ? "true" : "false");
+        }
+        cw(w, "]");
+        return 0;
+    default:
+        cw(w, "[");
+        for (int i = 0; i < c->nobstacles; i++) {
+            cw(w, "%s\n%*s{\"name\": ", i ? "," : "", (depth + 1) * 2, "");
+            cw_str(w, c->obstacles[i].name);
+            cw(w, ", \"box\": {\"size\": ");
+            cw_nums(w, c->obstacles[i].size, 3);
+            cw(w, ", \"pose\": ");
+            cw_nums(w, c->obstacles[i].pose, 6);
+            cw(w, "}}");
+        }
+        cw(w, "]");
+        return 0;
+    }
+}
+
+/* Split a dotted parent path into at most 4 components of 31 bytes. */
+static int split_path(const char *path, size_t plen, char comp[4][32])
+{
+    int n = 0;
+    size_t i = 0;
+    while (i < plen && n < 4) {
+        size_t j = i;
+        while (j < plen && path[j] != '.')
+            j++;
+        snprintf(comp[n++], 32, "%.*s", (int)(j - i), path + i);
+        i = j + 1;
+    }
+    return n;
+}
+
+/* The cell as a cell file that cell_load_json reads back to the same
+ * cell: every key of the table in table order, numbers with 6 decimals,
+ * keys whose value is not given (NAN) left out. 0, or -1 when cap is too
+ * small (*len then says how much is needed). */
+int cell_write_json(const cell_t *c, char *buf, size_t cap, size_t *len)
+{
+    cw_t w = {buf, cap, 0, 0};
+    char open[4][32];               /* the open objects below the root */
+    int nopen = 0, first = 1;
+    cw(&w, "{");
+    for (int i = 0; i < NKEYS; i++) {
+        const ckey_t *k = &keys[i];
+        if (k->kind == K_OBJ)
+            continue;
+        cw_t probe = {NULL, 0, 0, 0};
+        if (cw_value(&probe, c, k, nopen + 1) != 0)
+            continue;               /* not given: left out */
+        const char *dot = strrchr(k->path, '.');
+        char comp[4][32];
+        int n = split_path(k->path, dot ? (size_t)(dot - k->path) : 0, comp);
+        int m = 0;
+        while (m < n && m < nopen && strcmp(comp[m], open[m]) == 0)
+            m++;
+        while (nopen > m) {
+            nopen--;
+            cw(&w, "\n%*s}", (nopen + 1) * 2, "");
+            first = 0;
+        }
+        while (nopen < n) {
+            cw(&w, "%s\n%*s\"%s\": {", first ? "" : ",", (nopen + 1) * 2, "", comp[nopen]);
+            memcpy(open[nopen], comp[nopen], sizeof open[0]);
+            nopen++;
+            first = 1;
+        }
+        cw(&w, "%s\n%*s\"%s\": ", first ? "" : ",", (nopen + 1) * 2, "", dot ? dot + 1 : k->path);
+        first = 0;
+        cw_value(&w, c, k, nopen + 1);
+    }
+    while (nopen > 0) {
+        nopen--;
+        cw(&w, "\n%*s}", (nopen + 1) * 2, "");
+    }
+    cw(&w, "\n}\n");
+    if (len)
+        *len = w.len;
+    return w.over ? -1 : 0;
 }

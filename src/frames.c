@@ -136,52 +136,6 @@ const frame_t *frames_find(const frames_t *fr, const char *name)
     return NULL;
 }
 
-/* Resolve one pose field; 0, -1 (error), 1 (left unresolved: optional). */
-static int resolve_one(cell_pose_t *p, const char *key, int optional, const frames_t *fr,
-                       const char *file, diag_t *d)
-{
-    if (!p->frame[0])
-        return 0;
-    const frame_t *first = NULL;
-    int count = 0, line2 = 0;
-    for (int i = 0; i < fr->n; i++)
-        if (strcmp(fr->f[i].name, p->frame) == 0) {
-            if (!first)
-                first = &fr->f[i];
-            else if (!line2)
-                line2 = fr->f[i].line;
-            count++;
-        }
-    if (!first) {
-        if (optional)
-            return 1;
-        return diag_error(d, file, 0, 0, "%s: no frame '%s' in the export", key, p->frame);
-    }
-    if (count > 1)
-        return diag_error(d, file, 0, 0,
-                          "%s: frame '%s' is defined %d times in the export (lines %d and %d)", key,
-                          p->frame, count, first->line, line2);
-    vm_pose_from_xf(&first->xf, p->v);
-    p->frame[0] = 0;
-    return 0;
-}
-
-/* Replace frame-name poses by the export's frames. regrasp.pose is only
- * needed by parts with re-grasp steps: a missing "regrasp" frame leaves it
- * unresolved (frame[] still set) for the generator to judge. */
-int cell_resolve(cell_t *c, const frames_t *fr, const char *file, diag_t *d)
-{
-    int bad = 0;
-    if (!file)
-        file = "cell";
-    bad |= resolve_one(&c->base, "robot.base", 0, fr, file, d) < 0;
-    bad |= resolve_one(&c->press_frame, "press.frame", 0, fr, file, d) < 0;
-    bad |= resolve_one(&c->stack, "stack.pose", 0, fr, file, d) < 0;
-    bad |= resolve_one(&c->regrasp, "regrasp.pose", 1, fr, file, d) < 0;
-    bad |= resolve_one(&c->pallet, "pallet.pose", 0, fr, file, d) < 0;
-    return bad ? -1 : 0;
-}
-
 /* ==== files ==== */
 
 /* Read path ("-" = standard input) whole, with the error in d. */
@@ -199,54 +153,4 @@ char *frames_read_file(const char *path, size_t *len, diag_t *d)
     else
         diag_error(d, name, 0, 0, "cannot open: %s", strerror(err));
     return NULL;
-}
-
-/* Defaults, then a cell file or an export with an embedded cell, then
- * cell_check. */
-int cell_load_file(cell_t *c, const char *path, diag_t *d)
-{
-    cell_defaults(c);
-    if (!path)
-        return 0;
-    size_t len;
-    char *buf = frames_read_file(path, &len, d);
-    if (!buf)
-        return -1;
-    size_t i = len >= 3 && memcmp(buf, "\xEF\xBB\xBF", 3) == 0 ? 3 : 0;
-    while (i < len && (buf[i] == ' ' || buf[i] == '\t' || buf[i] == '\r' || buf[i] == '\n'))
-        i++;
-    if (i < len && buf[i] != '{') {     /* e.g. a CSV export: it cannot carry a cell */
-        free(buf);
-        return diag_error(d, path, 0, 0, "not a JSON cell file or JSON frames export");
-    }
-    json_doc_t doc;
-    if (json_parse(&doc, buf, 0, len, path, d)) {
-        free(buf);
-        return -1;
-    }
-    int is_export = json_find(&doc, 0, "frames", NULL) >= 0;
-    json_free(&doc);
-    int rc;
-    if (!is_export) {
-        rc = cell_load_json(c, buf, 0, len, path, d);
-    } else {
-        frames_t fr;
-        memset(&fr, 0, sizeof fr);
-        fr.cap = frames_cap_for(buf, len);
-        fr.f = calloc((size_t)fr.cap, sizeof *fr.f);
-        if (!fr.f) {
-            free(buf);
-            return diag_error(d, path, 0, 0, "out of memory (%d frames)", fr.cap);
-        }
-        rc = frames_load_json(&fr, buf, len, path, d);
-        if (rc == 0 && fr.cell_end > fr.cell_off)
-            rc = cell_load_json(c, buf, fr.cell_off, fr.cell_end, path, d);
-        if (rc == 0)
-            rc = cell_resolve(c, &fr, path, d);
-        free(fr.f);
-    }
-    free(buf);
-    if (rc == 0)
-        rc = cell_check(c, path, d);    /* the rules between keys */
-    return rc;
 }

@@ -1047,6 +1047,10 @@ static void emit_body(gen_t *g)
     g->nwaits = 0;
     g->part = 0;
     gen_w_line(g->w, "NOP");
+    /* the cell this job was made for (doc/own-cell.md): nx100emu finds the
+     * cell file beside the job and checks it against this line */
+    if (g->o->cell_id[0])
+        gen_w_line(g->w, "'CELL %s", g->o->cell_id);
     /* press outputs OFF first: a job restarted after an aborted run must not
      * leave the press told to close or to skip a hold point. The gripper is
      * left alone (the job expects it empty; switching it off could drop a

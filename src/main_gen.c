@@ -14,6 +14,7 @@
 #include <unistd.h>   /* write, close, unlink, fsync */
 
 #include "cell.h"     /* cell_t, cell_defaults, cell_load_json, cell_check */
+#include "cell_src.h" /* cell_assemble, cell_canonical, cell_fingerprint */
 #include "diag.h"     /* diag_t */
 #include "frames.h"   /* frames_load, frames_read_file, cell_resolve */
 #include "gen.h"      /* gen_job */
@@ -253,6 +254,84 @@ static int load_cell_file(cell_t *c, const char *path, diag_t *d)
     return r == 0 ? 0 : 2;
 }
 
+/* -v: the frames neither the steps nor the cell name, judged on the cell
+ * before its frame names are resolved. */
+static void list_ignored(const frames_t *fr, const char *in, const opts_t *o, const char *file)
+{
+    cell_t *t = malloc(sizeof *t);
+    diag_t *q = malloc(sizeof *q);
+    if (t && q) {
+        diag_init(q);
+        cell_defaults(t);
+        if (fr->cell_end > fr->cell_off)
+            cell_load_json(t, in, fr->cell_off, fr->cell_end, file, q);
+        if (o->cell && load_cell_file(t, o->cell, q) != 0)
+            diag_init(q);           /* reported by the real load */
+        gen_list_ignored(fr, t, file, stderr);
+    }
+    free(t);
+    free(q);
+}
+
+/* Where the job's cell goes: FILE.JBI -> FILE.cell.json beside it; for
+ * standard output, beside the regular file it is redirected to. 0 with
+ * the path, 1 when there is no file to put it beside (a pipe, a device). */
+static int job_cell_path(const char *out, char *path, size_t cap)
+{
+    char job[4096];
+    if (out && strcmp(out, "-") != 0) {
+        struct stat st;
+        if (stat(out, &st) == 0 && !S_ISREG(st.st_mode))
+            return 1;
+        snprintf(job, sizeof job, "%s", out);
+    } else {
+        struct stat st;
+        if (fstat(STDOUT_FILENO, &st) != 0 || !S_ISREG(st.st_mode))
+            return 1;
+        ssize_t n = readlink("/proc/self/fd/1", job, sizeof job - 1);
+        if (n <= 0 || job[0] != '/')
+            return 1;
+        job[n] = 0;
+    }
+    char *slash = strrchr(job, '/'), *dot = strrchr(job, '.');
+    if (dot && (!slash || dot > slash + 1))
+        *dot = 0;
+    int n = snprintf(path, cap, "%s.cell.json", job);
+    return n > 0 && (size_t)n < cap ? 0 : 1;
+}
+
+/* One line on stderr after a job was written: steps, bends, P range,
+ * batch, where its cell went. */
+static void summary(const cell_t *c, const frames_t *fr, const char *job, size_t len,
+                    const char *cpath, const char *file)
+{
+    gen_step_t steps[GEN_MAX_STEPS];
+    int n = 0, k[5] = {0};
+    diag_t *q = malloc(sizeof *q);
+    if (q) {
+        diag_init(q);
+        if (gen_steps_collect(fr, steps, GEN_MAX_STEPS, &n, file, q) != 0)
+            n = 0;
+        free(q);
+    }
+    for (int i = 0; i < n; i++)
+        k[steps[i].kind]++;
+    int plo = -1, phi = -1;
+    for (size_t i = 0; i + 6 < len; i++)
+        if ((i == 0 || job[i - 1] == '\n') && job[i] == 'P' && job[i + 5] == '=') {
+            int p = atoi(job + i + 1);
+            if (plo < 0 || p < plo)
+                plo = p;
+            if (p > phi)
+                phi = p;
+        }
+    fprintf(stderr, "cadolp: %s: %d steps (%d bends, %d re-grasps, %d free moves), P%03d..P%03d, "
+            "batch %d; cell %s\n", c->job, n, k[GEN_BEND], k[GEN_REGRASP], k[GEN_FREE],
+            plo < 0 ? 0 : plo, phi < 0 ? 0 : phi, c->batch,
+            cpath ? cpath : "not written (standard output is not a file: use -o JOB.JBI, or "
+                            "give nx100emu --cell)");
+}
+
 /* cadolp: arguments, input, cell, generator, output (DESIGN 1, 8). */
 int main(int argc, char **argv)
 {
@@ -272,7 +351,7 @@ int main(int argc, char **argv)
     memset(c, 0, sizeof *c);
     cell_defaults(c);
 
-    char *in = NULL, *out = NULL;
+    char *in = NULL, *out = NULL, *cbuf = NULL, *ctext = NULL;
     frame_t *fbuf = NULL;
     const char *file = o.input && strcmp(o.input, "-") ? o.input : "<stdin>";
 
@@ -323,27 +402,33 @@ int main(int argc, char **argv)
         rc = finish(d, 2);
         goto out;
     }
-    /* cell: defaults, then the embedded "cell", then --cell (the file wins
-     * field by field: a shop keeps one cell file for every part it
-     * exports), then --handshake; checked and resolved last, once every
-     * source has been applied */
-    if (fr.cell_end > fr.cell_off && cell_load_json(c, in, fr.cell_off, fr.cell_end, file, d) != 0) {
-        rc = finish(d, 2);
-        goto out;
-    }
-    if (o.cell && (rc = load_cell_file(c, o.cell, d)) != 0) {
-        rc = finish(d, rc);
-        goto out;
-    }
-    if (o.handshake)
-        snprintf(c->handshake, sizeof c->handshake, "%s", o.handshake);
+    /* the cell, from its sources in one order (cell_src.h): defaults, the
+     * embedded "cell", --cell (the file wins field by field: a shop keeps
+     * one cell file for every part it exports), --handshake; then the
+     * rules between keys, the frames and what the steps determine */
     if (o.verbose)
-        gen_list_ignored(&fr, c, file, stderr);
-    const char *cfile = o.cell ? o.cell : file;
-    if (cell_check(c, cfile, d) != 0 || cell_resolve(c, &fr, file, d) != 0) {
+        list_ignored(&fr, in, &o, file);
+    size_t clen = 0;
+    if (o.cell && !(cbuf = frames_read_file(o.cell, &clen, d))) {
         rc = finish(d, 2);
         goto out;
     }
+    cell_src_t src = { file, in, &fr, o.cell, cbuf, clen, o.handshake, CELL_NEED_JOB };
+    if (cell_assemble(c, &src, d) != 0) {
+        rc = finish(d, 2);
+        goto out;
+    }
+    /* the job carries its cell: the canonical text goes beside the job,
+     * its fingerprint into the job */
+    size_t ctlen = 0;
+    ctext = cell_canonical(c, &ctlen);
+    if (!ctext) {
+        fprintf(stderr, "cadolp: error: out of memory\n");
+        rc = 3;
+        goto out;
+    }
+    snprintf(go.cell_id, sizeof go.cell_id, "%016llx",
+             (unsigned long long)cell_fingerprint(ctext, ctlen));
     size_t cap = gen_out_cap(), olen = 0;
     out = malloc(cap);
     if (!out) {
@@ -358,7 +443,11 @@ int main(int argc, char **argv)
         rc = finish(d, g == -2 ? 3 : 2);
         goto out;
     }
-    diag_print(d, stderr);                                /* warnings, if any */
+    diag_print(d, stderr);                                /* notes and warnings */
+    char cpath[4096];
+    int where = job_cell_path(o.out, cpath, sizeof cpath);
+    if (where == 0 && (rc = write_file(cpath, ctext, ctlen)) != 0)
+        goto out;
     if (o.out) {
         rc = write_file(o.out, out, olen);
     } else {
@@ -366,7 +455,11 @@ int main(int argc, char **argv)
         if (rc)
             fprintf(stderr, "cadolp: error: cannot write the job to standard output\n");
     }
+    if (rc == 0)
+        summary(c, &fr, out, olen, where == 0 ? cpath : NULL, file);
 out:
+    free(ctext);
+    free(cbuf);
     free(out);
     free(fbuf);
     free(in);

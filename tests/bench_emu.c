@@ -19,6 +19,7 @@
 #include "emu_job.h"
 #include "emu_report.h"
 #include "emu_run.h"
+#include "cell_src.h"
 #include "frames.h"
 
 #define RUNS 31

@@ -23,7 +23,9 @@ cat > "$T/f.json" <<'J'
     {"name": "step_2B:1", "matrix": [1,0,0,690, 0,-1,0,0, 0,0,-1,615]},
     {"name": "step_3:1", "matrix": [1,0,0,300, 0,-1,0,500, 0,0,-1,100]}
   ],
-  "cell": {"press": {"ladder": {"pbh": 400.0, "dbl": 200.0, "nl": 3, "lwa": -80.0, "uwa": 80.0}}}
+  "cell": {"robot": {"tool": [0, 0, 250, 0, 0, 0]},
+           "press": {"ladder": {"pbh": 400.0, "dbl": 200.0, "nl": 3, "lwa": -80.0, "uwa": 80.0}},
+           "part": {"thickness": 2.0, "blank": [400, 200], "bends": [{"pos": 100, "angle": 90}]}}
 }
 J
 sed 's/"step_2A:1"/"step_2X:1"/' "$T/f.json" > "$T/bad_step.json"
@@ -77,7 +79,7 @@ t_check "-o on error exits 2" "$([ $? -eq 2 ] && [ ! -s "$T/o" ]; echo $?)"
 ok "-o on error keeps the old file" grep -qx keep "$T/out/job.jbi"
 "$C" -o "$T/out/new.jbi" "$T/bad_step.json" 2>/dev/null
 t_check "-o on error leaves no file" "$([ ! -e "$T/out/new.jbi" ]; echo $?)"
-t_check "-o leaves no temporary file" "$([ "$(ls "$T/out")" = job.jbi ]; echo $?)"
+t_check "-o leaves no temporary file, and the cell beside the job" "$([ "$(ls "$T/out" | tr '\n' ' ')" = "job.cell.json job.jbi " ]; echo $?)"
 "$C" --date "2026/12/12 10:30" -o "$T/nodir/job.jbi" < "$T/f.json" 2> "$T/e"
 t_check "-o into a missing directory exits 3" "$([ $? -eq 3 ]; echo $?)"
 
@@ -148,12 +150,17 @@ dz = clr[2] - apose[2]
 assert abs(dz - want) < 0.01 and clr[:2] == apose[:2], (dz, want, clr, apose)
 PY
 t_check "clear pose rises above the formed flange" $?
-# the defaults are the sample cell (DESIGN 3): the paper export without its
-# embedded cell gives the same job, and nx100emu runs it with no --cell
+# no sample stands in for a missing cell: the paper export without its
+# embedded cell names every key a job needs and writes nothing
 python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); del d["cell"]; json.dump(d, open(sys.argv[2], "w"))' \
     samples/paper/frames.json "$T/nocell.json"
-"$C" --date "2026/12/12 10:30" "$T/nocell.json" > "$T/nocell.jbi" 2>/dev/null
-ok "export without a cell = the golden paper job" cmp -s "$T/nocell.jbi" tests/expected/paper.jbi
-"$B/nx100emu" -q "$T/nocell.jbi"
-t_check "nx100emu runs it on the default cell" $?
+"$C" --date "2026/12/12 10:30" "$T/nocell.json" > "$T/nocell.jbi" 2> "$T/nocell.err"
+t_check "export without a cell exits 2, empty stdout" "$([ $? -eq 2 ] && [ ! -s "$T/nocell.jbi" ]; echo $?)"
+for k in "robot.tool: not given (the TCP in the flange frame, [x,y,z,rx,ry,rz])" \
+         "press.ladder.pbh: not given (the assembly z of the real bending line (the die top))" \
+         "part.thickness: not given (the sheet thickness in mm)" \
+         "part.blank: not given (the blank's [length, width] in mm)"; do
+    ok "no cell: $k" grep -qF "$T/nocell.json: error: $k; the cell file or the export's \"cell\" must give it" "$T/nocell.err"
+done
+t_check "no cell: four errors, nothing else" "$([ "$(grep -c ': error: ' "$T/nocell.err")" -eq 4 ]; echo $?)"
 t_end

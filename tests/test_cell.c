@@ -1,11 +1,13 @@
-/* test_cell.c - the cell file: defaults (the sample cell), every key,
+/* test_cell.c - the cell file: defaults (no layout), every key,
  * partial files, explicit empty lists, embedded cells, frame resolution,
  * checks and their exact messages. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "cell.h"
+#include "cell_src.h"
 #include "frames.h"
 #include "test.h"
 
@@ -47,7 +49,8 @@ static int fails_as_expected(const char *path)
     return ok;
 }
 
-/* The sample cell of doc/cell-file.md. */
+/* The defaults hold what every cell of this kind shares, and nothing of a
+ * layout (doc/cell-file.md): no sample cell stands in for the user's. */
 static int t_defaults(void)
 {
     diag_t d;
@@ -57,18 +60,12 @@ static int t_defaults(void)
     CHECK(strcmp(cell.model.model, "HP6") == 0);
     CHECK(cell.model.a1 == 150.0 && cell.model.c3 == 635.0);
     CHECK(strcmp(cell.base.frame, "robot_base") == 0);
-    CHECK(cell.tool[2] == 200.0 && cell.tool_no == 1);
+    CHECK(isnan(cell.tool[0]) && isnan(cell.tool[2]) && cell.tool_no == 1);
     CHECK(cell.home[4] == -90.0);
     CHECK(strcmp(cell.press_frame.frame, "press_brake") == 0);
-    CHECK(cell.pbh == 1000.0 && cell.dbl == 550.0 && cell.nl == 3);
+    CHECK(isnan(cell.pbh) && cell.dbl == 0.0 && cell.nl == 0);
     CHECK(cell.lwa == -60.0 && cell.uwa == 460.0);
-    CHECK(cell.nstations == 3);
-    CHECK(strcmp(cell.stations[0].name, "T1") == 0 && cell.stations[0].x[0] == -750.0
-          && cell.stations[0].x[1] == -350.0);
-    CHECK(strcmp(cell.stations[1].name, "T2") == 0 && cell.stations[1].x[0] == -200.0
-          && cell.stations[1].x[1] == 200.0);
-    CHECK(strcmp(cell.stations[2].name, "T3") == 0 && cell.stations[2].x[0] == 350.0
-          && cell.stations[2].x[1] == 750.0);
+    CHECK(cell.nstations == 0 && cell.nbends == 0 && cell.nobstacles == 0);
     CHECK(cell.die_v == 16.0 && cell.udp_open == 150.0 && cell.mute == 10.0);
     CHECK(cell.fast_speed == 120.0 && cell.work_speed == 10.0 && cell.return_speed == 150.0);
     CHECK(cell.decompress_time == 0.3 && cell.gauge_time == 1.0);
@@ -78,25 +75,40 @@ static int t_defaults(void)
     CHECK(cell.sig_vacuum_ok.kind == CELL_SIG_IN && cell.sig_vacuum_ok.n == 2);
     CHECK(cell.sig_gauge_ok.kind == CELL_SIG_IN && cell.sig_gauge_ok.n == 6);
     CHECK(cell.grip_time == 0.3 && cell.release_time == 0.2 && cell.grip_reach == 5.0);
-    CHECK(cell.thickness == 2.0 && cell.blank[0] == 900.0 && cell.blank[1] == 300.0);
-    CHECK(cell.batch == 2 && cell.nbends == 4);
-    CHECK(cell.bends[0].pos == 40.0 && cell.bends[0].angle == 90.0 && !cell.bends[0].follow);
-    CHECK(cell.bends[3].pos == 760.0 && cell.bends[3].angle == 90.0);
-    CHECK(strcmp(cell.stack.frame, "stack") == 0 && cell.stack_count == 10);
+    CHECK(isnan(cell.thickness) && isnan(cell.blank[0]) && isnan(cell.blank[1]));
+    CHECK(cell.batch == 1);
+    CHECK(strcmp(cell.stack.frame, "stack") == 0);
     CHECK(strcmp(cell.regrasp.frame, "regrasp") == 0 && strcmp(cell.pallet.frame, "pallet") == 0);
-    CHECK(cell.pallet_rows == 1 && cell.pallet_cols == 2 && cell.pallet_layers == 1);
-    CHECK(cell.pallet_pitch[1] == 400.0);
-    CHECK(strcmp(cell.job, "PAPERJOB") == 0 && strcmp(cell.comment, "FIG 9 CHANNEL 4 BENDS") == 0);
+    CHECK(!cell.regrasp_derived && !cell.pallet_derived);
+    CHECK(cell.pallet_rows == 1 && cell.pallet_cols == 1 && cell.pallet_layers == 1);
+    CHECK(cell.pallet_pitch[0] == 0.0 && cell.pallet_pitch[1] == 0.0);
+    CHECK(strcmp(cell.job, "BENDJOB") == 0 && cell.comment[0] == 0);
     CHECK(strcmp(cell.handshake, "default") == 0);
     CHECK(cell.approach == 100.0 && cell.clear == 50.0 && cell.lift == 80.0);
     CHECK(cell.vj == 25.0 && cell.v_fast == 500.0 && cell.v_slow == 100.0 && cell.pl == 0);
     CHECK(cell.wait_timeout == 10.0 && cell.p_first == 0 && cell.p_max == 127);
-    CHECK(cell.nobstacles == 5 && strcmp(cell.obstacles[0].name, "upper_beam") == 0);
-    CHECK(cell.obstacles[0].size[0] == 3000.0 && cell.obstacles[0].pose[2] == 1500.0);
-    /* path NULL: defaults only */
+    /* path NULL: a robot-only cell, base at the cell frame, tool the flange */
     memset(&cell, 0x55, sizeof cell);
-    CHECK(cell_load_file(&cell, NULL, &d) == 0 && cell.nl == 3);
+    CHECK(cell_load_file(&cell, NULL, &d) == 0);
+    CHECK(!cell_has_press(&cell) && !cell_has_part(&cell));
+    CHECK(cell.base.frame[0] == 0 && cell.base.v[2] == 0.0 && cell.tool[2] == 0.0);
+    CHECK(d.nerr == 0 && d.n == 1);
+    CHECK(strcmp(d.msg[0], "cell: note: robot.tool not given: positions are taken as the "
+                           "flange's (tool 0)") == 0);
     return 0;
+}
+
+/* cell_load_json over the whole file at path, then cell_check. */
+static int load_json_file(const char *path, diag_t *d)
+{
+    size_t len;
+    char *buf = frames_read_file(path, &len, d);
+    if (!buf)
+        return -1;
+    cell_defaults(&cell);
+    int r = cell_load_json(&cell, buf, 0, len, path, d);
+    free(buf);
+    return r == 0 ? cell_check(&cell, path, d) : r;
 }
 
 /* A file with every key replaces every default. */
@@ -104,7 +116,7 @@ static int t_full(void)
 {
     diag_t d;
     diag_init(&d);
-    CHECK(cell_load_file(&cell, FX "full.json", &d) == 0);
+    CHECK(load_json_file(FX "full.json", &d) == 0);
     CHECK(d.n == 0);
     CHECK(strcmp(cell.model.model, "HP6") == 0);
     CHECK(cell.base.frame[0] == 0 && cell.base.v[0] == 100.0 && cell.base.v[5] == -90.0);
@@ -153,15 +165,16 @@ static int t_partial(void)
     diag_t d;
     diag_init(&d);
     CHECK(cell_load_file(&cell, FX "partial.json", &d) == 0);
-    CHECK(cell.nl == 0 && cell.dbl == 550.0 && cell.pbh == 1000.0);
-    CHECK(cell.thickness == 3.0 && cell.blank[0] == 900.0);
+    CHECK(cell.nl == 0 && cell.dbl == 0.0 && isnan(cell.pbh));
+    CHECK(cell.thickness == 3.0 && isnan(cell.blank[0]));
     CHECK(cell.nobstacles == 0);
-    CHECK(cell.nstations == 3 && cell.nbends == 4);
+    CHECK(cell.nstations == 0 && cell.nbends == 0);
+    CHECK(!cell_has_part(&cell));   /* a thickness alone is no part */
     CHECK(cell_load_file(&cell, FX "bom_crlf.json", &d) == 0);
-    CHECK(d.n == 0);
+    CHECK(d.nerr == 0);
     CHECK(strcmp(cell.job, "JOB-2") == 0);
     CHECK(strcmp(cell.comment, "escaped A/B") == 0);
-    CHECK(cell.nstations == 0 && cell.nbends == 0 && cell.nobstacles == 5);
+    CHECK(cell.nstations == 0 && cell.nbends == 0 && cell.nobstacles == 0);
     return 0;
 }
 
@@ -172,7 +185,7 @@ static int t_embedded(void)
     diag_t d;
     diag_init(&d);
     CHECK(cell_load_file(&cell, FF "with_cell.json", &d) == 0);
-    CHECK(d.n == 0);
+    CHECK(d.nerr == 0);
     CHECK(cell.base.frame[0] == 0);
     CHECK_NEAR(cell.base.v[0], 0.0, 1e-9);
     CHECK_NEAR(cell.base.v[1], 850.0, 1e-9);
@@ -184,11 +197,11 @@ static int t_embedded(void)
     CHECK(cell.batch == 2 && cell.pallet_rows == 2);
     /* no "regrasp" frame: optional, left for the generator */
     CHECK(strcmp(cell.regrasp.frame, "regrasp") == 0);
-    /* an export without a cell: defaults, resolved */
+    /* an export without a cell: defaults, its frames resolved */
     CHECK(cell_load_file(&cell, FF "cell_v3_mm.json", &d) == 0);
     CHECK(cell.regrasp.frame[0] == 0);
     CHECK_NEAR(cell.regrasp.v[5], 15.0, 1e-9);
-    CHECK(cell.nl == 3);
+    CHECK(cell.nl == 0 && !cell_has_press(&cell));
     return 0;
 }
 
@@ -208,8 +221,13 @@ static int t_errors(void)
     CHECK(strcmp(d.msg[0], FX "missing.json: error: cannot open: No such file or directory") == 0);
     diag_init(&d);
     CHECK(cell_load_file(&cell, FF "cell_v3_rpy.csv", &d) == -1);
-    CHECK(strcmp(d.msg[0], FF "cell_v3_rpy.csv: error: not a JSON cell file or JSON frames export")
-          == 0);
+    CHECK(strcmp(d.msg[0], FF "cell_v3_rpy.csv: error: a CSV export carries no cell: give the "
+                           "export with --frames and its cell file with --cell") == 0);
+    /* a cell file naming frames, and no export to find them in */
+    diag_init(&d);
+    CHECK(cell_load_file(&cell, FX "full.json", &d) == -1);
+    CHECK(strcmp(d.msg[0], FX "full.json: error: press.frame: names frame 'press_brake', but no "
+                           "frames export is given to find it in (nx100emu --frames FILE)") == 0);
     return 0;
 }
 
@@ -232,6 +250,8 @@ static int t_resolve_check(void)
     CHECK(cell.stack.frame[0] == 0 && cell.stack.v[2] == 3.0);
 
     cell_defaults(&cell);
+    cell.nl = 3;
+    cell.dbl = 550;
     cell.lwa = -300;
     cell.uwa = 300;
     diag_init(&d);
@@ -246,6 +266,13 @@ static int t_resolve_check(void)
     CHECK(cell_check(&cell, "c.json", &d) == -1);
     CHECK(strcmp(d.msg[0], "c.json: error: press.ladder.dbl: must be > 0 when nl > 0 (got 0)") == 0);
     cell_defaults(&cell);
+    cell.blank[0] = 900;
+    cell.blank[1] = 300;
+    cell.thickness = 2;
+    cell.nbends = 2;
+    cell.bends[0].pos = 100;
+    cell.bends[0].angle = 90;
+    cell.bends[1].angle = 90;
     cell.bends[1].pos = 900;        /* on the edge: outside */
     cell.sig_udp.n = 2;             /* IN#(2) is vacuum_ok */
     diag_init(&d);

@@ -12,18 +12,19 @@
 #include "emu_job.h"
 #include "emu_report.h"
 #include "emu_run.h"
+#include "cell_src.h"
 #include "frames.h"
 #include "robot.h"
 #include "test.h"
 
 static const char *self = "build/tests/test_emu_cell";
 
-/* A cell of the default description, robot at home. */
+/* The minimal sample's cell (press and part models on), robot at home. */
 static emu_cell_t *make_cell(cell_t *k)
 {
     diag_t d;
     diag_init(&d);
-    if (cell_load_file(k, NULL, &d) != 0)
+    if (cell_load_file(k, "samples/minimal/frames.json", &d) != 0)
         return NULL;
     return emu_cell_create(k, NULL, &d, NULL);
 }

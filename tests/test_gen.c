@@ -66,6 +66,9 @@ static void test_cell(cell_t *c)
     double home[6] = { 0, 0, 0, 0, -90, 0 };
     memcpy(c->home, home, sizeof home);
     c->nbends = 0;
+    c->thickness = 2.0;
+    c->blank[0] = 900.0;
+    c->blank[1] = 300.0;
     c->batch = 1;
     c->stack_count = 10;
     c->pallet_rows = c->pallet_cols = c->pallet_layers = 1;

@@ -1,0 +1,373 @@
+/* cell_src.c - one cell from its sources, in one order (cell_src.h,
+ * doc/own-cell.md): defaults, embedded cell, cell file, overrides, rules
+ * between keys, frames, derivations, needs. */
+#include "cell_src.h"
+
+#include <math.h>     /* fabs, acos, isnan, NAN */
+#include <stdio.h>    /* snprintf */
+#include <stdlib.h>   /* malloc, free */
+#include <string.h>   /* strcmp, memcmp, memset */
+
+#include "gen.h"      /* gen_steps_collect, gen_step_t */
+#include "json.h"     /* json_parse, json_find */
+#include "vmath.h"    /* xform_t, vm_* */
+
+/* ==== frames ==== */
+
+/* Resolve one pose field; 0, -1 (error), 1 (left unresolved: optional). */
+static int resolve_one(cell_pose_t *p, const char *key, int optional, const frames_t *fr,
+                       const char *file, diag_t *d)
+{
+    if (!p->frame[0])
+        return 0;
+    const frame_t *first = NULL;
+    int count = 0, line2 = 0;
+    for (int i = 0; fr && i < fr->n; i++)
+        if (strcmp(fr->f[i].name, p->frame) == 0) {
+            if (!first)
+                first = &fr->f[i];
+            else if (!line2)
+                line2 = fr->f[i].line;
+            count++;
+        }
+    if (!first) {
+        if (optional)
+            return 1;
+        if (!fr)
+            return diag_error(d, file, 0, 0, "%s: names frame '%s', but no frames export is "
+                              "given to find it in (nx100emu --frames FILE)", key, p->frame);
+        return diag_error(d, file, 0, 0, "%s: no frame '%s' in the export", key, p->frame);
+    }
+    if (count > 1)
+        return diag_error(d, file, 0, 0,
+                          "%s: frame '%s' is defined %d times in the export (lines %d and %d)", key,
+                          p->frame, count, first->line, line2);
+    vm_pose_from_xf(&first->xf, p->v);
+    p->frame[0] = 0;
+    return 0;
+}
+
+int cell_resolve(cell_t *c, const frames_t *fr, const char *file, diag_t *d)
+{
+    int bad = 0;
+    if (!file)
+        file = "cell";
+    bad |= resolve_one(&c->base, "robot.base", 0, fr, file, d) < 0;
+    bad |= resolve_one(&c->press_frame, "press.frame", 0, fr, file, d) < 0;
+    bad |= resolve_one(&c->stack, "stack.pose", !cell_given(c, "stack.pose"), fr, file, d) < 0;
+    bad |= resolve_one(&c->regrasp, "regrasp.pose", !cell_given(c, "regrasp.pose"), fr, file, d) < 0;
+    bad |= resolve_one(&c->pallet, "pallet.pose", !cell_given(c, "pallet.pose"), fr, file, d) < 0;
+    return bad ? -1 : 0;
+}
+
+int cell_has_press(const cell_t *c)
+{
+    return !isnan(c->pbh);
+}
+
+int cell_has_part(const cell_t *c)
+{
+    return !isnan(c->thickness) && !isnan(c->blank[0]) && !isnan(c->blank[1]);
+}
+
+cell_src_kind_t cell_src_kind(const char *buf, size_t len)
+{
+    size_t i = len >= 3 && memcmp(buf, "\xEF\xBB\xBF", 3) == 0 ? 3 : 0;
+    while (i < len && (buf[i] == ' ' || buf[i] == '\t' || buf[i] == '\r' || buf[i] == '\n'))
+        i++;
+    if (i >= len || (buf[i] != '{' && buf[i] != '['))
+        return CELL_SRC_CSV_EXPORT;
+    json_doc_t doc;
+    diag_t *d = malloc(sizeof *d);
+    if (!d)
+        return CELL_SRC_CELL;       /* [out of memory: the loader reports] */
+    diag_init(d);
+    cell_src_kind_t k = CELL_SRC_CELL;
+    if (json_parse(&doc, buf, 0, len, "", d) == 0) {
+        if (json_find(&doc, 0, "frames", NULL) >= 0)
+            k = CELL_SRC_JSON_EXPORT;
+        json_free(&doc);
+    }
+    free(d);
+    return k;
+}
+
+/* ==== derivations ==== */
+
+/* The support frame under a TCP pose: origin at the TCP lowered by drop,
+ * z up (assembly z), x along the tool's x turned into the horizontal.
+ * -1 when the tool's z axis is off the vertical (down) by more than tol
+ * degrees (*off gets the angle). */
+static int support_under(const xform_t *tcp, double drop, double tol, double *off, double out[6])
+{
+    vec3_t z = vm_v3(tcp->r.m[0][2], tcp->r.m[1][2], tcp->r.m[2][2]);
+    double cz = -z.z > 1.0 ? 1.0 : -z.z < -1.0 ? -1.0 : -z.z;
+    *off = acos(cz) * 180.0 / VM_PI;
+    if (*off > tol)
+        return -1;
+    vec3_t x = vm_v3(tcp->r.m[0][0], tcp->r.m[1][0], 0.0);
+    double rz = vm_norm(x) > 1e-9 ? atan2(x.y, x.x) * 180.0 / VM_PI : 0.0;
+    out[0] = tcp->p.x;
+    out[1] = tcp->p.y;
+    out[2] = tcp->p.z - drop;
+    out[3] = out[4] = 0.0;
+    out[5] = vm_wrap_deg(rz);
+    return 0;
+}
+
+#define SUPPORT_TOL_DEG 0.5    /* a derived support's tool axis: vertical within */
+
+/* Derive one support from step frame f; 0 or -1 with an error. */
+static int derive_support(cell_pose_t *p, int *derived, const char *key, const frame_t *f,
+                          double drop, const char *what, const char *file, diag_t *d)
+{
+    double off;
+    if (support_under(&f->xf, drop, SUPPORT_TOL_DEG, &off, p->v) != 0)
+        return diag_error(d, file, f->line, f->col,
+                          "%s: cannot derive the %s from %s: its tool axis is %.2f deg off the "
+                          "vertical (give %s)", key, what, f->raw, off, key);
+    p->frame[0] = 0;
+    if (derived)
+        *derived = 1;
+    return 0;
+}
+
+/* Stack, re-grasp station and pallet from the steps; stations and batch
+ * named when they fall back to the whole line and one part. */
+static int derive(cell_t *c, const cell_src_t *s, diag_t *d)
+{
+    const char *file = s->file;
+    gen_step_t steps[GEN_MAX_STEPS];
+    int n = 0, bad = 0;
+    diag_t *q = malloc(sizeof *q);  /* the grammar's errors are gen_job's to report */
+    if (!q)
+        return diag_error(d, file, 0, 0, "out of memory");   // [allocation]
+    diag_init(q);
+    int ok = gen_steps_collect(s->fr, steps, GEN_MAX_STEPS, &n, file, q) == 0;
+    free(q);
+    if (!ok || n == 0)
+        return 0;
+    const gen_step_t *pick = NULL, *place = NULL, *rg = NULL;
+    int nbend = 0;
+    for (int i = 0; i < n; i++) {
+        if (steps[i].kind == GEN_PICK)
+            pick = &steps[i];
+        else if (steps[i].kind == GEN_PLACE)
+            place = &steps[i];
+        else if (steps[i].kind == GEN_REGRASP && !rg)
+            rg = &steps[i];
+        else if (steps[i].kind == GEN_BEND)
+            nbend++;
+    }
+    if (c->stack.frame[0] && pick && cell_has_part(c)) {
+        double drop = c->stack_count * c->thickness;
+        if (derive_support(&c->stack, NULL, "stack.pose", pick->f1, drop, "stack", file, d) == 0)
+            diag_note(d, file, pick->f1->line, pick->f1->col,
+                      "stack.pose derived from %s: %d sheet(s) of %g mm, the blank centred "
+                      "under the TCP, table top at z = %.3f", pick->f1->raw, c->stack_count,
+                      c->thickness, c->stack.v[2]);
+        else
+            bad = -1;
+    }
+    if (c->regrasp.frame[0] && rg) {
+        if (derive_support(&c->regrasp, &c->regrasp_derived, "regrasp.pose", rg->f1, 0.0,
+                           "re-grasp station", file, d) == 0)
+            diag_note(d, file, rg->f1->line, rg->f1->col,
+                      "regrasp.pose derived from %s: the station top is where the part "
+                      "rests when it is released there", rg->f1->raw);
+        else
+            bad = -1;
+    }
+    if (c->pallet.frame[0] && place) {
+        if (derive_support(&c->pallet, &c->pallet_derived, "pallet.pose", place->f1, 0.0,
+                           "pallet", file, d) == 0)
+            diag_note(d, file, place->f1->line, place->f1->col,
+                      "pallet.pose derived from %s: the pallet top is where the first "
+                      "part rests when it is released there", place->f1->raw);
+        else
+            bad = -1;
+    }
+    if (nbend > 0 && c->nstations == 0 && !cell_given(c, "press.stations"))
+        diag_note(d, file, 0, 0, "press.stations not given: one station over the whole "
+                  "bending line");
+    if (!cell_given(c, "part.batch") && place)
+        diag_note(d, file, 0, 0, "part.batch not given: 1 part per run");
+    return bad;
+}
+
+/* What a bend job needs and no default gives. */
+static int need_job(const cell_t *c, const cell_src_t *s, diag_t *d)
+{
+    static const struct { const char *key, *what; } keys[] = {
+        {"robot.tool", "the TCP in the flange frame, [x,y,z,rx,ry,rz]"},
+        {"press.ladder.pbh", "the assembly z of the real bending line (the die top)"},
+        {"part.thickness", "the sheet thickness in mm"},
+        {"part.blank", "the blank's [length, width] in mm"},
+    };
+    const int missing[4] = { isnan(c->tool[0]), isnan(c->pbh), isnan(c->thickness),
+                             isnan(c->blank[0]) || isnan(c->blank[1]) };
+    const char *where = s->cell_file ? s->cell_file : s->file;
+    int bad = 0;
+    for (int i = 0; i < 4; i++)
+        if (missing[i])
+            bad = diag_error(d, where, 0, 0, "%s: not given (%s); the cell file or the export's "
+                             "\"cell\" must give it", keys[i].key, keys[i].what);
+    return bad;
+}
+
+/* ==== assembly ==== */
+
+int cell_assemble(cell_t *c, const cell_src_t *s, diag_t *d)
+{
+    cell_defaults(c);
+    const char *file = s->file ? s->file : "cell";
+    if (s->fr && s->buf && s->fr->cell_end > s->fr->cell_off
+        && cell_load_json(c, s->buf, s->fr->cell_off, s->fr->cell_end, file, d) != 0)
+        return -1;
+    if (s->cell_buf && cell_load_json(c, s->cell_buf, 0, s->cell_len, s->cell_file, d) != 0)
+        return -1;
+    if (s->handshake)
+        snprintf(c->handshake, sizeof c->handshake, "%s", s->handshake);
+    if (!cell_given(c, "stack.count"))
+        c->stack_count = c->batch;  /* as many sheets as parts */
+    if (cell_check(c, s->cell_file ? s->cell_file : file, d) != 0)
+        return -1;
+    if (s->fr) {
+        if (cell_resolve(c, s->fr, file, d) != 0)
+            return -1;
+        if (derive(c, s, d) != 0)
+            return -1;
+    } else {
+        /* no export: numbers or nothing. An ungiven robot.base is the cell
+         * frame (a robot-only cell); a named frame cannot be found */
+        if (c->base.frame[0] && !cell_given(c, "robot.base"))
+            c->base.frame[0] = 0;
+        if (c->press_frame.frame[0] && !cell_given(c, "press.frame") && !cell_has_press(c))
+            c->press_frame.frame[0] = 0;
+        if (cell_resolve(c, NULL, s->cell_file ? s->cell_file : file, d) != 0)
+            return -1;
+    }
+    if (cell_has_part(c) && c->stack.frame[0])
+        return diag_error(d, s->cell_file ? s->cell_file : file, 0, 0,
+                          "stack.pose: not given, no frame 'stack' in the export and no step_1 "
+                          "to derive it from");
+    if ((s->need & CELL_NEED_JOB) && need_job(c, s, d) != 0)
+        return -1;
+    if (isnan(c->tool[0])) {        /* emulating a job whose cell gives no tool */
+        memset(c->tool, 0, sizeof c->tool);
+        diag_note(d, s->cell_file ? s->cell_file : file, 0, 0,
+                  "robot.tool not given: positions are taken as the flange's (tool 0)");
+    }
+    return 0;
+}
+
+/* ==== from files ==== */
+
+int cell_load_files(cell_t *c, const char *export_path, const char *cell_path, double unit,
+                    int need, diag_t *d)
+{
+    char *ebuf = NULL, *cbuf = NULL;
+    size_t elen = 0, clen = 0;
+    frames_t fr;
+    memset(&fr, 0, sizeof fr);
+    int rc = -1;
+    if (cell_path && !(cbuf = frames_read_file(cell_path, &clen, d)))
+        goto out;
+    if (cbuf) {
+        cell_src_kind_t k = cell_src_kind(cbuf, clen);
+        if (k == CELL_SRC_CSV_EXPORT) {
+            diag_error(d, cell_path, 0, 0, "a CSV export carries no cell: give the export with "
+                       "--frames and its cell file with --cell");
+            goto out;
+        }
+        if (k == CELL_SRC_JSON_EXPORT) {
+            if (export_path) {
+                diag_error(d, cell_path, 0, 0, "is a frames export, and --frames gives another "
+                           "(%s): give the cell file with --cell", export_path);
+                goto out;
+            }
+            ebuf = cbuf;            /* the export is the cell's source */
+            elen = clen;
+            export_path = cell_path;
+            cell_path = NULL;
+            cbuf = NULL;
+        }
+    }
+    if (export_path && !ebuf && !(ebuf = frames_read_file(export_path, &elen, d)))
+        goto out;
+    if (ebuf) {
+        fr.cap = frames_cap_for(ebuf, elen);
+        fr.f = calloc((size_t)fr.cap, sizeof *fr.f);
+        if (!fr.f) {
+            diag_error(d, export_path, 0, 0, "out of memory (%d frames)", fr.cap);
+            goto out;
+        }
+        fr.unit = unit;
+        if (frames_load(&fr, ebuf, elen, FRAMES_AUTO, export_path, d) != 0)
+            goto out;
+    }
+    cell_src_t s = { export_path ? export_path : cell_path, ebuf, ebuf ? &fr : NULL, cell_path,
+                     cbuf, clen, NULL, need };
+    rc = cell_assemble(c, &s, d);
+out:
+    free(fr.f);
+    free(ebuf);
+    free(cbuf);
+    return rc;
+}
+
+int cell_load_file(cell_t *c, const char *path, diag_t *d)
+{
+    return cell_load_files(c, NULL, path, 0.0, 0, d);
+}
+
+/* ==== fingerprint and canonical text ==== */
+
+uint64_t cell_fingerprint(const char *text, size_t len)
+{
+    uint64_t h = 1469598103934665603ull;
+    for (size_t i = 0; i < len; i++) {
+        h ^= (unsigned char)text[i];
+        h *= 1099511628211ull;
+    }
+    return h;
+}
+
+/* p := t * p for a pose [x,y,z,rx,ry,rz]. */
+static void move_pose(const xform_t *t, double p[6])
+{
+    xform_t x = vm_xf_from_pose(p);
+    x = vm_xf_mul(t, &x);
+    vm_pose_from_xf(&x, p);
+}
+
+char *cell_canonical(const cell_t *c0, size_t *len)
+{
+    cell_t *c = malloc(sizeof *c);
+    if (!c)
+        return NULL;
+    *c = *c0;
+    xform_t base = vm_xf_from_pose(c->base.v);
+    if (!c->base.frame[0] && fabs(base.r.m[2][2] - 1.0) < 1e-12) {
+        xform_t t = vm_xf_inv(&base);
+        cell_pose_t *poses[4] = { &c->base, &c->press_frame, &c->stack, &c->regrasp };
+        for (int i = 0; i < 4; i++)
+            if (!poses[i]->frame[0])
+                move_pose(&t, poses[i]->v);
+        if (!c->pallet.frame[0])
+            move_pose(&t, c->pallet.v);
+        for (int i = 0; i < c->nobstacles; i++)
+            move_pose(&t, c->obstacles[i].pose);
+        if (!isnan(c->pbh))
+            c->pbh -= base.p.z;
+    }
+    size_t n = 0;
+    cell_write_json(c, NULL, 0, &n);
+    char *buf = malloc(n + 1);
+    if (buf && cell_write_json(c, buf, n + 1, len) != 0) {
+        free(buf);                  // [the size was just measured]
+        buf = NULL;
+    }
+    free(c);
+    return buf;
+}
