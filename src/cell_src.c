@@ -132,6 +132,102 @@ static int derive_support(cell_pose_t *p, int *derived, const char *key, const f
     return 0;
 }
 
+/* Where step_1 grips the blank, from the bends made with that grip (the
+ * ones before the first re-grasp): at each A pose the flat part lies on
+ * the die with that bend's line on the die line, so the TCP's distance
+ * from the line along press y is the grip's distance from the bend line
+ * along the part. *gx gets the grip's distance from the blank's x = 0
+ * edge, *px the part's +x axis in the tool frame. 0, or -1 with the
+ * reason in why. */
+static int pick_grip(const cell_t *c, const gen_step_t *steps, int n, double *gx, vec3_t *px,
+                     char *why, size_t cap)
+{
+    xform_t die = vm_xf_from_pose(c->press_frame.v);
+    die.p.z = c->pbh;
+    xform_t dinv = vm_xf_inv(&die);
+    double y[CELL_MAX_BENDS];
+    xform_t tcp[CELL_MAX_BENDS];
+    int nb = 0;
+    for (int i = 0; i < n && steps[i].kind != GEN_REGRASP && nb < c->nbends; i++) {
+        if (steps[i].kind != GEN_BEND)
+            continue;
+        xform_t t = steps[i].f1->xf;
+        int line;
+        double z;
+        if (gen_ladder_map(c, t.p.z, &line, &z) != 0)
+            return snprintf(why, cap, "%s is on no ladder line", steps[i].f1->raw), -1;
+        t.p.z = z;
+        tcp[nb] = t;
+        y[nb++] = vm_xf_apply(&dinv, t.p).y;
+    }
+    if (nb == 0)
+        return snprintf(why, cap, "no bend is made with the grip of step_1 (the first bend "
+                        "comes after a re-grasp)"), -1;
+    int ok[2] = {1, 1};
+    double cand[2];
+    for (int sgn = 0; sgn < 2; sgn++) {
+        double sg = sgn ? -1.0 : 1.0;
+        cand[sgn] = c->bends[0].pos + sg * y[0];
+        if (!(cand[sgn] > 0.0 && cand[sgn] < c->blank[0]))
+            ok[sgn] = 0;
+        for (int k = 1; k < nb; k++)
+            if (fabs(c->bends[k].pos + sg * y[k] - cand[sgn]) > 1.0)
+                ok[sgn] = 0;
+    }
+    if (ok[0] == ok[1])
+        return snprintf(why, cap, "%s the blank lies in the gripper: the A poses fit %s",
+                        ok[0] ? "two ways" : "no way",
+                        ok[0] ? "either end of the blank" : "no grip on the blank"), -1;
+    int sgn = ok[0] ? 0 : 1;
+    *gx = cand[sgn];
+    /* the part's +x points along -press y when the grip lies beyond the
+     * line (pos grows toward the robot when sg = +1: x along +press y) */
+    vec3_t dy = vm_v3(die.r.m[0][1], die.r.m[1][1], die.r.m[2][1]);
+    vec3_t w = vm_scale(dy, sgn ? -1.0 : 1.0);
+    mat3_t rt = vm_mat3_transpose(&tcp[0].r);
+    *px = vm_mat3_apply(&rt, w);
+    return 0;
+}
+
+/* The stack under step_1: the part frame of the top sheet (blank centre on
+ * its lower face, x along the part) lowered by the sheets under it. */
+static int derive_stack(cell_t *c, const gen_step_t *steps, int n, const frame_t *pick,
+                        const char *file, diag_t *d)
+{
+    double off, gx;
+    vec3_t px;
+    char why[160];
+    double v[6];
+    if (support_under(&pick->xf, 0.0, SUPPORT_TOL_DEG, &off, v) != 0)
+        return diag_error(d, file, pick->line, pick->col,
+                          "stack.pose: cannot derive the stack from %s: its tool axis is %.2f deg "
+                          "off the vertical (give stack.pose)", pick->raw, off);
+    if (pick_grip(c, steps, n, &gx, &px, why, sizeof why) != 0)
+        return diag_error(d, file, pick->line, pick->col,
+                          "stack.pose: cannot derive where %s grips the blank: %s (give "
+                          "stack.pose)", pick->raw, why);
+    vec3_t x = vm_mat3_apply(&pick->xf.r, px);
+    x.z = 0.0;
+    double nx = vm_norm(x);
+    if (nx < 1e-9)                                  // [tool axis vertical: x is horizontal]
+        return diag_error(d, file, pick->line, pick->col, "stack.pose: the part's axis at %s is "
+                          "vertical (give stack.pose)", pick->raw);
+    x = vm_scale(x, 1.0 / nx);
+    double lift = (c->stack_count - 1) * c->thickness + c->thickness;
+    vec3_t o = vm_sub(pick->xf.p, vm_scale(x, gx - c->blank[0] / 2.0));
+    c->stack.v[0] = o.x;
+    c->stack.v[1] = o.y;
+    c->stack.v[2] = o.z - lift;
+    c->stack.v[3] = c->stack.v[4] = 0.0;
+    c->stack.v[5] = vm_wrap_deg(atan2(x.y, x.x) * 180.0 / VM_PI);
+    c->stack.frame[0] = 0;
+    diag_note(d, file, pick->line, pick->col,
+              "stack.pose derived from %s: %d sheet(s) of %g mm, gripped %.1f mm from the "
+              "blank's x = 0 edge (from the A poses) and centred across it; table top at z = %.3f",
+              pick->raw, c->stack_count, c->thickness, gx, c->stack.v[2]);
+    return 0;
+}
+
 /* Stack, re-grasp station and pallet from the steps; stations and batch
  * named when they fall back to the whole line and one part. */
 static int derive(cell_t *c, const cell_src_t *s, diag_t *d)
@@ -159,16 +255,8 @@ static int derive(cell_t *c, const cell_src_t *s, diag_t *d)
         else if (steps[i].kind == GEN_BEND)
             nbend++;
     }
-    if (c->stack.frame[0] && pick && cell_has_part(c)) {
-        double drop = c->stack_count * c->thickness;
-        if (derive_support(&c->stack, NULL, "stack.pose", pick->f1, drop, "stack", file, d) == 0)
-            diag_note(d, file, pick->f1->line, pick->f1->col,
-                      "stack.pose derived from %s: %d sheet(s) of %g mm, the blank centred "
-                      "under the TCP, table top at z = %.3f", pick->f1->raw, c->stack_count,
-                      c->thickness, c->stack.v[2]);
-        else
-            bad = -1;
-    }
+    if (c->stack.frame[0] && pick && cell_has_part(c) && cell_has_press(c))
+        bad |= derive_stack(c, steps, n, pick->f1, file, d);
     if (c->regrasp.frame[0] && rg) {
         if (derive_support(&c->regrasp, &c->regrasp_derived, "regrasp.pose", rg->f1, 0.0,
                            "re-grasp station", file, d) == 0)
