@@ -652,10 +652,11 @@ emu_cell_t *emu_cell_create(const cell_t *cell, const emu_cell_opts_t *o, diag_t
     const double *q = c->opt.has_start ? c->opt.start : cell->home;
     int j = robot_limit_violation(&cell->model, q);
     if (j >= 0) {
-        diag_error(d, "nx100emu", 0, 0, "%s joint %s = %.2f deg is outside its limits "
-                   "(%.2f..%.2f)", c->opt.has_start ? "--start" : "robot.home",
-                   emu_motion_joint_name(j), q[j], cell->model.lim_lo[j],
-                   cell->model.lim_hi[j]);
+        int dd = robot_limit_decimals(q[j], cell->model.lim_lo[j], cell->model.lim_hi[j], 2);
+        diag_error(d, "nx100emu", 0, 0, "%s joint %s = %.*f deg is outside its limits "
+                   "(%.*f..%.*f)", c->opt.has_start ? "--start" : "robot.home",
+                   emu_motion_joint_name(j), dd, q[j], dd, cell->model.lim_lo[j],
+                   dd, cell->model.lim_hi[j]);
         free(c);
         return NULL;                            /* [start outside limits] */
     }

@@ -76,6 +76,13 @@ static int fail(emu_mo_err_t *err, const char *code, const char *fmt, ...)
     return -1;
 }
 
+/* Decimals for joint j's value q and its limits in a message: at least 2,
+ * more when q is so near a limit that it would print as the limit. */
+static int limit_dec(const robot_model_t *m, int j, double q)
+{
+    return robot_limit_decimals(q, m->lim_lo[j], m->lim_hi[j], 2);
+}
+
 /* Percent override of ACC=/DEC= (absent or out of range: 100). */
 static double pct(int v)
 {
@@ -153,9 +160,10 @@ static int explain(const emu_motion_t *mo, const xform_t *flange, const robot_co
                     "inside the joint limits", what, conf ? conf->f[0] : 0,
                     conf ? conf->f[1] : 0, conf ? conf->f[2] : 0, conf ? conf->f[3] : 0,
                     conf ? conf->f[4] : 0, conf ? conf->f[5] : 0);
-    return fail(err, "A_JOINT_LIMIT", "%s needs joint %s at %.2f deg, past its limit "
-                "(%.2f..%.2f)", what, jname[j], sols[best][j], mo->m->lim_lo[j],
-                mo->m->lim_hi[j]);
+    int dd = limit_dec(mo->m, j, sols[best][j]);
+    return fail(err, "A_JOINT_LIMIT", "%s needs joint %s at %.*f deg, past its limit "
+                "(%.*f..%.*f)", what, jname[j], dd, sols[best][j], dd, mo->m->lim_lo[j],
+                dd, mo->m->lim_hi[j]);
 }
 
 /* ==== init and state ==== */
@@ -251,10 +259,12 @@ int emu_motion_movj_q(emu_motion_t *mo, const double q1[ROBOT_NJ], double vj, in
     if (!(vj > 0.0) || vj > 100.0)
         return fail(err, "A_SPEED", "VJ=%.2f outside 0..100 %%", vj);   /* [bad VJ] */
     int j = robot_limit_violation(mo->m, q1);
-    if (j >= 0)
-        return fail(err, "A_JOINT_LIMIT", "target needs joint %s at %.2f deg, past its "
-                    "limit (%.2f..%.2f)", jname[j], q1[j], mo->m->lim_lo[j],
-                    mo->m->lim_hi[j]);                  /* [target outside limits] */
+    if (j >= 0) {
+        int dd = limit_dec(mo->m, j, q1[j]);
+        return fail(err, "A_JOINT_LIMIT", "target needs joint %s at %.*f deg, past its "
+                    "limit (%.*f..%.*f)", jname[j], dd, q1[j], dd, mo->m->lim_lo[j],
+                    dd, mo->m->lim_hi[j]);              /* [target outside limits] */
+    }
     memcpy(mo->q0, mo->q, sizeof mo->q0);
     memcpy(mo->q1, q1, sizeof mo->q1);
     plan_j(mo->m, mo->q0, mo->q1, vj, acc, dec, &mo->prof);
@@ -448,9 +458,10 @@ static int limit_instead(const emu_motion_t *mo, const xform_t *flange, const xf
     int j = robot_limit_violation(mo->m, qw);
     if (j < 0)
         return 0;
-    return fail(err, "A_JOINT_LIMIT", "%s needs joint %s at %.2f deg, past its limit "
-                "(%.2f..%.2f), at (%.1f, %.1f, %.1f)", what, jname[j], qw[j], mo->m->lim_lo[j],
-                mo->m->lim_hi[j], x->p.x, x->p.y, x->p.z);
+    int dd = limit_dec(mo->m, j, qw[j]);
+    return fail(err, "A_JOINT_LIMIT", "%s needs joint %s at %.*f deg, past its limit "
+                "(%.*f..%.*f), at (%.1f, %.1f, %.1f)", what, jname[j], dd, qw[j],
+                dd, mo->m->lim_lo[j], dd, mo->m->lim_hi[j], x->p.x, x->p.y, x->p.z);
 }
 
 /* One tick of a path move: IK nearest the last joints, then the flags of

@@ -58,4 +58,11 @@ int robot_ik_nearest(const robot_model_t *m, const xform_t *flange,
 /* Index of the first joint outside its limits, or -1 when all are inside. */
 int robot_limit_violation(const robot_model_t *m, const double q[ROBOT_NJ]);
 
+/* Decimals (at least min_dec, at most ROBOT_LIM_DEC_MAX) with which a joint
+ * value q and its limits lo, hi print as different numbers ("%.*f"), so
+ * that a value just past a limit shows the violation: -85.02 against
+ * -85.00, not -85.0 against -85.0. */
+#define ROBOT_LIM_DEC_MAX 9
+int robot_limit_decimals(double q, double lo, double hi, int min_dec);
+
 #endif

@@ -697,6 +697,21 @@ static void pose_ok(val_t *v, const char *path, const double *p)
 /* Joint names for messages. */
 static const char *const jname[6] = {"S", "L", "U", "R", "B", "T"};
 
+/* A joint value and its limits as text: %g, unless that prints the value
+ * as a limit (-85.00001 as -85): then as many decimals as tell them apart. */
+static void fmt_joint(double q, double lo, double hi, char *tq, char *tlo, char *thi, size_t cap)
+{
+    snprintf(tq, cap, "%g", q);
+    snprintf(tlo, cap, "%g", lo);
+    snprintf(thi, cap, "%g", hi);
+    if (strcmp(tq, tlo) != 0 && strcmp(tq, thi) != 0)
+        return;
+    int dd = robot_limit_decimals(q, lo, hi, 1);
+    snprintf(tq, cap, "%.*f", dd, q);
+    snprintf(tlo, cap, "%.*f", dd, lo);
+    snprintf(thi, cap, "%.*f", dd, hi);
+}
+
 /* The robot section. */
 static void check_robot(val_t *v, const cell_t *c)
 {
@@ -721,9 +736,13 @@ static void check_robot(val_t *v, const cell_t *c)
                  m->amax[j]);
     }
     for (int j = 0; j < 6 && lim_ok && v->cross; j++)
-        if (c->home[j] < m->lim_lo[j] || c->home[j] > m->lim_hi[j])
-            verr(v, "robot.home", "joint %d (%s) = %g is outside the limits [%g, %g]", j + 1,
-                 jname[j], c->home[j], m->lim_lo[j], m->lim_hi[j]);
+        if (c->home[j] < m->lim_lo[j] || c->home[j] > m->lim_hi[j]) {
+            /* %g, or fixed decimals when %g would print the limit itself */
+            char hv[48], hl[48], hh[48];
+            fmt_joint(c->home[j], m->lim_lo[j], m->lim_hi[j], hv, hl, hh, sizeof hv);
+            verr(v, "robot.home", "joint %d (%s) = %s is outside the limits [%s, %s]", j + 1,
+                 jname[j], hv, hl, hh);
+        }
     for (int j = 0; j < 8; j++)
         if (!(c->link_radius[j] >= 0.0))
             verr(v, "robot.link_radius", "radius %d must be >= 0 (got %g)", j + 1,

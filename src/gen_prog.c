@@ -233,8 +233,10 @@ static void why_unreachable(const gen_t *g, const xform_t *x, char *out, size_t 
         snprintf(out, cap, "no solution inside the joint limits");
         return;
     }
-    snprintf(out, cap, "joint %c limit (needs %.1f deg, limits %.1f..%.1f)", jn[bestj], bestq,
-             m->lim_lo[bestj], m->lim_hi[bestj]);
+    /* enough decimals that a value just past a limit does not print as it */
+    int dd = robot_limit_decimals(bestq, m->lim_lo[bestj], m->lim_hi[bestj], 1);
+    snprintf(out, cap, "joint %c limit (needs %.*f deg, limits %.*f..%.*f)", jn[bestj], dd, bestq,
+             dd, m->lim_lo[bestj], dd, m->lim_hi[bestj]);
 }
 
 /* "approach pose (P0014)" [" for part 3"]: the visited pose in messages. */

@@ -20,6 +20,7 @@
  */
 #include <math.h>
 #include <stdint.h>   /* int64_t */
+#include <stdio.h>    /* snprintf */
 #include <string.h>
 #include <strings.h>
 
@@ -279,6 +280,21 @@ int robot_limit_violation(const robot_model_t *m, const double q[ROBOT_NJ])
         if (!(q[j] >= m->lim_lo[j] && q[j] <= m->lim_hi[j]))
             return j;
     return -1;
+}
+
+/* Fewest decimals that tell q apart from both limits in print. */
+int robot_limit_decimals(double q, double lo, double hi, int min_dec)
+{
+    int d = min_dec < 0 ? 0 : min_dec;
+    for (; d < ROBOT_LIM_DEC_MAX; d++) {
+        char a[64], b[64], c[64];
+        snprintf(a, sizeof a, "%.*f", d, q);
+        snprintf(b, sizeof b, "%.*f", d, lo);
+        snprintf(c, sizeof c, "%.*f", d, hi);
+        if (strcmp(a, b) != 0 && strcmp(a, c) != 0)
+            break;
+    }
+    return d;
 }
 
 /* A value this close outside a limit (deg) is taken as on the limit and

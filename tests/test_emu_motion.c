@@ -280,6 +280,11 @@ static int test_limits(void)
     CHECK(emu_motion_movj_q(&mo, qbad, 50.0, -1, -1, &e) == -1);
     CHECK(strcmp(e.code, "A_JOINT_LIMIT") == 0);
     CHECK(strstr(e.msg, "joint B") != NULL);
+    /* just past the limit: enough decimals to show it (not -135.00) */
+    double qnear[6] = { 0, 0, 0, 0, -135.004, 0 };
+    CHECK(emu_motion_movj_q(&mo, qnear, 50.0, -1, -1, &e) == -1);
+    CHECK(strcmp(e.msg, "target needs joint B at -135.004 deg, past its limit "
+                        "(-135.000..135.000)") == 0);
 
     double qs[6] = { 175, 10, 0, 0, -60, 0 };
     xform_t x;

@@ -770,6 +770,12 @@ static int test_joint_limit(void)
     CHECK(run(&c, &x.fr, &d, &len) == -1);
     CHECK(has_msg(&d, "t.json:3:5: error: step_2: pose above the place (P0004) is unreachable: "
                       "joint S limit (needs 59.0 deg, limits -50.0..50.0)"));
+    /* S needs 59.036 deg against a limit of 59: printed with the decimals
+     * that show the violation, not as "59.0 deg, limits ..59.0" */
+    c.model.lim_hi[0] = 59.0;
+    CHECK(run(&c, &x.fr, &d, &len) == -1);
+    CHECK(has_msg(&d, "t.json:3:5: error: step_2: pose above the place (P0004) is unreachable: "
+                      "joint S limit (needs 59.04 deg, limits -50.00..59.00)"));
     return 0;
 }
 
