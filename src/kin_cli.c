@@ -80,21 +80,48 @@ static void put_conf(FILE *out, const robot_model_t *m, const double q[6])
     fprintf(out, "%d,%d,%d,%d,%d,%d\n", c.f[0], c.f[1], c.f[2], c.f[3], c.f[4], c.f[5]);
 }
 
-/* --fk S,L,U,R,B,T [--tool x,y,z,rx,ry,rz] */
-int kin_cli_fk(const cell_t *c, const char *joints, const char *tool, FILE *out, FILE *err)
+/* The frames of a run: the robot base in A and the tool in the flange.
+ * Without the cell's frames the base is the ROBOT frame itself and the
+ * tool is --tool or the flange. With them (--cell) the base is robot.base,
+ * which must be numbers (a frame name needs the export), and the tool is
+ * --tool or robot.tool. Returns 0, or 2 with a message on err. */
+static int frames_of(const cell_t *c, const char *tool, int cell_frames, const char *opt,
+                     xform_t *base, xform_t *tx, FILE *err)
 {
-    double q[6], t[6], p[6];
+    double t[6];
+    *base = vm_xf_identity();
+    *tx = vm_xf_identity();
+    if (tool) {
+        if (parse6(tool, "--tool x,y,z,rx,ry,rz", t, err))
+            return 2;
+        *tx = vm_xf_from_pose(t);
+    } else if (cell_frames) {
+        *tx = vm_xf_from_pose(c->tool);
+    }
+    if (!cell_frames)
+        return 0;
+    if (c->base.frame[0]) {
+        fprintf(err, "cadolp: error: %s --cell: robot.base names the export frame \"%s\": "
+                "give the export too (cadolp %s ... --cell FILE frames.json) or robot.base as "
+                "six numbers\n", opt, c->base.frame, opt);
+        return 2;                   // [base not numeric]
+    }
+    *base = vm_xf_from_pose(c->base.v);
+    return 0;
+}
+
+/* --fk S,L,U,R,B,T [--tool x,y,z,rx,ry,rz] [--cell]: TCP = base * flange * tool */
+int kin_cli_fk(const cell_t *c, const char *joints, const char *tool, int cell_frames,
+               FILE *out, FILE *err)
+{
+    double q[6], p[6];
     if (parse6(joints, "--fk S,L,U,R,B,T", q, err))
         return 2;
-    if (tool && parse6(tool, "--tool x,y,z,rx,ry,rz", t, err))
+    xform_t base, tx, tcp;
+    if (frames_of(c, tool, cell_frames, "--fk", &base, &tx, err))
         return 2;
-    xform_t f;
-    if (tool) {
-        xform_t tx = vm_xf_from_pose(t);
-        robot_fk_tcp(&c->model, q, &tx, &f);
-    } else {
-        robot_fk(&c->model, q, &f);
-    }
+    robot_fk_tcp(&c->model, q, &tx, &tcp);
+    xform_t f = vm_xf_mul(&base, &tcp);
     vm_pose_from_xf(&f, p);
     for (int i = 0; i < 6; i++)
         put(out, p[i], i >= 3, " ");
@@ -115,24 +142,82 @@ static void dist(const robot_model_t *m, const double *a, const double *b, doubl
     }
 }
 
-/* --ik x,y,z,rx,ry,rz [--tool x,y,z,rx,ry,rz]: every solution, nearest to
- * the cell's home first (stable: equal distances keep the solver order). */
-int kin_cli_ik(const cell_t *c, const char *pose, const char *tool, FILE *out, FILE *err)
+/* Why the flange pose f has no solution: out of reach, or the joint past
+ * its limit in the solution (limits opened to +-180 and their 360-degree
+ * equivalents) nearest home that needs the fewest joints moved past. */
+static void why_none(const cell_t *c, const xform_t *f, char *out, size_t cap)
 {
-    double p[6], t[6];
+    static const char jn[6] = { 'S', 'L', 'U', 'R', 'B', 'T' };
+    const robot_model_t *m = &c->model;
+    robot_model_t wide = *m;
+    for (int j = 0; j < 6; j++) {
+        wide.lim_lo[j] = -180.0;
+        wide.lim_hi[j] = 180.0;
+    }
+    double sols[ROBOT_IK_MAX][6];
+    int n = robot_ik(&wide, f, sols);
+    if (n <= 0) {
+        snprintf(out, cap, "out of reach");
+        return;                     // [no IK even without limits]
+    }
+    int best = -1, bestv = 7, bestj = 0;
+    double bestd = 0.0;
+    for (int i = 0; i < n; i++) {
+        int nv = 0, first = -1;
+        for (int j = 0; j < 6; j++) {
+            int in = 0;
+            for (int k = -2; k <= 2; k++) {
+                double v = sols[i][j] + 360.0 * k;
+                in |= v >= m->lim_lo[j] && v <= m->lim_hi[j];
+            }
+            if (!in) {
+                nv++;
+                if (first < 0)
+                    first = j;
+            }
+        }
+        double d[2];
+        dist(m, sols[i], c->home, d);
+        if (nv > 0 && (nv < bestv || (nv == bestv && d[0] < bestd))) {
+            best = i;
+            bestv = nv;
+            bestj = first;
+            bestd = d[0];
+        }
+    }
+    if (best < 0) {
+        snprintf(out, cap, "no solution found");
+        return;                     // [never expected: a wide solution fits]
+    }
+    double q = sols[best][bestj], lo = m->lim_lo[bestj], hi = m->lim_hi[bestj];
+    int dd = robot_limit_decimals(q, lo, hi, 1);
+    snprintf(out, cap, "joint %c would be at %.*f deg, limits %.*f..%.*f", jn[bestj], dd, q, dd,
+             lo, dd, hi);
+}
+
+/* --ik x,y,z,rx,ry,rz [--tool x,y,z,rx,ry,rz] [--cell]: every solution,
+ * nearest to the cell's home first (stable: equal distances keep the
+ * solver order). The flange target is inv(base) * pose * inv(tool). */
+int kin_cli_ik(const cell_t *c, const char *pose, const char *tool, int cell_frames,
+               FILE *out, FILE *err)
+{
+    double p[6];
     if (parse6(pose, "--ik x,y,z,rx,ry,rz", p, err))
         return 2;
-    if (tool && parse6(tool, "--tool x,y,z,rx,ry,rz", t, err))
+    xform_t base, tx;
+    if (frames_of(c, tool, cell_frames, "--ik", &base, &tx, err))
         return 2;
-    xform_t f = vm_xf_from_pose(p);
-    if (tool) {
-        xform_t tx = vm_xf_from_pose(t), ti = vm_xf_inv(&tx);
-        f = vm_xf_mul(&f, &ti);     /* flange = tcp * tool^-1 */
-    }
+    xform_t x = vm_xf_from_pose(p), bi = vm_xf_inv(&base), ti = vm_xf_inv(&tx);
+    xform_t tcp_r = vm_xf_mul(&bi, &x);
+    xform_t f = vm_xf_mul(&tcp_r, &ti);    /* flange = tcp * tool^-1 */
     double sols[ROBOT_IK_MAX][6], key[ROBOT_IK_MAX][2];
     int n = robot_ik(&c->model, &f, sols), ord[ROBOT_IK_MAX];
-    if (n == 0)
+    if (n == 0) {
+        char why[128];
+        why_none(c, &f, why, sizeof why);
+        fprintf(err, "cadolp: --ik %s: no solution within the joint limits (%s)\n", pose, why);
         return 1;                   // [unreachable]
+    }
     for (int i = 0; i < n; i++) {
         dist(&c->model, sols[i], c->home, key[i]);
         int k = i;                  /* insertion sort of the order */

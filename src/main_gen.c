@@ -34,7 +34,9 @@ static const char usage[] =
     "  -v                     list ignored frames on stderr\n"
     "  --fk S,L,U,R,B,T       print the pose for joints\n"
     "  --ik x,y,z,rx,ry,rz    print the joint solutions for a pose\n"
-    "  --tool x,y,z,rx,ry,rz  TCP for --fk/--ik (default: the flange)\n"
+    "  --tool x,y,z,rx,ry,rz  TCP for --fk/--ik (default: the flange, or robot.tool)\n"
+    "                         with --cell or an export: the cell's robot, tool and\n"
+    "                         base (poses in the assembly frame)\n"
     "  -h, --help             this text\n"
     "  --version              the version\n";
 
@@ -277,8 +279,10 @@ int main(int argc, char **argv)
     const char *file = o.input && strcmp(o.input, "-") ? o.input : "<stdin>";
 
     /* --fk / --ik (DESIGN 9): the robot of --cell, nothing else is read;
-     * kin_cli prints the result or its own error and gives the code */
-    if (o.fk || o.ik) {
+     * kin_cli prints the result or its own error and gives the code. With
+     * an export as well, the cell is assembled as for a job (below), so
+     * that robot.base may name one of its frames. */
+    if ((o.fk || o.ik) && !o.input) {
         rc = o.cell ? load_cell_file(c, o.cell, d) : 0;
         if (rc == 0 && o.cell && cell_check(c, o.cell, d) != 0)
             rc = 2;
@@ -286,8 +290,8 @@ int main(int argc, char **argv)
             rc = finish(d, rc);
             goto out;
         }
-        rc = o.fk ? kin_cli_fk(c, o.fk, o.tool, stdout, stderr)
-                  : kin_cli_ik(c, o.ik, o.tool, stdout, stderr);
+        rc = o.fk ? kin_cli_fk(c, o.fk, o.tool, o.cell != NULL, stdout, stderr)
+                  : kin_cli_ik(c, o.ik, o.tool, o.cell != NULL, stdout, stderr);
         goto out;
     }
 
@@ -342,6 +346,11 @@ int main(int argc, char **argv)
     const char *cfile = o.cell ? o.cell : file;
     if (cell_check(c, cfile, d) != 0 || cell_resolve(c, &fr, file, d) != 0) {
         rc = finish(d, 2);
+        goto out;
+    }
+    if (o.fk || o.ik) {                     /* in the export's cell: base, tool */
+        rc = o.fk ? kin_cli_fk(c, o.fk, o.tool, 1, stdout, stderr)
+                  : kin_cli_ik(c, o.ik, o.tool, 1, stdout, stderr);
         goto out;
     }
     size_t cap = gen_out_cap(), olen = 0;

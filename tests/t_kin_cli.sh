@@ -51,9 +51,47 @@ for p in $(awk -F, '$18 == 0 && $1 % 9 == 0 { print $1 }' "$T/ik_rows"); do
     t_check "ik pose $p" $?
 done
 
-# unreachable: exit 1, nothing printed
-out=$("$B/cadolp" --ik 3000,0,0,0,0,0 2>/dev/null); rc=$?
-[ "$rc" -eq 1 ] && [ -z "$out" ]; t_check "ik unreachable exits 1 silently" $?
+# unreachable: exit 1, nothing on stdout, one line on stderr saying why
+"$B/cadolp" --ik 3000,0,0,0,0,0 > "$T/out" 2> "$T/err"; rc=$?
+[ "$rc" -eq 1 ] && [ ! -s "$T/out" ] \
+    && [ "$(cat "$T/err")" = "cadolp: --ik 3000,0,0,0,0,0: no solution within the joint limits (out of reach)" ]
+t_check "ik out of reach: exit 1 and the reason on stderr" $?
+# in reach but only with U past its limit (the flange tool-down over the L axis)
+"$B/cadolp" --ik 100,0,0,180,0,0 > "$T/out" 2> "$T/err"; rc=$?
+[ "$rc" -eq 1 ] && [ ! -s "$T/out" ] \
+    && [ "$(cat "$T/err")" = "cadolp: --ik 100,0,0,180,0,0: no solution within the joint limits (joint U would be at -110.0 deg, limits -85.0..150.0)" ]
+t_check "ik past a limit: exit 1 and the joint on stderr" $?
+
+# --cell: the cell's tool and robot.base. A cell file of our own with the
+# base as numbers (500, -200, 100, rz 180) and a 150 mm tool: at home the
+# TCP is (785, 0, 480) in ROBOT, (-285, -200, 580) in A.
+python3 - "$(dirname "$0")/../samples/minimal/cell.json" "$T/cell.json" <<'PY'
+import json, sys
+c = json.load(open(sys.argv[1]))
+c["robot"]["base"] = [500, -200, 100, 0, 0, 180]
+c["robot"]["tool"] = [0, 0, 150, 0, 0, 0]
+json.dump(c, open(sys.argv[2], "w"), indent=1)
+PY
+out=$("$B/cadolp" --fk 0,0,0,0,-90,0 --cell "$T/cell.json"); rc=$?
+printf '%s\n' "$out" | awk -v rc=$rc '{ n++; bad = rc != 0 || $1 != "-285.000000" || $2 != "-200.000000" || $3 != "580.000000" || $7 != "1,0,0,0,0,0" }
+    END { exit (bad || n != 1) }'
+t_check "fk --cell: TCP of robot.tool in A through robot.base" $?
+pose=$(printf '%s\n' "$out" | awk '{ printf "%s,%s,%s,%s,%s,%s", $1, $2, $3, $4, $5, $6 }')
+first=$("$B/cadolp" --ik "$pose" --cell "$T/cell.json" | head -1)
+[ "$first" = "0.000000 0.000000 0.000000 0.000000 -90.000000 0.000000 1,0,0,0,0,0" ]
+t_check "ik --cell: the A pose of home gives home first" $?
+"$B/cadolp" --ik 9000,0,0,0,0,0 --cell "$T/cell.json" > "$T/out" 2> "$T/err"; rc=$?
+[ "$rc" -eq 1 ] && [ ! -s "$T/out" ] && grep -q 'no solution within the joint limits (out of reach)$' "$T/err"
+t_check "ik --cell out of reach: exit 1 with the reason" $?
+# robot.base naming an export frame: needs the export (exit 2 without it);
+# with the export the frame robot_base (0, 1150, 1200, rz -90) is used
+MIN=$(dirname "$0")/../samples/minimal
+"$B/cadolp" --fk 0,0,0,0,-90,0 --cell "$MIN/cell.json" > "$T/out" 2> "$T/err"; rc=$?
+[ "$rc" -eq 2 ] && [ ! -s "$T/out" ] && grep -q 'robot.base names the export frame "robot_base"' "$T/err"
+t_check "fk --cell with a frame-named base and no export: exit 2" $?
+out=$("$B/cadolp" --fk 0,0,0,0,-90,0 --cell "$MIN/cell.json" "$MIN/frames.json")
+[ "${out%% 180.000000*}" = "0.000000 365.000000 1630.000000" ]
+t_check "fk with the export: robot.base from its frame" $?
 
 # bad arguments: exit 2, nothing on stdout, a message on stderr
 for arg in "--fk 1,2,3" "--fk 1,2,x,4,5,6" "--fk nan,0,0,0,0,0" "--ik 1,2,3,4,5,6,7" "--ik 785,0,630,180,0,inf"; do

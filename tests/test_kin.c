@@ -736,14 +736,14 @@ static void test_cell(cell_t *c)
 }
 
 /* Run fn and capture what it prints on out and err. */
-typedef int (*cli_fn)(const cell_t *, const char *, const char *, FILE *, FILE *);
-static int capture(cli_fn fn, const cell_t *c, const char *arg, const char *tool,
-                   char *out, size_t outsz, char *err, size_t errsz)
+typedef int (*cli_fn)(const cell_t *, const char *, const char *, int, FILE *, FILE *);
+static int capture_in(cli_fn fn, const cell_t *c, const char *arg, const char *tool,
+                      int cell_frames, char *out, size_t outsz, char *err, size_t errsz)
 {
     FILE *fo = tmpfile(), *fe = tmpfile();
     if (fo == NULL || fe == NULL)
         abort();
-    int rc = fn(c, arg, tool, fo, fe);
+    int rc = fn(c, arg, tool, cell_frames, fo, fe);
     rewind(fo);
     rewind(fe);
     size_t n = fread(out, 1, outsz - 1, fo);
@@ -753,6 +753,13 @@ static int capture(cli_fn fn, const cell_t *c, const char *arg, const char *tool
     fclose(fo);
     fclose(fe);
     return rc;
+}
+
+/* capture_in in the ROBOT frame (no --cell). */
+static int capture(cli_fn fn, const cell_t *c, const char *arg, const char *tool,
+                   char *out, size_t outsz, char *err, size_t errsz)
+{
+    return capture_in(fn, c, arg, tool, 0, out, outsz, err, errsz);
 }
 
 static int test_cli_fk(void)
@@ -842,6 +849,76 @@ static int test_cli_ik(void)
     return 0;
 }
 
+/* With the cell's frames (--cell): poses of the cell's tool in A through
+ * robot.base; no solution: exit 1 and one line on stderr saying why. */
+static int test_cli_cell(void)
+{
+    cell_t *c = malloc(sizeof *c);
+    CHECK(c != NULL);
+    test_cell(c);
+    const double base[6] = { 100, 200, 300, 0, 0, 90 }, tool[6] = { 0, 0, 100, 0, 0, 0 };
+    memcpy(c->base.v, base, sizeof base);
+    memcpy(c->tool, tool, sizeof tool);
+    char out[4096], err[1024];
+    /* home: flange (785, 0, 630) tool down, TCP (785, 0, 530) in ROBOT,
+     * turned 90 deg about z and moved by the base */
+    int rc = capture_in(kin_cli_fk, c, "0,0,0,0,-90,0", NULL, 1, out, sizeof out, err, sizeof err);
+    int r1 = rc == 0 && strcmp(out, "100.000000 985.000000 830.000000 180.000000 0.000000 "
+                                    "90.000000 1,0,0,0,0,0\n") == 0;
+    rc = capture_in(kin_cli_ik, c, "100,985,830,180,0,90", NULL, 1, out, sizeof out, err, sizeof err);
+    int r2 = rc == 0 && strncmp(out, HOME_LINE, strlen(HOME_LINE)) == 0;
+    /* --tool wins over robot.tool; the base still applies */
+    rc = capture_in(kin_cli_fk, c, "0,0,0,0,-90,0", "0,0,0,0,0,0", 1, out, sizeof out, err,
+                    sizeof err);
+    int r3 = rc == 0 && strncmp(out, "100.000000 985.000000 930.000000 ", 33) == 0;
+    /* without the cell's frames the same joints give the ROBOT-frame flange */
+    rc = capture_in(kin_cli_fk, c, "0,0,0,0,-90,0", NULL, 0, out, sizeof out, err, sizeof err);
+    int r4 = rc == 0 && strncmp(out, "785.000000 0.000000 630.000000 ", 31) == 0;
+    /* a base that names an export frame cannot be used without the export */
+    snprintf(c->base.frame, sizeof c->base.frame, "robot_base");
+    rc = capture_in(kin_cli_fk, c, "0,0,0,0,-90,0", NULL, 1, out, sizeof out, err, sizeof err);
+    int r5 = rc == 2 && out[0] == 0
+          && strcmp(err, "cadolp: error: --fk --cell: robot.base names the export frame "
+                         "\"robot_base\": give the export too (cadolp --fk ... --cell FILE "
+                         "frames.json) or robot.base as six numbers\n") == 0;
+    c->base.frame[0] = 0;
+    /* out of reach, and reachable only past a limit (S at 90 against 89.99:
+     * printed with the decimals that show it) */
+    rc = capture(kin_cli_ik, c, "3000,0,0,0,0,0", NULL, out, sizeof out, err, sizeof err);
+    int r6 = rc == 1 && out[0] == 0
+          && strcmp(err, "cadolp: --ik 3000,0,0,0,0,0: no solution within the joint limits "
+                         "(out of reach)\n") == 0;
+    c->model.lim_lo[0] = -10;
+    c->model.lim_hi[0] = 89.99;
+    rc = capture(kin_cli_ik, c, "0,785,630,180,0,0", NULL, out, sizeof out, err, sizeof err);
+    int r7 = rc == 1 && out[0] == 0
+          && strcmp(err, "cadolp: --ik 0,785,630,180,0,0: no solution within the joint limits "
+                         "(joint S would be at 90.00 deg, limits -10.00..89.99)\n") == 0;
+    if (!r7)
+        fprintf(stderr, "got: %s", err);
+    free(c);
+    CHECK(r1);
+    CHECK(r2);
+    CHECK(r3);
+    CHECK(r4);
+    CHECK(r5);
+    CHECK(r6);
+    CHECK(r7);
+    return 0;
+}
+
+/* Decimals that tell a value near a limit apart from it. */
+static int test_limit_decimals(void)
+{
+    CHECK(robot_limit_decimals(-85.02, -85.0, 150.0, 1) == 2);
+    CHECK(robot_limit_decimals(-140.0, -135.0, 135.0, 1) == 1);
+    CHECK(robot_limit_decimals(150.0004, -85.0, 150.0, 2) == 4);
+    CHECK(robot_limit_decimals(172.0, -170.0, 170.0, 0) == 0);
+    CHECK(robot_limit_decimals(170.5, -170.0, 170.0, 0) == 1);     /* %.0f: "170" */
+    CHECK(robot_limit_decimals(150.0 + 1e-12, -85.0, 150.0, 1) == ROBOT_LIM_DEC_MAX);
+    return 0;
+}
+
 int main(void)
 {
     RUN(test_model_table);
@@ -861,5 +938,7 @@ int main(void)
     RUN(test_ik_reference);
     RUN(test_cli_fk);
     RUN(test_cli_ik);
+    RUN(test_cli_cell);
+    RUN(test_limit_decimals);
     return TEST_END();
 }
