@@ -11,7 +11,7 @@
 #include <fcntl.h>    /* open, O_WRONLY */
 #include <sys/stat.h> /* stat, fchmod, umask */
 #include <time.h>     /* time, localtime_r */
-#include <unistd.h>   /* write, close, unlink, fsync */
+#include <unistd.h>   /* write, close, unlink, fsync, isatty */
 
 #include "cell.h"     /* cell_t, cell_defaults, cell_load_json, cell_check */
 #include "diag.h"     /* diag_t */
@@ -303,6 +303,12 @@ int main(int argc, char **argv)
     if (rc >= 0)
         goto out;
 
+    /* no file and stdin a terminal: the user forgot the input; waiting
+     * for an export typed by hand would look like a hang */
+    if (!o.input && isatty(STDIN_FILENO)) {
+        rc = arg_error("%s", "no input: give frames.json or pipe an export into standard input");
+        goto out;
+    }
     size_t len = 0;
     in = frames_read_file(o.input ? o.input : "-", &len, d);
     if (!in) {

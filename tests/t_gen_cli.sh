@@ -156,4 +156,31 @@ python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); del d["cell"]; j
 ok "export without a cell = the golden paper job" cmp -s "$T/nocell.jbi" tests/expected/paper.jbi
 "$B/nx100emu" -q "$T/nocell.jbi"
 t_check "nx100emu runs it on the default cell" $?
+# no input file and stdin a terminal: refused at once (exit 2), not a wait
+# for an export typed by hand; a pty stands in for the terminal, stdout and
+# stderr go to files (the 20 s guard only turns a hang into a failure)
+python3 - "$C" "$T/tty.out" "$T/tty.err" <<'PY'
+import os, subprocess, sys
+m, s = os.openpty()
+with open(sys.argv[2], "wb") as o, open(sys.argv[3], "wb") as e:
+    try:
+        rc = subprocess.run([sys.argv[1]], stdin=s, stdout=o, stderr=e, timeout=20).returncode
+    except subprocess.TimeoutExpired:
+        rc = 99
+sys.exit(rc)
+PY
+rc=$?
+[ "$rc" -eq 2 ] && [ ! -s "$T/tty.out" ] \
+    && [ "$(cat "$T/tty.err")" = "cadolp: error: no input: give frames.json or pipe an export into standard input (see cadolp --help)" ]
+t_check "stdin a terminal, no input file: exit 2 with a message" $?
+# piped stdin still reads (an empty pipe is an empty export)
+"$C" < /dev/null > "$T/empty.out" 2> "$T/empty.err"; rc=$?
+[ "$rc" -eq 2 ] && grep -q '^<stdin>: error: ' "$T/empty.err" && ! grep -q 'no input' "$T/empty.err"
+t_check "stdin not a terminal: read as the export" $?
+# the README's -o example writes a file named after the job's //NAME
+ex=$(grep -E '^    cadolp -o [A-Z0-9_]+\.JBI samples/' README.md | head -1)
+jf=$(printf '%s\n' "$ex" | awk '{ print $3 }'); src=$(printf '%s\n' "$ex" | awk '{ print $4 }')
+[ -n "$jf" ] && "$C" -o "$T/$jf" "$src" 2> /dev/null \
+    && [ "$(sed -n 's/^\/\/NAME \([^\r]*\)\r*$/\1/p' "$T/$jf")" = "${jf%.JBI}" ]
+t_check "README -o example: file name = //NAME ($jf)" $?
 t_end
