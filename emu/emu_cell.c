@@ -410,7 +410,7 @@ static int fault_line(const emu_cell_t *c, const char *code)
     static const struct { char code[24]; int sig; } map[] = {
         { "A_PRESS_NO_PART", 1 }, { "A_PRESS_GAUGE", 1 }, { "A_PRESS_AUTO", 1 },
         { "A_PRESS_STEP", 5 }, { "A_FORM_HELD", 3 }, { "A_BEND_LINE", 3 },
-        { "A_GRIP_NO_PART", 0 }, { "A_RELEASE_MIDAIR", 0 },
+        { "A_GRIP_NO_PART", 0 }, { "A_RELEASE_MIDAIR", 0 }, { "A_PALLET_OVERLAP", 0 },
     };
     const cell_t *k = c->cell;
     const cell_sig_t *outs[6] = { &k->sig_gripper, &k->sig_beam_down, &k->sig_beam_up,

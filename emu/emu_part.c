@@ -426,29 +426,100 @@ static int in_area(vec3_t p, double x0, double x1, double y0, double y1, double 
     return p.x >= x0 - e && p.x <= x1 + e && p.y >= y0 - e && p.y <= y1 + e;
 }
 
+/* How far a released part is from resting on a support, for the mid-air
+ * message: beside = horizontal distance of the point tested from the
+ * support's footprint, gap = its height above the support (negative:
+ * below), dist = the 3-D distance sqrt(beside^2 + gap^2). */
+typedef struct {
+    double dist, beside, gap;
+} miss_t;
+
+/* Fill m from the horizontal miss (dx, dy) and the height gap. */
+static void set_miss(miss_t *m, double dx, double dy, double gap)
+{
+    m->beside = sqrt(dx * dx + dy * dy);
+    m->gap = gap;
+    m->dist = sqrt(m->beside * m->beside + gap * gap);
+}
+
+/* Distance of v outside [lo, hi] (0 inside). */
+static double outside(double v, double lo, double hi)
+{
+    return v < lo ? lo - v : v > hi ? v - hi : 0.0;
+}
+
 /* Rest the part on the plane z = h of support frame S if its lowest point is
- * within tolerance; shifts it down onto the plane. *gap gets the height.
+ * within tolerance; shifts it down onto the plane. *m gets how far the
+ * lowest point is from the footprint and the plane.
  * The footprint (the box x0..x1, y0..y1 grown by the blank's longer side)
  * stands in for the support's size, which the cell file does not give. */
 static int rest_on_plane(emu_part_t *pt, const xform_t *s, double h,
-                         double x0, double x1, double y0, double y1, double *gap)
+                         double x0, double x1, double y0, double y1, miss_t *m)
 {
     xform_t sinv = vm_xf_inv(s);
     vec3_t low = part_lowest(pt, &sinv);
     double e = fmax(pt->cell->blank[0], pt->cell->blank[1]);
-    *gap = low.z - h;
+    set_miss(m, outside(low.x, x0 - e, x1 + e), outside(low.y, y0 - e, y1 + e), low.z - h);
     if (!in_area(low, x0, x1, y0, y1, e) || fabs(low.z - h) > EMU_PART_REST_TOL)
         return 0;
     part_shift(pt, vm_scale(col(&s->r, 2), h - low.z));
     return 1;
 }
 
+/* How far the part is from lying on the die (the nearest segment within
+ * the die's flatness tolerance): its downward face above the die top, its
+ * press-y extent beside the die line, its x extent beside every station.
+ * dist is INFINITY when no segment is flat enough to lie there. */
+static void die_miss(const emu_part_t *pt, miss_t *m)
+{
+    xform_t d, dinv;
+    emu_die_frame(pt->cell, &d);
+    dinv = vm_xf_inv(&d);
+    const cell_t *c = pt->cell;
+    m->dist = m->beside = m->gap = INFINITY;
+    for (int i = 0; i < pt->nseg; i++) {
+        xform_t r = vm_xf_mul(&dinv, &pt->seg[i].pose);
+        if (fabs(col(&r.r, 2).z) < cos(EMU_PART_DIE_ANG_DEG * VM_DEG))
+            continue;                                  /* tilted: cannot lie flat */
+        vec3_t q[8];
+        seg_corners(pt, i, &dinv, q);
+        double b[6] = { INFINITY, INFINITY, INFINITY, -INFINITY, -INFINITY, -INFINITY };
+        for (int k = 0; k < 8; k++) {
+            double v[3] = { q[k].x, q[k].y, q[k].z };
+            for (int a = 0; a < 3; a++) {
+                b[a] = fmin(b[a], v[a]);
+                b[a + 3] = fmax(b[a + 3], v[a]);
+            }
+        }
+        double dx = c->nstations ? (double)INFINITY : 0.0;
+        for (int st = 0; st < c->nstations; st++) {
+            double lo = fmin(c->stations[st].x[0], c->stations[st].x[1]);
+            double hi = fmax(c->stations[st].x[0], c->stations[st].x[1]);
+            dx = fmin(dx, b[0] > hi ? b[0] - hi : b[3] < lo ? lo - b[3] : 0.0);
+        }
+        miss_t mi;
+        set_miss(&mi, dx, outside(0.0, b[1], b[4]), b[2]);
+        if (mi.dist < m->dist)
+            *m = mi;
+    }
+}
+
+/* Footprints of two pallet-frame boxes overlap by more than the tolerance. */
+static int footprints_overlap(const double *a, const double *b)
+{
+    return a[0] < b[3] - EMU_PART_REST_TOL && a[3] > b[0] + EMU_PART_REST_TOL
+           && a[1] < b[4] - EMU_PART_REST_TOL && a[4] > b[1] + EMU_PART_REST_TOL;
+}
+
 /* Pallet: capacity, footprint of the pattern and stacking on earlier parts.
  * The slots are given by pitch vectors in A; they are turned into the
  * pallet frame to bound the pattern. An earlier part supports the new one
  * when their footprints overlap by more than the tolerance: its top is then
- * the support height (the next layer). */
-static int rest_on_pallet(emu_part_t *pt, double *gap, emu_fault_t *f, int *fault)
+ * the support height (the next layer). A part that overlaps an earlier one
+ * in space (released into it), that rests on one it does not cover (off
+ * its footprint by more than EMU_PART_LAYER_TOL) or that would be one
+ * layer too many is A_PALLET_OVERLAP: a stack the pattern does not make. */
+static int rest_on_pallet(emu_part_t *pt, miss_t *m, emu_fault_t *f, int *fault)
 {
     const cell_t *c = pt->cell;
     xform_t pal = xf_pose(&c->pallet), pinv = vm_xf_inv(&pal);
@@ -457,6 +528,7 @@ static int rest_on_pallet(emu_part_t *pt, double *gap, emu_fault_t *f, int *faul
     /* footprint: the pattern's slot origins in the pallet frame */
     double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
     int nr = c->pallet_rows > 1 ? c->pallet_rows : 1, nc = c->pallet_cols > 1 ? c->pallet_cols : 1;
+    int nl = c->pallet_layers > 1 ? c->pallet_layers : 1;
     for (int k = 0; k < 4; k++) {
         vec3_t o = vm_v3(((k & 1) ? nr - 1 : 0) * c->pallet_pitch[0],
                          ((k & 2) ? nc - 1 : 0) * c->pallet_pitch[1], 0);
@@ -464,17 +536,33 @@ static int rest_on_pallet(emu_part_t *pt, double *gap, emu_fault_t *f, int *faul
         x0 = fmin(x0, q.x); x1 = fmax(x1, q.x);
         y0 = fmin(y0, q.y); y1 = fmax(y1, q.y);
     }
-    /* support height: the pallet top or the top of earlier parts under it */
+    /* support height: the pallet top or the top of earlier parts under it;
+     * an earlier part the new one reaches into is an overlap at once */
     double h = 0;
-    for (int j = 0; j < pt->on_pallet && j < EMU_PART_PALLET_MAX; j++) {
+    int under = -1, into = -1;
+    int n = pt->on_pallet < EMU_PART_PALLET_MAX ? pt->on_pallet : EMU_PART_PALLET_MAX;
+    for (int j = 0; j < n; j++) {
         const double *o = pt->pallet_bb[j];
-        if (bb[0] < o[3] - EMU_PART_REST_TOL && bb[3] > o[0] + EMU_PART_REST_TOL
-            && bb[1] < o[4] - EMU_PART_REST_TOL && bb[4] > o[1] + EMU_PART_REST_TOL)
-            h = fmax(h, o[5]);
+        if (!footprints_overlap(bb, o))
+            continue;
+        if (bb[2] < o[5] - EMU_PART_REST_TOL && bb[5] > o[2] + EMU_PART_REST_TOL
+            && (into < 0 || o[5] > pt->pallet_bb[into][5]))
+            into = j;
+        if (under < 0 || o[5] > h) {
+            h = o[5];
+            under = j;
+        }
     }
-    if (!rest_on_plane(pt, &pal, h, x0, x1, y0, y1, gap))
+    if (into >= 0) {
+        *fault = emu_fault_set(f, "A_PALLET_OVERLAP",
+                               "part %d overlaps part %d on the pallet: released %.1f mm below "
+                               "its top, into it", pt->part_no, pt->pallet_no[into],
+                               pt->pallet_bb[into][5] - bb[2]);            // [into a part]
         return 0;
-    long cap = (long)nr * nc * (c->pallet_layers > 1 ? c->pallet_layers : 1);
+    }
+    if (!rest_on_plane(pt, &pal, h, x0, x1, y0, y1, m))
+        return 0;
+    long cap = (long)nr * nc * nl;
     if (cap > EMU_PART_PALLET_MAX)
         cap = EMU_PART_PALLET_MAX;
     if (pt->on_pallet >= cap) {
@@ -482,20 +570,53 @@ static int rest_on_pallet(emu_part_t *pt, double *gap, emu_fault_t *f, int *faul
                                pt->part_no, cap);                          // [pallet full]
         return 0;
     }
+    if (under >= 0) {
+        const double *o = pt->pallet_bb[under];
+        double ox = fmax(fabs(bb[0] - o[0]), fabs(bb[3] - o[3]));
+        double oy = fmax(fabs(bb[1] - o[1]), fabs(bb[4] - o[4]));
+        if (ox > EMU_PART_LAYER_TOL || oy > EMU_PART_LAYER_TOL) {
+            *fault = emu_fault_set(f, "A_PALLET_OVERLAP",
+                                   "part %d overlaps part %d on the pallet: it lies on it "
+                                   "%.1f mm off its footprint in x, %.1f mm in y (pallet frame)",
+                                   pt->part_no, pt->pallet_no[under], ox, oy); // [off the part]
+            return 0;
+        }
+        if (pt->pallet_layer[under] + 1 > nl) {
+            *fault = emu_fault_set(f, "A_PALLET_OVERLAP",
+                                   "part %d overlaps part %d on the pallet: it lies on it as "
+                                   "layer %d, the pallet has %d", pt->part_no,
+                                   pt->pallet_no[under], pt->pallet_layer[under] + 1,
+                                   nl);                                     // [layer too many]
+            return 0;
+        }
+    }
     part_bounds(pt, &pinv, pt->pallet_bb[pt->on_pallet]);
+    pt->pallet_no[pt->on_pallet] = pt->part_no;
+    pt->pallet_layer[pt->on_pallet] = under >= 0 ? pt->pallet_layer[under] + 1 : 1;
     pt->on_pallet++;
     return 1;
 }
 
+/* Keep m as the nearest miss when it is nearer than *best. */
+static void keep_nearest(miss_t *best, const char **near, const miss_t *m, const char *name)
+{
+    if (m->dist < best->dist) {
+        *best = *m;
+        *near = name;
+    }
+}
+
 /* The vacuum is gone: find the support the part rests on, or fault.
  * The die comes first (a part clamped or lying across the die line), then
- * the re-grasp station, the pallet and the stack; the nearest miss is
- * kept for the message so that a wrong height is easy to see. */
+ * the re-grasp station, the pallet and the stack; the support nearest in
+ * 3-D is kept for the message, with how far beside it and how far above or
+ * below it the part is, so that a wrong height or place is easy to see. */
 static int settle(emu_part_t *pt, emu_fault_t *f)
 {
     const cell_t *c = pt->cell;
-    double gap, best = INFINITY;
-    const char *near = "die";
+    double gap;
+    miss_t m, best = { INFINITY, INFINITY, INFINITY };
+    const char *near = NULL;
     int fault = 0;
     pt->attached = 0;
     if (pt->clamped) {
@@ -509,36 +630,42 @@ static int settle(emu_part_t *pt, emu_fault_t *f)
         pt->state = EMU_PART_DIE;
         return 0;
     }
+    die_miss(pt, &m);
+    keep_nearest(&best, &near, &m, "die");
     xform_t rg = xf_pose(&c->regrasp);
-    if (rest_on_plane(pt, &rg, 0, 0, 0, 0, 0, &gap)) {
+    if (rest_on_plane(pt, &rg, 0, 0, 0, 0, 0, &m)) {
         pt->state = EMU_PART_REGRASP;
         return 0;
     }
-    if (fabs(gap) < best) { best = fabs(gap); near = "re-grasp station"; }
-    if (rest_on_pallet(pt, &gap, f, &fault)) {
+    keep_nearest(&best, &near, &m, "re-grasp station");
+    if (rest_on_pallet(pt, &m, f, &fault)) {
         pt->state = EMU_PART_PALLET;
         return 0;
     }
-    if (fault)
+    if (fault) {
+        pt->state = EMU_PART_FREE;
         return -1;
-    if (fabs(gap) < best) { best = fabs(gap); near = "pallet"; }
+    }
+    keep_nearest(&best, &near, &m, "pallet");
     xform_t st = xf_pose(&c->stack);
     int below = c->stack_count - pt->picked;      /* sheets under this part */
     if (below < 0)
         below = 0;
-    if (rest_on_plane(pt, &st, below * c->thickness, 0, 0, 0, 0, &gap)) {
+    if (rest_on_plane(pt, &st, below * c->thickness, 0, 0, 0, 0, &m)) {
         pt->picked--;
         pt->state = EMU_PART_STACK;
         return 0;
     }
-    if (fabs(gap) < best) { best = fabs(gap); near = "stack"; }
+    keep_nearest(&best, &near, &m, "stack");
     pt->state = EMU_PART_FREE;
     xform_t id = vm_xf_identity();
     vec3_t low = part_lowest(pt, &id);
     return emu_fault_set(f, "A_RELEASE_MIDAIR",
                          "part %d released in mid-air: lowest point (%.1f, %.1f, %.1f) rests on "
-                         "no support (nearest: %s, %.1f mm)",
-                         pt->part_no, low.x, low.y, low.z, near, best);    // [mid-air]
+                         "no support (nearest: %s, %.1f mm away: %.1f mm beside it, %.1f mm %s "
+                         "it)", pt->part_no, low.x, low.y, low.z, near ? near : "none",
+                         best.dist, best.beside, fabs(best.gap),
+                         best.gap <= -0.05 ? "below" : "above");            // [mid-air]
 }
 
 /* Gripper ON edge at time t. */

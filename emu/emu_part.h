@@ -46,12 +46,17 @@
  *                     when the vacuum has built up; stack empty.
  *   A_RELEASE_MIDAIR  vacuum released and the part rests on no support
  *                     (die, re-grasp station, pallet or previous parts,
- *                     stack).
+ *                     stack); the message names the support nearest in
+ *                     3-D, its distance, how far beside and above it.
  *   A_PART_PULLED     the gripper holds a part clamped in the press and the
  *                     TCP left the grip point by more than gripper.reach
  *                     (also: lost the flange while bend following).
  *   A_PALLET_FULL     a part put on a pallet that already holds
  *                     rows*cols*layers parts (or EMU_PART_PALLET_MAX).
+ *   A_PALLET_OVERLAP  a part released into an earlier part on the pallet
+ *                     (their boxes intersect), onto one it does not cover
+ *                     (footprints off by more than EMU_PART_LAYER_TOL), or
+ *                     onto one as a layer past pallet.layers.
  *   A_PART_GEOM       the cell's part cannot be built (bend line outside
  *                     the blank, two bends on one line, bad thickness).
  *  Press (emu_press.c):
@@ -70,7 +75,7 @@
  */
 typedef struct {
     char code[24];
-    char msg[160];
+    char msg[224];
 } emu_fault_t;
 
 /* Clear f (code[0] = 0). */
@@ -85,6 +90,8 @@ int emu_fault_set(emu_fault_t *f, const char *code, const char *fmt, ...)
 #define EMU_PART_PALLET_MAX   256     /* parts kept as boxes on the pallet */
 #define EMU_PART_MAX_BOXES    (EMU_PART_MAX_SEG + 1 + EMU_PART_PALLET_MAX)
 #define EMU_PART_REST_TOL     1.0     /* mm: lowest point vs support plane */
+#define EMU_PART_LAYER_TOL    5.0     /* mm: a part on an earlier pallet part
+                                         vs that part's footprint */
 #define EMU_PART_GRIP_ANG_DEG 10.0    /* tool z vs the face normal at a grip */
 #define EMU_PART_DIE_ANG_DEG  1.0     /* a segment lying on the die: tilt */
 #define EMU_PART_LINE_TOL     0.5     /* mm: bend line vs die line */
@@ -168,6 +175,9 @@ typedef struct {
     int on_pallet;       /* parts put on the pallet */
     double pallet_bb[EMU_PART_PALLET_MAX][6];  /* pallet-frame AABBs:
                             xmin,ymin,zmin,xmax,ymax,zmax of each part */
+    int pallet_no[EMU_PART_PALLET_MAX];     /* part_no of each, for messages */
+    int pallet_layer[EMU_PART_PALLET_MAX];  /* 1: on the pallet top, 2: on a
+                            part of layer 1, ... */
 } emu_part_t;
 
 /* ---------- API ---------- */

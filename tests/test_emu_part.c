@@ -319,7 +319,12 @@ static int test_release(void)
     w->grip = 0;
     CHECK(run(w, 0.3) == -1);
     CHECK(strcmp(w->f.code, "A_RELEASE_MIDAIR") == 0);
-    CHECK(strstr(w->f.msg, "re-grasp station, 30.0 mm") != NULL);
+    /* the blank (400 x 200) lies on the station rotated 30 deg; its first
+     * corner (-200, -100) is at (-800 - 200 cos30 + 100 sin30,
+     * 500 - 200 sin30 - 100 cos30) = (-923.2, 313.4) */
+    CHECK(strcmp(w->f.msg, "part 1 released in mid-air: lowest point (-923.2, 313.4, 830.0) "
+                           "rests on no support (nearest: re-grasp station, 30.0 mm away: "
+                           "0.0 mm beside it, 30.0 mm above it)") == 0);
     CHECK(w->pt.state == EMU_PART_FREE);
     free(w);
 
@@ -335,6 +340,10 @@ static int test_release(void)
     CHECK(!emu_part_on_die(&w->pt));
     CHECK(release(w) == -1);
     CHECK(strcmp(w->f.code, "A_RELEASE_MIDAIR") == 0);
+    /* part x along +y from y = -100, lower face at 1003: the die is nearest */
+    CHECK(strcmp(w->f.msg, "part 1 released in mid-air: lowest point (100.0, -100.0, 1003.0) "
+                           "rests on no support (nearest: die, 3.0 mm away: 0.0 mm beside it, "
+                           "3.0 mm above it)") == 0);
     free(w);
 
     /* over the die but beside every station (x 350..550): not on the die */
@@ -396,7 +405,72 @@ static int test_pallet(void)
     CHECK(run(w, 0.004) == 0);
     CHECK(release(w) == -1);
     CHECK(strcmp(w->f.code, "A_RELEASE_MIDAIR") == 0);
-    CHECK(strstr(w->f.msg, "pallet, 3.0 mm") != NULL);
+    CHECK(strcmp(w->f.msg, "part 4 released in mid-air: lowest point (300.0, 1400.0, 505.0) "
+                           "rests on no support (nearest: pallet, 3.0 mm away: 0.0 mm beside "
+                           "it, 3.0 mm above it)") == 0);
+    free(w);
+
+    /* 2 m beside the pallet (y 3500, the pattern's y is 1500) at pallet
+     * height: the distance is 3-D, not the height gap alone. The corner
+     * (50, 3400) is 1500 mm past the footprint (1500 + 400 of the blank). */
+    w = mkworld(flat);
+    CHECK(w != NULL);
+    CHECK(place(w, 250, 3500, 500) == -1);
+    CHECK(strcmp(w->f.code, "A_RELEASE_MIDAIR") == 0);
+    CHECK(strcmp(w->f.msg, "part 1 released in mid-air: lowest point (50.0, 3400.0, 500.0) "
+                           "rests on no support (nearest: pallet, 1500.0 mm away: 1500.0 mm "
+                           "beside it, 0.0 mm above it)") == 0);
+    CHECK(w->pt.state == EMU_PART_FREE && w->pt.on_pallet == 0);
+    free(w);
+
+    /* into an earlier part: part 2 put where part 1 lies */
+    w = mkworld(flat);
+    CHECK(w != NULL);
+    CHECK(place(w, 0, 1500, 500) == 0);
+    CHECK(place(w, 0, 1500, 500) == -1);
+    CHECK(strcmp(w->f.code, "A_PALLET_OVERLAP") == 0);
+    CHECK(strcmp(w->f.msg, "part 2 overlaps part 1 on the pallet: released 2.0 mm below its "
+                           "top, into it") == 0);
+    CHECK(w->pt.on_pallet == 1);
+    free(w);
+
+    /* onto an earlier part it does not cover: 200 mm off in x */
+    w = mkworld(flat);
+    CHECK(w != NULL);
+    CHECK(place(w, 0, 1500, 500) == 0);
+    CHECK(place(w, 500, 1500, 500) == 0);
+    CHECK(place(w, 200, 1500, 502) == -1);
+    CHECK(strcmp(w->f.code, "A_PALLET_OVERLAP") == 0);
+    CHECK(strcmp(w->f.msg, "part 3 overlaps part 1 on the pallet: it lies on it 200.0 mm off "
+                           "its footprint in x, 0.0 mm in y (pallet frame)") == 0);
+    free(w);
+    return 0;
+}
+
+/* One layer: a part stacked on an earlier one is a stack the pattern does
+ * not make, even squarely on top. */
+static void one_layer(cell_t *c)
+{
+    c->nbends = 0;
+    c->pallet_layers = 1;
+}
+
+static int test_pallet_one_layer(void)
+{
+    world_t *w = mkworld(one_layer);
+    CHECK(w != NULL);
+    CHECK(place(w, 0, 1500, 500) == 0);
+    CHECK(place(w, 0, 1500, 502) == -1);
+    CHECK(strcmp(w->f.code, "A_PALLET_OVERLAP") == 0);
+    CHECK(strcmp(w->f.msg, "part 2 overlaps part 1 on the pallet: it lies on it as layer 2, "
+                           "the pallet has 1") == 0);
+    free(w);
+    /* the second slot is free: a part there is fine */
+    w = mkworld(one_layer);
+    CHECK(w != NULL);
+    CHECK(place(w, 0, 1500, 500) == 0);
+    CHECK(place(w, 500, 1500, 500) == 0);
+    CHECK(w->pt.on_pallet == 2);
     free(w);
 
     w = mkworld(flat);
@@ -853,6 +927,7 @@ int main(void)
     RUN(test_grip_reach);
     RUN(test_release);
     RUN(test_pallet);
+    RUN(test_pallet_one_layer);
     RUN(test_form_point);
     RUN(test_form_partial);
     RUN(test_two_bends);
