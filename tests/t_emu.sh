@@ -184,6 +184,21 @@ t_check "time limit at --max-time" $?
 awk '{ print } /^WAIT IN#\(2\)/ && !w { w = 1 } w == 1 && /^MOVL/ { w = 2; printf "DOUT OT#(1) OFF\r\nTIMER T=0.50\r\n" }' "$J" > "$T/midair.jbi"
 l=$(grep -n '^TIMER T=0.50' "$T/midair.jbi" | head -1 | cut -d: -f1)
 alarm_at midair A_RELEASE_MIDAIR $((l - 1)) --cell $C "$T/midair.jbi"
+# the pallet pattern stacks part 2 where part 1 lies (two rows, pitch 0):
+# A_PALLET_OVERLAP at the place's gripper OFF, naming part 1 (the bent
+# flange stands 100 mm above the sheet, so part 2 is 100 mm into part 1)
+python3 - "$C" "$T/pitch0_x.json" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+d["cell"]["part"]["batch"] = 2
+d["cell"]["pallet"].update(rows=2, cols=1, layers=1, pitch=[0.0, 0.0, 0.0])
+json.dump(d, open(sys.argv[2], "w"))
+PY
+"$B/cadolp" -o "$T/pitch0.jbi" "$T/pitch0_x.json"
+pl=$(grep -n '^DOUT OT#(1) OFF' "$T/pitch0.jbi" | tail -1 | cut -d: -f1)
+alarm_at pitch0 A_PALLET_OVERLAP "$pl" --cell "$T/pitch0_x.json" "$T/pitch0.jbi"
+[ "$(jget "$T/pitch0.json" alarms.0.message)" = "part 2 overlaps part 1 on the pallet: released 100.0 mm below its top, into it (while at line $((pl + 1)))" ]
+t_check "pitch0: the message names part 1" $?
 # hand-made jobs: past a joint limit, across the wrist singularity, pulses
 alarm_at limit A_JOINT_LIMIT 18 $FX/limit.jbi
 alarm_at wrist A_SINGULARITY 19 --cell $FX/wrist_tool.json $FX/wrist.jbi
