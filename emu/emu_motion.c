@@ -493,10 +493,12 @@ static int step_path(emu_motion_t *mo, double s, emu_mo_err_t *err)
             return -1;
         for (int j = 0; j < ROBOT_NJ; j++) {
             double w = fabs(qn[j] - mo->q[j]) / mo->period;
-            if (w > mo->m->vmax[j] * (1.0 + 1e-9) + 1e-9)   /* [joint too fast] */
-                return fail(err, "A_JOINT_SPEED", "%s needs joint %s at %.1f deg/s, above "
-                            "its max %.1f deg/s, at (%.1f, %.1f, %.1f)", what, jname[j], w,
-                            mo->m->vmax[j], x.p.x, x.p.y, x.p.z);
+            if (w > mo->m->vmax[j] * (1.0 + 1e-9) + 1e-9) {  /* [joint too fast] */
+                int dd = robot_limit_decimals(w, mo->m->vmax[j], mo->m->vmax[j], 1);
+                return fail(err, "A_JOINT_SPEED", "%s needs joint %s at %.*f deg/s, above "
+                            "its max %.*f deg/s, at (%.1f, %.1f, %.1f)", what, jname[j], dd, w,
+                            dd, mo->m->vmax[j], x.p.x, x.p.y, x.p.z);
+            }
         }
     }
     memcpy(mo->q, qn, sizeof mo->q);
