@@ -4,6 +4,7 @@
  * job (stdout, or -o FILE through a temporary file renamed on success).
  * Exit codes: 0 ok, 2 bad input, 3 internal or system error. */
 #include <errno.h>    /* errno */
+#include <math.h>     /* isnan */
 #include <stdarg.h>   /* va_list */
 #include <stdio.h>    /* fprintf, fwrite */
 #include <stdlib.h>   /* malloc, free, getenv, strtoll */
@@ -11,7 +12,7 @@
 #include <fcntl.h>    /* open, O_WRONLY */
 #include <sys/stat.h> /* stat, fchmod, umask */
 #include <time.h>     /* time, localtime_r */
-#include <unistd.h>   /* write, close, unlink, fsync */
+#include <unistd.h>   /* write, close, unlink, fsync, isatty */
 
 #include "cell.h"     /* cell_t, cell_defaults, cell_load_json, cell_check */
 #include "cell_src.h" /* cell_assemble, cell_canonical, cell_fingerprint */
@@ -35,7 +36,9 @@ static const char usage[] =
     "  -v                     list ignored frames on stderr\n"
     "  --fk S,L,U,R,B,T       print the pose for joints\n"
     "  --ik x,y,z,rx,ry,rz    print the joint solutions for a pose\n"
-    "  --tool x,y,z,rx,ry,rz  TCP for --fk/--ik (default: the flange)\n"
+    "  --tool x,y,z,rx,ry,rz  TCP for --fk/--ik (default: the flange, or robot.tool)\n"
+    "                         with --cell or an export: the cell's robot, tool and\n"
+    "                         base (poses in the assembly frame)\n"
     "  -h, --help             this text\n"
     "  --version              the version\n";
 
@@ -356,8 +359,10 @@ int main(int argc, char **argv)
     const char *file = o.input && strcmp(o.input, "-") ? o.input : "<stdin>";
 
     /* --fk / --ik (DESIGN 9): the robot of --cell, nothing else is read;
-     * kin_cli prints the result or its own error and gives the code */
-    if (o.fk || o.ik) {
+     * kin_cli prints the result or its own error and gives the code. With
+     * an export as well, the cell is assembled as for a job (below), so
+     * that robot.base may name one of its frames. */
+    if ((o.fk || o.ik) && !o.input) {
         rc = o.cell ? load_cell_file(c, o.cell, d) : 0;
         if (rc == 0 && o.cell && cell_check(c, o.cell, d) != 0)
             rc = 2;
@@ -365,8 +370,10 @@ int main(int argc, char **argv)
             rc = finish(d, rc);
             goto out;
         }
-        rc = o.fk ? kin_cli_fk(c, o.fk, o.tool, stdout, stderr)
-                  : kin_cli_ik(c, o.ik, o.tool, stdout, stderr);
+        if (isnan(c->tool[0]))              /* no tool given: the flange */
+            memset(c->tool, 0, sizeof c->tool);
+        rc = o.fk ? kin_cli_fk(c, o.fk, o.tool, o.cell != NULL, stdout, stderr)
+                  : kin_cli_ik(c, o.ik, o.tool, o.cell != NULL, stdout, stderr);
         goto out;
     }
 
@@ -378,6 +385,12 @@ int main(int argc, char **argv)
     if (rc >= 0)
         goto out;
 
+    /* no file and stdin a terminal: the user forgot the input; waiting
+     * for an export typed by hand would look like a hang */
+    if (!o.input && isatty(STDIN_FILENO)) {
+        rc = arg_error("%s", "no input: give frames.json or pipe an export into standard input");
+        goto out;
+    }
     size_t len = 0;
     in = frames_read_file(o.input ? o.input : "-", &len, d);
     if (!in) {
@@ -413,9 +426,15 @@ int main(int argc, char **argv)
         rc = finish(d, 2);
         goto out;
     }
-    cell_src_t src = { file, in, &fr, o.cell, cbuf, clen, o.handshake, CELL_NEED_JOB };
+    cell_src_t src = { file, in, &fr, o.cell, cbuf, clen, o.handshake,
+                       o.fk || o.ik ? 0 : CELL_NEED_JOB };
     if (cell_assemble(c, &src, d) != 0) {
         rc = finish(d, 2);
+        goto out;
+    }
+    if (o.fk || o.ik) {                     /* in the export's cell: base, tool */
+        rc = o.fk ? kin_cli_fk(c, o.fk, o.tool, 1, stdout, stderr)
+                  : kin_cli_ik(c, o.ik, o.tool, 1, stdout, stderr);
         goto out;
     }
     /* the job carries its cell: the canonical text goes beside the job,
