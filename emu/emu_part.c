@@ -113,12 +113,11 @@ static void part_shift(emu_part_t *pt, vec3_t d)
 
 /* ==== frames of the cell ==== */
 
-/* Die frame: press frame moved up to the real bending line. */
+/* Die frame: the press axes on the real bending line, assembly z = pbh
+ * (the same frame as cadolp's, cell_die_frame). */
 void emu_die_frame(const cell_t *c, xform_t *out)
 {
-    xform_t pf = xf_pose(&c->press_frame);
-    xform_t up = xf_trans(0, 0, c->pbh);
-    *out = vm_xf_mul(&pf, &up);
+    cell_die_frame(c, out);
 }
 
 /* Sheets on the stack, the current one included when it lies there. */
@@ -286,7 +285,10 @@ int emu_part_on_die(const emu_part_t *pt)
     return lies_on_die(pt, &gap);
 }
 
-/* End points of bend k's line in the die frame. */
+/* End points of bend k's line in the die frame, on the face of the part
+ * that faces the die: the blank's lower face (z = 0) when the segment's
+ * z axis points up, its upper face (z = thickness) when the part lies
+ * flipped (doc/conventions.md "Part model"). */
 static void bend_ends(const emu_part_t *pt, int k, vec3_t e[2])
 {
     xform_t d, dinv;
@@ -294,8 +296,9 @@ static void bend_ends(const emu_part_t *pt, int k, vec3_t e[2])
     dinv = vm_xf_inv(&d);
     xform_t m = vm_xf_mul(&dinv, &pt->seg[pt->bend_seg[k]].pose);
     double hw = pt->cell->blank[1] / 2;
-    e[0] = vm_xf_apply(&m, vm_v3(pt->bend_x[k], -hw, 0));
-    e[1] = vm_xf_apply(&m, vm_v3(pt->bend_x[k], hw, 0));
+    double z = col(&m.r, 2).z >= 0 ? 0.0 : pt->cell->thickness;
+    e[0] = vm_xf_apply(&m, vm_v3(pt->bend_x[k], -hw, z));
+    e[1] = vm_xf_apply(&m, vm_v3(pt->bend_x[k], hw, z));
 }
 
 /* Distance and angle of bend k's line from the die line. */

@@ -172,8 +172,9 @@ typedef struct {
 
 /* ---------- API ---------- */
 
-/* The frame of the real bending line: press frame moved up to z = pbh
- * (origin on the die top, x along the line, y toward the robot). */
+/* The frame of the real bending line: the press frame's axes with the
+ * origin moved along press z to assembly z = pbh (cell_die_frame: on the
+ * die top, x along the line, y toward the robot). */
 void emu_die_frame(const cell_t *c, xform_t *out);
 
 /* Put the first sheet on the stack: the top one of stack.count sheets

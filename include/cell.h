@@ -12,8 +12,10 @@
  * Geometry conventions (written down in README "Cell conventions"):
  *  - press frame: x along the bending line, y from the die toward the
  *    robot, z up. The real bending line is the press frame's x axis moved
- *    to z = ladder.pbh: the top of the die, where the lower face of the
- *    sheet lies. Virtual line n (1..nl) is at pbh + n*dbl.
+ *    along its z axis to assembly z = ladder.pbh (an assembly height, not
+ *    one above the press frame): the top of the die, where the face of the
+ *    sheet that lies on the die rests. Virtual line n (1..nl) is at
+ *    pbh + n*dbl.
  *  - the gripper holds the sheet on its upper face: at a grip the TCP is on
  *    the sheet's upper face with the tool z axis into the sheet.
  *  - stack, station and pallet poses are the frame of the top face of the
@@ -54,6 +56,9 @@ typedef struct {
     double pos;                /* bend line: distance from the blank's x=0 edge */
     double angle;              /* included angle after forming, 180 = flat */
     int follow;                /* 1: the robot follows the flange (bend following) */
+    int dir;                   /* part.bends[k].dir: +1 "up", -1 "down" (the
+                                  flanges rise toward the top face at the
+                                  pick, or away from it), 0 not given */
 } cell_bend_t;
 
 typedef struct {
@@ -156,5 +161,11 @@ int cell_sig_parse(const char *s, cell_sig_t *out);
  * (c->loc), or as "file: error:" ("cell" when file is NULL) for keys no
  * file gave. 0 or -1 with errors. */
 int cell_check(const cell_t *c, const char *file, diag_t *d);
+
+/* The die frame: the press frame's axes, its origin moved along the press
+ * z axis to assembly z = ladder.pbh (on the real bending line, the die
+ * top); the press frame's own z does not move the die. Both programs put
+ * the die here (doc/conventions.md). c->press_frame must be numeric. */
+void cell_die_frame(const cell_t *c, xform_t *out);
 
 #endif

@@ -57,6 +57,28 @@ int gen_ladder_map(const cell_t *c, double z, int *line, double *zmapped);
 /* T_R_tcp = inv(T_A_R) * T_A_tool (the paper's frame correlations). */
 xform_t gen_tcp_in_robot(const xform_t *a_r, const xform_t *a_tool);
 
+/* ---------- the part's faces (gen_part.c) ---------- */
+
+/* One step as the part model sees it (doc/generator.md "Bend directions"). */
+typedef struct {
+    gen_kind_t kind;
+    xform_t t1, t2;                /* TCP in A: pick, A, F, R or place; B or G */
+    int has2;                      /* t2 is given */
+    int bend;                      /* bend steps: the part.bends index formed, -1 none */
+    int grasp;                     /* bend steps: the part was left in the press,
+                                      the gripper takes it at A first */
+} gen_part_step_t;
+
+/* Follow the blank from the stack through the steps: it moves with the TCP
+ * from a grip to the next release (pick, B, G, a grasp in the press) and
+ * stays where it was put (A, R); every bend turns the flanges up about the
+ * real bending line by (180 - angle)/2. dir[s] gets, for every bend step,
+ * the direction its poses form the bend: +1 "up" (the flanges rise toward
+ * the face the gripper holds at step_1), -1 "down", 0 when it cannot be
+ * told (no segment next to the bend line lies flat at A); 0 for the other
+ * steps. The cell's poses must be numeric. */
+void gen_part_dirs(const cell_t *c, const gen_part_step_t *st, int n, int *dir);
+
 /* ---------- the job ---------- */
 
 typedef struct {

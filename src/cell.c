@@ -165,7 +165,7 @@ void cell_defaults(cell_t *c)
         {"T1", {-750, -350}}, {"T2", {-200, 200}}, {"T3", {350, 750}},
     };
     /* the sample part (samples/paper): a lipped channel, lips first */
-    static const cell_bend_t bends[4] = {{40, 90, 0}, {140, 90, 0}, {860, 90, 0}, {760, 90, 0}};
+    static const cell_bend_t bends[4] = {{40, 90, 0, 0}, {140, 90, 0, 0}, {860, 90, 0, 0}, {760, 90, 0, 0}};
     static const cell_obstacle_t obst[5] = {
         {"upper_beam", {3000, 120, 500}, {0, 0, 1500, 0, 0, 0}},
         {"lower_beam", {3000, 120, 980}, {0, 0, 490, 0, 0, 0}},
@@ -394,10 +394,24 @@ static int get_stations(ld_t *a, int v)
     return bad;
 }
 
-/* bends -> [ {"pos": mm, "angle": deg, "follow"?: bool} ... ] */
+/* A bend direction: "up" -> +1, "down" -> -1 (doc/cell-file.md). */
+static int get_dir(ld_t *a, int v, const char *what, int *dir)
+{
+    char s[8];
+    if (json_get_str(a->doc, v, what, s, sizeof s, a->d))
+        return -1;
+    if (strcmp(s, "up") == 0 || strcmp(s, "down") == 0) {
+        *dir = s[0] == 'u' ? 1 : -1;
+        return 0;
+    }
+    return json_error(a->doc, a->d, v, "%s: \"%s\" is not \"up\" or \"down\"", what,
+                      s);                                  // [bad direction]
+}
+
+/* bends -> [ {"pos": mm, "angle": deg, "follow"?: bool, "dir"?: "up"|"down"} ... ] */
 static int get_bends(ld_t *a, int v)
 {
-    static const char *const known[] = {"pos", "angle", "follow", NULL};
+    static const char *const known[] = {"pos", "angle", "follow", "dir", NULL};
     int n = list_head(a, v, "part.bends", CELL_MAX_BENDS), bad = 0;
     if (n < 0)
         return -1;
@@ -405,7 +419,7 @@ static int get_bends(ld_t *a, int v)
     memset(LOC_BD(a->c, 0), 0, CELL_MAX_BENDS * 4 * sizeof(lc_t));
     for (int k = 0, e = v + 1; k < n; k++, e = json_next(a->doc, e)) {
         char w[64];
-        cell_bend_t b = {0, 0, 0};
+        cell_bend_t b = {0, 0, 0, 0};
         snprintf(w, sizeof w, "part.bends[%d]", k);
         if (elem_obj(a, e, w, known)) {
             bad = -1;
@@ -429,6 +443,11 @@ static int get_bends(ld_t *a, int v)
             snprintf(w, sizeof w, "part.bends[%d].follow", k);
             r |= json_get_bool(a->doc, vf, w, &b.follow, a->d);
             mark(a, vf, &lc[3]);
+        }
+        int vd = json_find(a->doc, e, "dir", NULL);
+        if (vd >= 0) {
+            snprintf(w, sizeof w, "part.bends[%d].dir", k);
+            r |= get_dir(a, vd, w, &b.dir);
         }
         if (r) {
             bad = -1;
@@ -981,4 +1000,13 @@ int cell_load_json(cell_t *c, const char *buf, size_t off, size_t end, const cha
 int cell_check(const cell_t *c, const char *file, diag_t *d)
 {
     return validate(c, 1, file, d);
+}
+
+/* Die frame: press axes, origin moved along press z to assembly z = pbh. */
+void cell_die_frame(const cell_t *c, xform_t *out)
+{
+    *out = vm_xf_from_pose(c->press_frame.v);
+    vec3_t z = vm_v3(out->r.m[0][2], out->r.m[1][2], out->r.m[2][2]);
+    if (fabs(z.z) > 1e-9)                   /* a press z axis in the horizontal: no move */
+        out->p = vm_add(out->p, vm_scale(z, (c->pbh - out->p.z) / z.z));
 }

@@ -75,6 +75,7 @@ typedef struct {
     int p_home, p_front, p_down, p_inc, p_dim[3], p_tot[3], p_pk, p_pka, p_pl, p_pla;
     int multi;                     /* batch > 1: scratch variables */
     int paper;                     /* process.handshake paper */
+    int pz_hint;                   /* no A pose on a line: try press z + pbh */
     xform_t a_r, a_p, tool_inv;
     mat3_t r_ra;                   /* rotation A -> R */
     vec3_t yp, zp, za;             /* press y, press z, assembly z in R */
@@ -126,7 +127,7 @@ static int serr(gen_t *g, int s, int second, const char *fmt, ...)
     vsnprintf(msg, sizeof msg, fmt, ap);
     va_end(ap);
     g->bad = 1;
-    return diag_error(g->d, g->file, f->line, f->col, "%s: %.200s", f->raw, msg);
+    return diag_error(g->d, g->file, f->line, f->col, "%s: %.280s", f->raw, msg);
 }
 
 /* ==== P variables ==== */
@@ -463,6 +464,25 @@ static vec3_t pick_shift(const gen_t *g, int k)
     return vm_scale(pv_vec(g, g->p_inc), -(double)k);
 }
 
+/* Error: the A (second: B) pose at assembly z is on no bending line. When
+ * no A pose of the export is on a line but this one would be with the
+ * ladder counted from the press frame's z (g->pz_hint), say so: pbh is an
+ * assembly height (doc/generator.md). */
+static void no_line(gen_t *g, int s, int second, double z)
+{
+    const cell_t *c = g->c;
+    int n;
+    double zm;
+    if (g->pz_hint && gen_ladder_map(c, z - g->a_p.p.z, &n, &zm) == 0) {
+        serr(g, s, second, "z = %.3f is on no bending line (pbh %g, dbl %g, nl %d, band %g..%g); "
+             "it would be on line %d at press frame z %g + pbh, but pbh is the assembly z of "
+             "the die top", z, c->pbh, c->dbl, c->nl, c->lwa, c->uwa, n, g->a_p.p.z);
+        return;
+    }
+    serr(g, s, second, "z = %.3f is on no bending line (pbh %g, dbl %g, nl %d, band %g..%g)",
+         z, c->pbh, c->dbl, c->nl, c->lwa, c->uwa);
+}
+
 /* Map the A/B poses down the ladder, check stations; t1/t2 in A -> R. */
 static void plan_bend(gen_t *g, int s, int stroke)
 {
@@ -473,8 +493,7 @@ static void plan_bend(gen_t *g, int s, int stroke)
     int na = 0, nb = 0;
     double z;
     if (gen_ladder_map(c, ta.p.z, &na, &z) != 0) {
-        serr(g, s, 0, "z = %.3f is on no bending line (pbh %g, dbl %g, nl %d, band %g..%g)",
-             ta.p.z, c->pbh, c->dbl, c->nl, c->lwa, c->uwa);
+        no_line(g, s, 0, ta.p.z);
         return;
     }
     ta.p.z = z;
@@ -482,8 +501,7 @@ static void plan_bend(gen_t *g, int s, int stroke)
     if (gs->f2) {
         tb = gs->f2->xf;
         if (gen_ladder_map(c, tb.p.z, &nb, &z) != 0) {
-            serr(g, s, 1, "z = %.3f is on no bending line (pbh %g, dbl %g, nl %d, band %g..%g)",
-                 tb.p.z, c->pbh, c->dbl, c->nl, c->lwa, c->uwa);
+            no_line(g, s, 1, tb.p.z);
             return;
         }
         tb.p.z = z;
@@ -547,10 +565,7 @@ static double seg_speed(gen_t *g, int s, double len, double dt)
  * bending line, assembly z = pbh); *af gets F in the assembly. */
 static xform_t a_in_forming(const gen_t *g, int s, xform_t *af)
 {
-    *af = g->a_p;
-    vec3_t zpa = vm_v3(g->a_p.r.m[0][2], g->a_p.r.m[1][2], g->a_p.r.m[2][2]);
-    if (fabs(zpa.z) > 1e-9)
-        af->p = vm_add(af->p, vm_scale(zpa, (g->c->pbh - af->p.z) / zpa.z));
+    cell_die_frame(g->c, af);
     xform_t ifr = vm_xf_inv(af);
     xform_t ta = vm_xf_mul(&g->a_r, &g->st[s].t1);     /* A in the assembly */
     return vm_xf_mul(&ifr, &ta);
@@ -1258,6 +1273,14 @@ static void plan_steps(gen_t *g)
 {
     const cell_t *c = g->c;
     int stroke = 0, left = -1;                   /* step that left the part in the press */
+    /* the press-frame hint: no A pose is on a line, and the press frame
+     * is not at assembly z = 0 */
+    int on_line = 0, n;
+    double zm;
+    for (int s = 0; s < g->nsteps; s++)
+        if (g->steps[s].kind == GEN_BEND && gen_ladder_map(c, g->steps[s].f1->xf.p.z, &n, &zm) == 0)
+            on_line = 1;
+    g->pz_hint = !on_line && fabs(g->a_p.p.z) > 1e-6;
     for (int s = 0; s < g->nsteps; s++) {
         stp_t *st = &g->st[s];
         memset(st, 0, sizeof *st);
@@ -1283,6 +1306,55 @@ static void plan_steps(gen_t *g)
     if (c->nbends > 0 && stroke != c->nbends)
         diag_warn(g->d, g->file, 0, 0, "part.bends lists %d bends but the export has %d step_mA frames",
                   c->nbends, stroke);
+}
+
+/* Bend directions (doc/generator.md): every part.bends[k].dir given must
+ * be the way the poses form the bend, followed on the part from step_1. */
+static void check_dirs(gen_t *g)
+{
+    const cell_t *c = g->c;
+    int any = 0;
+    for (int k = 0; k < c->nbends; k++)
+        any |= c->bends[k].dir != 0;
+    if (!any)
+        return;
+    gen_part_step_t *ps = calloc((size_t)g->nsteps, sizeof *ps);
+    int *dir = calloc((size_t)g->nsteps, sizeof *dir);
+    if (!ps || !dir) {
+        g->bad = 1;
+        diag_error(g->d, g->file, 0, 0, "out of memory");
+        free(ps);
+        free(dir);
+        return;
+    }
+    for (int s = 0; s < g->nsteps; s++) {
+        const gen_step_t *gs = &g->steps[s];
+        const stp_t *st = &g->st[s];
+        ps[s].kind = gs->kind;
+        ps[s].bend = gs->kind == GEN_BEND ? st->bend : -1;
+        ps[s].grasp = st->grasp;
+        ps[s].has2 = gs->f2 != NULL;
+        if (gs->kind == GEN_BEND) {     /* the poses mapped down the ladder */
+            ps[s].t1 = vm_xf_mul(&g->a_r, &st->t1);
+            if (gs->f2)
+                ps[s].t2 = vm_xf_mul(&g->a_r, &st->t2);
+        } else {
+            ps[s].t1 = gs->f1->xf;
+            if (gs->f2)
+                ps[s].t2 = gs->f2->xf;
+        }
+    }
+    gen_part_dirs(c, ps, g->nsteps, dir);
+    for (int s = 0; s < g->nsteps; s++) {
+        int k = ps[s].bend;
+        if (k < 0 || dir[s] == 0 || c->bends[k].dir == 0 || dir[s] == c->bends[k].dir)
+            continue;
+        serr(g, s, 0, "the poses form part.bends[%d] \"%s\", but part.bends[%d].dir is \"%s\" "
+             "(dir is seen from the face the gripper holds at step_1)", k,
+             dir[s] > 0 ? "up" : "down", k, c->bends[k].dir > 0 ? "up" : "down");
+    }
+    free(ps);
+    free(dir);
 }
 
 int gen_job(const cell_t *c, const frames_t *fr, const gen_opts_t *o,
@@ -1313,6 +1385,9 @@ int gen_job(const cell_t *c, const frames_t *fr, const gen_opts_t *o,
         goto done;
     setup_frames(g);
     plan_steps(g);
+    if (g->bad)
+        goto done;
+    check_dirs(g);
     if (g->bad)
         goto done;
     plan_vars(g);
