@@ -397,15 +397,18 @@ static int get_stations(ld_t *a, int v)
 /* A bend direction: "up" -> +1, "down" -> -1 (doc/cell-file.md). */
 static int get_dir(ld_t *a, int v, const char *what, int *dir)
 {
-    char s[8];
-    if (json_get_str(a->doc, v, what, s, sizeof s, a->d))
-        return -1;
-    if (strcmp(s, "up") == 0 || strcmp(s, "down") == 0) {
+    char s[16];
+    int r = json_str(a->doc, v, s, sizeof s, NULL);
+    if (r == -1 || r == -3)
+        return json_get_str(a->doc, v, what, s, sizeof s, a->d);   // [not a string]
+    if (r == 0 && (strcmp(s, "up") == 0 || strcmp(s, "down") == 0)) {
         *dir = s[0] == 'u' ? 1 : -1;
         return 0;
     }
-    return json_error(a->doc, a->d, v, "%s: \"%s\" is not \"up\" or \"down\"", what,
-                      s);                                  // [bad direction]
+    if (r == 0)
+        return json_error(a->doc, a->d, v, "%s: \"%s\" is not \"up\" or \"down\"", what,
+                          s);                              // [bad direction]
+    return json_error(a->doc, a->d, v, "%s: must be \"up\" or \"down\"", what);  // [too long]
 }
 
 /* bends -> [ {"pos": mm, "angle": deg, "follow"?: bool, "dir"?: "up"|"down"} ... ] */
