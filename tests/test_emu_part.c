@@ -672,6 +672,68 @@ static int test_bend_line(void)
     return 0;
 }
 
+/* The die is at assembly z = pbh whatever the press frame's z (the press
+ * frame gives the axes and the place along x and y only). */
+static int test_die_frame(void)
+{
+    cell_t c;
+    mkcell(&c);
+    const double pf[6] = { 100, 50, 300, 0, 0, 20 };
+    memcpy(c.press_frame.v, pf, sizeof pf);
+    xform_t d, p = vm_xf_from_pose(pf);
+    emu_die_frame(&c, &d);
+    CHECK(near3(d.p, vm_v3(100, 50, 1000), 1e-9));
+    CHECK(vm_mat3_angle(&d.r, &p.r) < 1e-12);
+    return 0;
+}
+
+/* Bend 1 of a part lying upside down (its upper face z = t on the die):
+ * its line is measured on that face, so it is on the die line and forms;
+ * laid as if the lower face were down it is t off, and refused. */
+static int test_flipped(void)
+{
+    for (int wrong = 0; wrong < 2; wrong++) {
+        world_t *w = mkworld(NULL);
+        CHECK(w != NULL);
+        w->tcp = tcp_on(w, 1, 0, 0);
+        CHECK(grip(w) == 0);
+        double t = w->c.thickness;
+        xform_t dp = vm_xf_identity();     /* blank x -> +y, blank z -> -z */
+        dp.r.m[0][0] = 0; dp.r.m[0][1] = 1;
+        dp.r.m[1][0] = 1; dp.r.m[1][1] = 0;
+        dp.r.m[2][2] = -1;
+        dp.p = vm_v3(0, -w->pt.bend_x[0], w->c.pbh + (wrong ? 0 : t));
+        w->tcp = tcp_for(w, 1, &dp);
+        CHECK(run(w, 0.004) == 0);
+        double dist, ang;
+        CHECK(emu_part_bend_to_die(&w->pt, 0, &dist, &ang) == 0);
+        CHECK_NEAR(dist, wrong ? t : 0, 1e-9);
+        CHECK_NEAR(ang, 0, 1e-9);
+        if (wrong) {                       /* sunk t into the die: no rest */
+            CHECK(!emu_part_on_die(&w->pt));
+            free(w);
+            continue;
+        }
+        CHECK(emu_part_on_die(&w->pt));
+        CHECK(run(w, 0.3) == 0);
+        w->o.beam_down = 1;
+        CHECK(run(w, 2.2) == 0);
+        CHECK(w->pt.clamped);
+        CHECK(release(w) == 0);
+        w->tcp.p.z += 100;
+        w->o.reset_cp = 1;
+        w->o.reset_eob = 1;
+        CHECK(run(w, 1.0) == 0);
+        CHECK(w->pr.formed == 1);
+        CHECK_NEAR(w->pt.angle[0], 90, 1e-9);
+        /* the line on the die face went down by d = 8: blank (-100, 30, t) */
+        vec3_t l = emu_part_point(&w->pt, vm_v3(-100, 30, t));
+        CHECK(near3(l, vm_v3(30, 0, 992), 1e-9));
+        free(w);
+    }
+    return 0;
+}
+
 /* Part removed from the die during closing: alarm at the clamping point. */
 static int test_no_part_at_cp(void)
 {
@@ -859,6 +921,8 @@ int main(void)
     RUN(test_boxes);
     RUN(test_form_held);
     RUN(test_bend_line);
+    RUN(test_die_frame);
+    RUN(test_flipped);
     RUN(test_no_part_at_cp);
     RUN(test_left_in_die);
     RUN(test_pulled);
