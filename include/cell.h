@@ -19,7 +19,7 @@
  *  - the gripper holds the sheet on its upper face: at a grip the TCP is on
  *    the sheet's upper face with the tool z axis into the sheet.
  *  - stack, station and pallet poses are the frame of the top face of the
- *    support (where the lower face of a part lies), z up.
+ *    support (where the face of a part that lies down rests), z up.
  */
 #ifndef CADOLP_CELL_H
 #define CADOLP_CELL_H
