@@ -7,9 +7,10 @@ Writes, in the style of samples/mksamples.py (whose math and HP6 solver it
 uses; conventions in samples/README.md and doc/conventions.md):
 
   z.json        a Z profile in 1.5 mm sheet: bend 1 "up", a flip at the
-                re-grasp station (step_3R/step_3G: the L stands on its edge,
-                R holds the top face, G the bottom face), bend 2 "down",
-                place standing on the pallet. The press frame is not at the
+                re-grasp station (step_3R/step_3G: the L stands on its edge
+                in a slot, R holds the top face, G the bottom face, both
+                60 mm under the upper edge so that the 150 mm lift leaves
+                over it), bend 2 "down", place standing on the pallet. The press frame is not at the
                 assembly origin (z = 250), pbh = 1000 is the assembly z of
                 the die top. A complete explicit cell is embedded.
   z_as_u.json   the same export, the cell declaring a U (both bends "up").
@@ -48,7 +49,9 @@ STACK_COUNT = 5
 # the re-grasp (flip) station: a slotted rest where the L stands on its edge
 REGRASP = xf(rotz(rad(90)), (-300.0, 520.0, 950.0))
 PALLET = xf(rotz(rad(-60)), (700.0, 620.0, 900.0))
-GRIP_X = 0.0                                # grip on the web centre (blank x)
+GRIP_X, GRIP_Y = 0.0, 40.0                  # grip on the web, 60 mm from the edge y = W/2
+LIFT = 150.0                                # process.lift: over the standing sheet's edge
+M.LIFT = LIFT                               # for the derived poses of check()
 
 
 def die_frame():
@@ -59,12 +62,12 @@ def die_frame():
 
 def grip_top(px):
     """TCP on the blank's top face (z = t), tool z into the sheet, tool x = -part x."""
-    return xf(roty(math.pi), (px, 0.0, THICK))
+    return xf(roty(math.pi), (px, GRIP_Y, THICK))
 
 
 def grip_bottom(px):
     """TCP on the blank's bottom face (z = 0), tool z into the sheet (+part z), tool x = -part x."""
-    return xf(rotz(math.pi), (px, 0.0, 0.0))
+    return xf(rotz(math.pi), (px, GRIP_Y, 0.0))
 
 
 def on_die(bend_pos, robot_side_high, cx, flipped):
@@ -141,7 +144,8 @@ def cell(dirs, job):
         "stack": {"pose": "stack", "count": STACK_COUNT},
         "regrasp": {"pose": "regrasp"},
         "pallet": {"pose": "pallet", "rows": 1, "cols": 1, "layers": 1, "pitch": [0.0, 0.0, 0.0]},
-        "process": {"job": job, "comment": "Z PROFILE 1.5 MM", "handshake": "default"},
+        "process": {"job": job, "comment": "Z PROFILE 1.5 MM", "handshake": "default",
+                    "lift": LIFT},
         "obstacles": [
             M.box("upper_beam", [2000.0, 120.0, 500.0], (0.0, 0.0, pbh + 150.0 + 100.0 + 250.0)),
             M.box("lower_beam", [2000.0, 120.0, pbh - 20.0 - PRESS[1][2]],
