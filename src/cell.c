@@ -374,10 +374,27 @@ static int get_stations(ld_t *a, int v)
     return bad;
 }
 
-/* bends -> [ {"pos": mm, "angle": deg, "follow"?: bool} ... ] */
+/* A bend direction: "up" -> +1, "down" -> -1 (doc/cell-file.md). */
+static int get_dir(ld_t *a, int v, const char *what, int *dir)
+{
+    char s[16];
+    int r = json_str(a->doc, v, s, sizeof s, NULL);
+    if (r == -1 || r == -3)
+        return json_get_str(a->doc, v, what, s, sizeof s, a->d);   // [not a string]
+    if (r == 0 && (strcmp(s, "up") == 0 || strcmp(s, "down") == 0)) {
+        *dir = s[0] == 'u' ? 1 : -1;
+        return 0;
+    }
+    if (r == 0)
+        return json_error(a->doc, a->d, v, "%s: \"%s\" is not \"up\" or \"down\"", what,
+                          s);                              // [bad direction]
+    return json_error(a->doc, a->d, v, "%s: must be \"up\" or \"down\"", what);  // [too long]
+}
+
+/* bends -> [ {"pos": mm, "angle": deg, "follow"?: bool, "dir"?: "up"|"down"} ... ] */
 static int get_bends(ld_t *a, int v)
 {
-    static const char *const known[] = {"pos", "angle", "follow", NULL};
+    static const char *const known[] = {"pos", "angle", "follow", "dir", NULL};
     int n = list_head(a, v, "part.bends", CELL_MAX_BENDS), bad = 0;
     if (n < 0)
         return -1;
@@ -385,7 +402,7 @@ static int get_bends(ld_t *a, int v)
     memset(LOC_BD(a->c, 0), 0, CELL_MAX_BENDS * 4 * sizeof(lc_t));
     for (int k = 0, e = v + 1; k < n; k++, e = json_next(a->doc, e)) {
         char w[64];
-        cell_bend_t b = {0, 0, 0};
+        cell_bend_t b = {0, 0, 0, 0};
         snprintf(w, sizeof w, "part.bends[%d]", k);
         if (elem_obj(a, e, w, known)) {
             bad = -1;
@@ -409,6 +426,11 @@ static int get_bends(ld_t *a, int v)
             snprintf(w, sizeof w, "part.bends[%d].follow", k);
             r |= json_get_bool(a->doc, vf, w, &b.follow, a->d);
             mark(a, vf, &lc[3]);
+        }
+        int vd = json_find(a->doc, e, "dir", NULL);
+        if (vd >= 0) {
+            snprintf(w, sizeof w, "part.bends[%d].dir", k);
+            r |= get_dir(a, vd, w, &b.dir);
         }
         if (r) {
             bad = -1;
@@ -1112,7 +1134,10 @@ static int cw_value(cw_t *w, const cell_t *c, const ckey_t *k, int depth)
             cw_num(w, c->bends[i].pos);
             cw(w, ", \"angle\": ");
             cw_num(w, c->bends[i].angle);
-            cw(w, ", \"follow\": %s}", c->bends[i].follow ? "true" : "false");
+            cw(w, ", \"follow\": %s", c->bends[i].follow ? "true" : "false");
+            if (c->bends[i].dir)
+                cw(w, ", \"dir\": \"%s\"", c->bends[i].dir > 0 ? "up" : "down");
+            cw(w, "}");
         }
         cw(w, "]");
         return 0;
@@ -1193,4 +1218,13 @@ int cell_write_json(const cell_t *c, char *buf, size_t cap, size_t *len)
     if (len)
         *len = w.len;
     return w.over ? -1 : 0;
+}
+
+/* Die frame: press axes, origin moved along press z to assembly z = pbh. */
+void cell_die_frame(const cell_t *c, xform_t *out)
+{
+    *out = vm_xf_from_pose(c->press_frame.v);
+    vec3_t z = vm_v3(out->r.m[0][2], out->r.m[1][2], out->r.m[2][2]);
+    if (fabs(z.z) > 1e-9)                   /* a press z axis in the horizontal: no move */
+        out->p = vm_add(out->p, vm_scale(z, (c->pbh - out->p.z) / z.z));
 }

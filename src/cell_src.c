@@ -142,8 +142,8 @@ static int derive_support(cell_pose_t *p, int *derived, const char *key, const f
 static int pick_grip(const cell_t *c, const gen_step_t *steps, int n, double *gx, vec3_t *px,
                      char *why, size_t cap)
 {
-    xform_t die = vm_xf_from_pose(c->press_frame.v);
-    die.p.z = c->pbh;
+    xform_t die;
+    cell_die_frame(c, &die);
     xform_t dinv = vm_xf_inv(&die);
     double y[CELL_MAX_BENDS];
     xform_t tcp[CELL_MAX_BENDS];
