@@ -10,45 +10,22 @@
 #include <string.h>
 
 #include "emu_press.h"
+#include "press_time.h"   /* press_depth, press_mute_pos, press_cp_pos */
 
 #define INF ((double)INFINITY)
 
-/* ==== pure stroke geometry ==== */
-
-/* Forming depth past the clamping point for included angle a. */
-double emu_press_depth(const cell_t *c, double angle)
-{
-    if (!(angle < 180.0))
-        return 0.0;
-    return c->die_v / 2 * tan((180.0 - angle) / 2 * VM_DEG);
-}
+/* ==== stroke geometry (src/press_time.c) ==== */
 
 /* Ram height of the mute point (never above UDP). */
 static double mute_pos(const cell_t *c)
 {
-    return fmin(c->udp_open, c->thickness + c->mute);
+    return press_mute_pos(c);
 }
 
 /* Ram height of the clamping point: punch tip on the sheet's upper face. */
 static double cp_pos(const cell_t *c)
 {
-    return c->thickness;
-}
-
-/* Phase times of one stroke without holds. */
-emu_stroke_time_t emu_press_stroke_time(const cell_t *c, double angle)
-{
-    emu_stroke_time_t s;
-    double d = emu_press_depth(c, angle);
-    s.depth = d;
-    s.fast = (c->udp_open - mute_pos(c)) / c->fast_speed;
-    s.slow = (mute_pos(c) - cp_pos(c)) / c->work_speed;
-    s.close = s.fast + s.slow;
-    s.form = d / c->work_speed;
-    s.decompress = c->decompress_time;
-    s.open = (c->udp_open - (cp_pos(c) - d)) / c->return_speed;
-    s.total = s.close + s.form + s.decompress + s.open;
-    return s;
+    return press_cp_pos(c);
 }
 
 /* Printable state name. */
@@ -324,7 +301,7 @@ static int start_stroke(emu_press_t *p, emu_part_t *part, double t, emu_fault_t 
      * model"); fixed now, so the depth of the whole stroke is known */
     p->strokes++;
     p->bend = c->nbends > 0 ? p->formed % c->nbends : 0;
-    p->depth = c->nbends > 0 ? emu_press_depth(c, c->bends[p->bend].angle) : 0.0;
+    p->depth = c->nbends > 0 ? press_depth(c, c->bends[p->bend].angle) : 0.0;
     p->formed_stroke = 0;
     p->stopped = 0;
     for (int e = 0; e < EMU_PEV_N; e++)

@@ -29,13 +29,17 @@
  * inside it, so event times do not depend on dt. Events and input changes
  * carry their exact times (t_in[], t_ev[]).
  *
- * Pure C: depends on cell.h, vmath.h and emu_part.h only.
+ * The positions and phase times come from press_time.h, the formulas the
+ * generator writes its WAIT timeouts from.
+ *
+ * Pure C: depends on cell.h, press_time.h, vmath.h and emu_part.h only.
  */
 #ifndef CADOLP_EMU_PRESS_H
 #define CADOLP_EMU_PRESS_H
 
 #include "cell.h"       /* cell_t */
 #include "emu_part.h"   /* emu_part_t, emu_fault_t */
+#include "press_time.h" /* press_stroke_t, press_stroke_time (stroke phases) */
 
 /* Ram states. */
 typedef enum {
@@ -98,18 +102,6 @@ typedef struct {
     double t_ev[EMU_PEV_N];   /* events of the current/last stroke */
 } emu_press_t;
 
-/* Stroke phase durations for one bend, s (emu_press_stroke_time). */
-typedef struct {
-    double fast;         /* UDP to the mute point */
-    double slow;         /* mute point to CP */
-    double close;        /* fast + slow */
-    double form;         /* CP to depth d */
-    double decompress;
-    double open;         /* bottom back to UDP */
-    double total;        /* close + form + decompress + open (no holds) */
-    double depth;        /* d, mm */
-} emu_stroke_time_t;
-
 /* Press at UDP, idle, gauge in position, automatic mode, counters 0. */
 void emu_press_init(emu_press_t *p, const cell_t *c);
 
@@ -126,13 +118,6 @@ int emu_press_tick(emu_press_t *p, const emu_press_cmd_t *out, emu_part_t *part,
 /* Time from t until the next state or input change if out stays as it is
  * (0 when an edge in out is pending, INFINITY when idle). */
 double emu_press_next_event(const emu_press_t *p, const emu_press_cmd_t *out, double t);
-
-/* Pure: the phase times of one stroke forming included angle `angle`
- * (degrees) in the cell's press, without holds. */
-emu_stroke_time_t emu_press_stroke_time(const cell_t *c, double angle);
-
-/* Depth d for included angle a: (V/2) * tan((180 - a)/2); 0 for a >= 180. */
-double emu_press_depth(const cell_t *c, double angle);
 
 /* Read an input by its cell signal: returns 0/1 when sig is one of the
  * press inputs of c (press_auto, udp, clamped, end_bend, gauge_ok), -1

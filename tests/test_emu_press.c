@@ -64,7 +64,7 @@ static int test_stroke_time(void)
 {
     cell_t c;
     mkcell(&c);
-    emu_stroke_time_t s = emu_press_stroke_time(&c, 90);
+    press_stroke_t s = press_stroke_time(&c, 90);
     CHECK_NEAR(s.depth, 8.0, 1e-12);
     CHECK_NEAR(s.fast, (150.0 - 12.0) / 120.0, 1e-12);   /* 1.15 */
     CHECK_NEAR(s.slow, 1.0, 1e-12);                      /* 10 mm at 10 mm/s */
@@ -73,8 +73,8 @@ static int test_stroke_time(void)
     CHECK_NEAR(s.decompress, 0.3, 1e-12);
     CHECK_NEAR(s.open, 156.0 / 150.0, 1e-12);            /* from -6 to 150 */
     CHECK_NEAR(s.total, 2.15 + 0.8 + 0.3 + 1.04, 1e-12);
-    CHECK_NEAR(emu_press_depth(&c, 180), 0.0, 0);
-    CHECK_NEAR(emu_press_depth(&c, 120), 8 * tan(30 * VM_DEG), 1e-12);
+    CHECK_NEAR(press_depth(&c, 180), 0.0, 0);
+    CHECK_NEAR(press_depth(&c, 120), 8 * tan(30 * VM_DEG), 1e-12);
     return 0;
 }
 
@@ -108,10 +108,10 @@ static int test_full_stroke(void)
     double e4[EMU_PEV_N], e1[EMU_PEV_N], i4[EMU_PIN_N], i1[EMU_PIN_N];
     CHECK(stroke_events(0.004, e4, i4) == 0);
     CHECK(stroke_events(0.001, e1, i1) == 0);
-    emu_stroke_time_t s;
+    press_stroke_t s;
     cell_t c;
     mkcell(&c);
-    s = emu_press_stroke_time(&c, 90);
+    s = press_stroke_time(&c, 90);
     const double want[EMU_PEV_N] = { 0, s.fast, s.close, s.close, s.close + s.form,
                                      s.close + s.form + s.decompress, s.total };
     for (int e = 0; e < EMU_PEV_N; e++) {
@@ -161,7 +161,7 @@ static int test_event_steps(void)
     }
     CHECK(p.state == EMU_PRESS_UDP && p.formed == 1);
     CHECK(n <= 6);                          /* mute, CP..EOB, opening, UDP */
-    emu_stroke_time_t s = emu_press_stroke_time(&c, 90);
+    press_stroke_t s = press_stroke_time(&c, 90);
     CHECK_NEAR(p.t_ev[EMU_PEV_MUTE], s.fast, 1e-9);
     CHECK_NEAR(p.t_ev[EMU_PEV_EOB], s.close + s.form, 1e-9);
     CHECK_NEAR(p.t_ev[EMU_PEV_UDP], s.total, 1e-9);

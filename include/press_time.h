@@ -1,0 +1,76 @@
+/* press_time.h - the modelled durations of the press brake and the gripper
+ * (doc/emulator-models.md, doc/generator.md 5.7).
+ *
+ * One place for the formulas: nx100emu's press model runs its ram on these
+ * positions and phase times, and cadolp writes the T= of every handshake
+ * WAIT from them, so the two programs cannot disagree on how long a stroke
+ * takes. Pure functions of the cell; no state.
+ *
+ * The ram position is the punch tip's height above the die top (mm):
+ * udp_open at the upper dead point, thickness + mute at the mute point
+ * (never above udp_open), thickness at the clamping point, thickness - d at
+ * the end of forming, d = (V/2) tan((180 - angle)/2).
+ */
+#ifndef CADOLP_PRESS_TIME_H
+#define CADOLP_PRESS_TIME_H
+
+#include <stddef.h>   /* size_t */
+#include "cell.h"     /* cell_t */
+
+/* Phase durations (s) and distances (mm) of one stroke, without holds. */
+typedef struct {
+    double fast;         /* UDP to the mute point at fast_speed */
+    double slow;         /* mute point to the clamping point at work_speed */
+    double close;        /* fast + slow */
+    double form;         /* clamping point to depth d at work_speed */
+    double decompress;   /* decompress_time */
+    double open;         /* bottom of the stroke back to UDP at return_speed */
+    double total;        /* close + form + decompress + open */
+    double depth;        /* d */
+    double fast_mm, slow_mm, open_mm;   /* the distances of fast, slow, open */
+} press_stroke_t;
+
+/* Forming depth d for included angle `angle` (deg); 0 for angle >= 180. */
+double press_depth(const cell_t *c, double angle);
+
+/* Ram height of the mute point: thickness + mute, at most udp_open. */
+double press_mute_pos(const cell_t *c);
+
+/* Ram height of the clamping point: the punch tip on the sheet's upper face. */
+double press_cp_pos(const cell_t *c);
+
+/* The phases of one stroke forming included angle `angle`. */
+press_stroke_t press_stroke_time(const cell_t *c, double angle);
+
+/* What a handshake WAIT of the generated job waits for, measured from the
+ * output that starts it. */
+typedef enum {
+    PRESS_WAIT_CLAMPED = 0,   /* beam_down edge at UDP -> clamping point */
+    PRESS_WAIT_END_BEND,      /* reset_cp at the clamping point -> end of forming */
+    PRESS_WAIT_UDP,           /* reset_eob at the end of bend -> upper dead point */
+    PRESS_WAIT_GAUGE,         /* change_step edge -> back gauge in position */
+    PRESS_WAIT_VACUUM,        /* gripper ON -> vacuum OK */
+    PRESS_WAIT_N
+} press_wait_t;
+
+/* Modelled duration (s) of wait w for a stroke forming `angle` (deg;
+ * used by END_BEND and UDP only). */
+double press_wait_time(const cell_t *c, press_wait_t w, double angle);
+
+/* The margin a generated timeout adds to a modelled duration D:
+ * T = PRESS_WAIT_FACTOR * D + PRESS_WAIT_ADD, rounded up to 0.01 s. */
+#define PRESS_WAIT_FACTOR 1.5
+#define PRESS_WAIT_ADD    1.0     /* s */
+
+/* The timeout for a wait of modelled duration d (s): the margin above,
+ * rounded up to 0.01 s (not clipped: the caller checks the T= range). */
+double press_wait_timeout(double d);
+
+/* Text for messages: what the wait waits for and the parameters its
+ * duration comes from, e.g. "from beam down to the clamping point (138.0 mm
+ * at press.fast_speed 120 mm/s, 10.0 mm at press.work_speed 0.5 mm/s)".
+ * *who gets "the press" or "the gripper". Returns out. */
+const char *press_wait_explain(const cell_t *c, press_wait_t w, double angle, const char **who,
+                               char *out, size_t cap);
+
+#endif
