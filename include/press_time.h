@@ -1,5 +1,5 @@
 /* press_time.h - the modelled durations of the press brake and the gripper
- * (doc/emulator-models.md, doc/generator.md 5.7).
+ * (doc/emulator-models.md, doc/generator.md 5.6).
  *
  * One place for the formulas: nx100emu's press model runs its ram on these
  * positions and phase times, and cadolp writes the T= of every handshake

@@ -240,7 +240,7 @@ void cell_defaults(cell_t *c)
     c->v_fast = 500.0;
     c->v_slow = 100.0;
     c->pl = 0;
-    c->wait_timeout = 10.0;
+    c->wait_timeout = 0.0;       /* 0: each WAIT from the press model */
     c->p_first = 0;
     c->p_max = 127;
 
@@ -903,8 +903,9 @@ static void check_process(val_t *v, const cell_t *c)
         verr(v, "process.v_slow", "%g is outside 0.1..1500 mm/s", c->v_slow);
     if (c->pl < 0 || c->pl > 8)
         verr(v, "process.pl", "%d is outside 0..8", c->pl);
-    if (!(c->wait_timeout >= 0.01 && c->wait_timeout <= 655.35))
-        verr(v, "process.wait_timeout", "%g is outside [0.01, 655.35] s", c->wait_timeout);
+    if (!(c->wait_timeout == 0.0 || (c->wait_timeout >= 0.01 && c->wait_timeout <= 655.35)))
+        verr(v, "process.wait_timeout", "%g is outside [0.01, 655.35] s (0: from the press model)",
+             c->wait_timeout);
     if (c->p_first < 0)
         verr(v, "process.p_first", "must be >= 0 (got %d)", c->p_first);
     if (c->p_max > 9999)

@@ -16,6 +16,7 @@
 #include <stdlib.h>   /* calloc, free */
 #include <string.h>   /* memset, strcmp */
 
+#include "press_time.h" /* press_wait_time, press_wait_timeout, press_wait_explain */
 #include "robot.h"    /* robot_ik_nearest, robot_conf */
 
 #define GEN_MAX_WAITS 2048         /* WAITs with an alarm block in one job */
@@ -61,6 +62,9 @@ typedef struct {
 
 typedef struct { int step; int sig; const char *name; } wait_t;
 
+/* The longest modelled wait of the job (checked against process.wait_timeout). */
+typedef struct { double d; int step; press_wait_t kind; double angle; } wait_need_t;
+
 typedef struct {
     const cell_t *c;
     const gen_opts_t *o;
@@ -86,6 +90,7 @@ typedef struct {
     gen_w_t *w;
     wait_t waits[GEN_MAX_WAITS];
     int nwaits;
+    wait_need_t need;              /* longest modelled WAIT (d < 0: none yet) */
     int vdec;                      /* decimals of V= (1; 2 in paper mode) */
 } gen_t;
 
@@ -408,8 +413,30 @@ static void timer(gen_t *g, double t)
     gen_w_line(g->w, "TIMER T=%s", num(b, sizeof b, r < 0.01 ? 0.01 : r, 2));
 }
 
+/* The T= of a WAIT at step s for kind (doc/generator.md 5.6): the modelled
+ * duration (src/press_time.c) of what it waits for, with the margin, or
+ * process.wait_timeout when the cell gives one. The first pass keeps the
+ * longest duration for the check against process.wait_timeout. */
+static double wait_time_for(gen_t *g, int s, press_wait_t kind)
+{
+    const cell_t *c = g->c;
+    int b = g->st[s].bend;
+    double angle = b >= 0 ? c->bends[b].angle : 180.0;
+    double d = press_wait_time(c, kind, angle);
+    if (g->dry && g->part == 0 && d > g->need.d) {
+        g->need.d = d;
+        g->need.step = s;
+        g->need.kind = kind;
+        g->need.angle = angle;
+    }
+    if (c->wait_timeout > 0.0)
+        return c->wait_timeout;
+    double t = press_wait_timeout(d);
+    return t > 655.35 ? 655.35 : t;
+}
+
 /* WAIT on an input with the timeout, then the alarm jump (DESIGN 6.2). */
-static void wait_in(gen_t *g, int s, const cell_sig_t *sig, const char *name)
+static void wait_in(gen_t *g, int s, const cell_sig_t *sig, const char *name, press_wait_t kind)
 {
     char t[32];
     int k = g->nwaits;
@@ -425,7 +452,7 @@ static void wait_in(gen_t *g, int s, const cell_sig_t *sig, const char *name)
         g->waits[k].name = name;
         g->nwaits++;
     }
-    num(t, sizeof t, g->c->wait_timeout, 2);
+    num(t, sizeof t, wait_time_for(g, s, kind), 2);
     gen_w_line(g->w, "*WT%03d", k + 1);
     gen_w_line(g->w, "WAIT IN#(%d)=ON T=%s", sig->n, t);
     gen_w_line(g->w, "JUMP *AL%03d IF IN#(%d)=OFF", k + 1, sig->n);
@@ -799,7 +826,7 @@ static void emit_pick(gen_t *g, int s)
     movj(g, pka, sh, 1);
     movl(g, pk, sh, c->v_slow);
     dout(g, &c->sig_gripper, 1);
-    wait_in(g, s, &c->sig_vacuum_ok, "VACUUM_OK");
+    wait_in(g, s, &c->sig_vacuum_ok, "VACUUM_OK", PRESS_WAIT_VACUUM);
     movl(g, pka, sh, c->v_slow);
     if (g->multi) {
         gen_w_line(g->w, "SUB %s %s", pref(g, a, sizeof a, pk), pref(g, b, sizeof b, g->p_inc));
@@ -817,7 +844,7 @@ static void emit_bend_end(gen_t *g, int s)
      * wait for the upper dead point before moving the part */
     dout(g, &c->sig_beam_down, 0);
     dout(g, &c->sig_reset_eob, 1);
-    wait_in(g, s, &c->sig_udp, "UDP");
+    wait_in(g, s, &c->sig_udp, "UDP", PRESS_WAIT_UDP);
     /* the resets are levels: clear them for the next stroke */
     dout(g, &c->sig_reset_cp, 0);
     dout(g, &c->sig_reset_eob, 0);
@@ -840,13 +867,13 @@ static void emit_bend_mid(gen_t *g, int s)
     movl(g, st->clr, V0, c->v_slow);
     dout(g, &c->sig_reset_cp, 1);
     /* 4. the ram holds at depth d (end_bend) until reset_eob */
-    wait_in(g, s, &c->sig_end_bend, "END_BEND");
+    wait_in(g, s, &c->sig_end_bend, "END_BEND", PRESS_WAIT_END_BEND);
     /* 5. go to B along the tool axis, grip, wait for the vacuum */
     if (g->steps[s].f2) {
         movl(g, st->bapp, V0, c->v_slow);
         movl(g, st->p2, V0, c->v_slow);
         dout(g, &c->sig_gripper, 1);
-        wait_in(g, s, &c->sig_vacuum_ok, "VACUUM_OK");
+        wait_in(g, s, &c->sig_vacuum_ok, "VACUUM_OK", PRESS_WAIT_VACUUM);
     }
 }
 
@@ -862,14 +889,14 @@ static void emit_bend(gen_t *g, int s)
     /* the previous bend left the part here: take it first (doc 5.3) */
     if (st->grasp) {
         dout(g, &c->sig_gripper, 1);
-        wait_in(g, s, &c->sig_vacuum_ok, "VACUUM_OK");
+        wait_in(g, s, &c->sig_vacuum_ok, "VACUUM_OK", PRESS_WAIT_VACUUM);
     }
     /* 2. back gauge in position, then request the stroke (a rising edge
      * at UDP starts it; the level is held while closing and forming) */
-    wait_in(g, s, &c->sig_gauge_ok, "GAUGE_OK");
+    wait_in(g, s, &c->sig_gauge_ok, "GAUGE_OK", PRESS_WAIT_GAUGE);
     dout(g, &c->sig_beam_down, 1);
     /* 3. the ram stops at the clamping point until reset_cp */
-    wait_in(g, s, &c->sig_clamped, "CLAMPED");
+    wait_in(g, s, &c->sig_clamped, "CLAMPED", PRESS_WAIT_CLAMPED);
     if (st->follow) {
         /* bend following: keep the grip, form at once and ride the
          * flange to B, each MOVL timed to the ram (doc 5.4) */
@@ -877,7 +904,7 @@ static void emit_bend(gen_t *g, int s)
         for (int i = 0; i < st->narc; i++)
             movl(g, st->arc0 + i, V0, st->arc_v[i]);
         movl(g, st->p2, V0, st->arc_v[st->narc]);
-        wait_in(g, s, &c->sig_end_bend, "END_BEND");
+        wait_in(g, s, &c->sig_end_bend, "END_BEND", PRESS_WAIT_END_BEND);
     } else {
         /* release before forming: the press model alarms when the
          * gripper still holds a part that is formed */
@@ -932,7 +959,8 @@ static void emit_bend_paper(gen_t *g, int s)
      * handshake timeout, then go on at *STEPA; alarm and retry otherwise */
     gen_w_line(g->w, "JUMP *STEPC%d", n);
     gen_w_line(g->w, "*STEPB%d", n);
-    gen_w_line(g->w, "WAIT IN#(%d)=ON T=%s", c->sig_clamped.n, num(t, sizeof t, c->wait_timeout, 2));
+    gen_w_line(g->w, "WAIT IN#(%d)=ON T=%s", c->sig_clamped.n,
+               num(t, sizeof t, wait_time_for(g, s, PRESS_WAIT_CLAMPED), 2));
     gen_w_line(g->w, "JUMP *STEPA%d IF IN#(%d)=ON", n, c->sig_clamped.n);
     gen_w_line(g->w, "MSG \"STEP %d: NO CLAMPED IN#(%d)\"", n, c->sig_clamped.n);
     gen_w_line(g->w, "PAUSE");
@@ -961,7 +989,7 @@ static void emit_regrasp(gen_t *g, int s)
     movj(g, st->ab2, V0, 1);
     movl(g, st->p2, V0, c->v_slow);
     dout(g, &c->sig_gripper, 1);
-    wait_in(g, s, &c->sig_vacuum_ok, "VACUUM_OK");
+    wait_in(g, s, &c->sig_vacuum_ok, "VACUUM_OK", PRESS_WAIT_VACUUM);
     movl(g, st->ab2, V0, c->v_slow);
 }
 
@@ -1018,7 +1046,7 @@ static void emit_part(gen_t *g)
              * the old position: let the pulse run out first. */
             if (s > 0 && g->steps[s - 1].kind == GEN_BEND)
                 timer(g, GEN_PULSE_T);
-            wait_in(g, s, &c->sig_gauge_ok, "GAUGE_OK");
+            wait_in(g, s, &c->sig_gauge_ok, "GAUGE_OK", PRESS_WAIT_GAUGE);
         }
         switch (g->steps[s].kind) {
         case GEN_PICK: emit_pick(g, s); break;
@@ -1182,7 +1210,7 @@ static int check_cell(gen_t *g)
         bad |= diag_error(d, f, 0, 0, "process.v_slow and process.v_fast must be at least %.1f mm/s", GEN_V_MIN);
     if (c->pl < 0 || c->pl > 8)
         bad |= diag_error(d, f, 0, 0, "process.pl %d is outside 0..8", c->pl);
-    if (!(c->wait_timeout >= 0.01 && c->wait_timeout <= 655.35))
+    if (!(c->wait_timeout == 0.0 || (c->wait_timeout >= 0.01 && c->wait_timeout <= 655.35)))
         bad |= diag_error(d, f, 0, 0, "process.wait_timeout %g: T= must be in 0.01..655.35", c->wait_timeout);
     if (!(c->release_time >= 0.0 && c->release_time <= 655.35))
         bad |= diag_error(d, f, 0, 0, "gripper.release_time %g: T= must be in 0.01..655.35", c->release_time);
@@ -1222,6 +1250,30 @@ static int check_cell(gen_t *g)
         bad |= diag_error(d, f, 0, 0, "process.p_first %d / p_max %d: need 0 <= p_first <= p_max <= %d",
                           c->p_first, c->p_max, pmax_digits - 1);
     return bad ? -1 : 0;
+}
+
+/* Every WAIT must be able to outlast what it waits for: a timeout shorter
+ * than the modelled duration alarms in a correct cycle. Reports the longest
+ * wait of the job (doc/generator.md 5.6); 0 or -1. */
+static int check_waits(gen_t *g)
+{
+    const cell_t *c = g->c;
+    if (g->need.d < 0.0)
+        return 0;                              /* no WAIT in the job */
+    char why[200];
+    const char *who;
+    double need = ceil(g->need.d * 100.0 - 1e-6) / 100.0;    /* as T= carries it */
+    const char *at = g->steps[g->need.step].f1->raw;
+    press_wait_explain(c, g->need.kind, g->need.angle, &who, why, sizeof why);
+    if (c->wait_timeout > 0.0 && c->wait_timeout < need)
+        return diag_error(g->d, g->file, 0, 0,
+                          "process.wait_timeout: %g s is shorter than the %.2f s %s needs at %s %s",
+                          c->wait_timeout, need, who, at, why);           // [timeout too short]
+    if (c->wait_timeout == 0.0 && need > 655.35)
+        return diag_error(g->d, g->file, 0, 0,
+                          "the %.2f s %s needs at %s %s is longer than a WAIT can wait (T= at most "
+                          "655.35 s)", need, who, at, why);               // [beyond T= range]
+    return 0;
 }
 
 /* ==== entry ==== */
@@ -1329,8 +1381,9 @@ int gen_job(const cell_t *c, const frames_t *fr, const gen_opts_t *o,
     gen_w_init(&w, NULL, 0);
     g->w = &w;
     g->dry = 1;
+    g->need.d = -1.0;
     emit_body(g);
-    if (g->bad)
+    if (g->bad || check_waits(g) != 0)
         goto done;
     /* a copy and its original carry one configuration (SET copies it) */
     for (int i = 0; i < g->npv; i++) {

@@ -90,7 +90,7 @@ static int t_defaults(void)
     CHECK(strcmp(cell.handshake, "default") == 0);
     CHECK(cell.approach == 100.0 && cell.clear == 50.0 && cell.lift == 80.0);
     CHECK(cell.vj == 25.0 && cell.v_fast == 500.0 && cell.v_slow == 100.0 && cell.pl == 0);
-    CHECK(cell.wait_timeout == 10.0 && cell.p_first == 0 && cell.p_max == 127);
+    CHECK(cell.wait_timeout == 0.0 && cell.p_first == 0 && cell.p_max == 127);
     CHECK(cell.nobstacles == 5 && strcmp(cell.obstacles[0].name, "upper_beam") == 0);
     CHECK(cell.obstacles[0].size[0] == 3000.0 && cell.obstacles[0].pose[2] == 1500.0);
     /* path NULL: defaults only */

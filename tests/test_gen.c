@@ -597,6 +597,7 @@ static int test_structure_default(void)
     c.pallet_cols = 2;
     c.pallet_pitch[0] = 50;
     c.pallet_pitch[1] = 60;
+    c.wait_timeout = 10;                          /* one T= for every WAIT */
     CHECK(run(&c, &x.fr, &d, &len) == 0);
     CHECK(check_text(len) == 0);
     CHECK(strstr(job, "\r\n///DATE 2026/12/12 10:30\r\n") != NULL);
@@ -606,7 +607,9 @@ static int test_structure_default(void)
     int waits = 0;
     for (const char *q = job; (q = strstr(q, "\r\nWAIT IN#(")) != NULL; q += 2) {
         int n;
-        CHECK(sscanf(q + 2, "WAIT IN#(%d)=ON T=10.00\r\n", &n) == 1);
+        char tt[16] = "";
+        CHECK(sscanf(q + 2, "WAIT IN#(%d)=ON T=%15[0-9.]\r\n", &n, tt) == 2);
+        CHECK(strcmp(tt, "10.00") == 0);
         const char *e = strstr(q + 2, "\r\n");
         int al = 0, m = 0;
         char tail[8] = "";
