@@ -444,8 +444,8 @@ static int rest_on_plane(emu_part_t *pt, const xform_t *s, double h,
 }
 
 /* Pallet: capacity, footprint of the pattern and stacking on earlier parts.
- * The slots are given by pitch vectors in A; they are turned into the
- * pallet frame to bound the pattern. An earlier part supports the new one
+ * The pitches run along the pallet frame's own axes (row x, column y), so
+ * the slot origins bound the pattern directly in that frame. An earlier part supports the new one
  * when their footprints overlap by more than the tolerance: its top is then
  * the support height (the next layer). */
 static int rest_on_pallet(emu_part_t *pt, double *gap, emu_fault_t *f, int *fault)
@@ -458,9 +458,8 @@ static int rest_on_pallet(emu_part_t *pt, double *gap, emu_fault_t *f, int *faul
     double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
     int nr = c->pallet_rows > 1 ? c->pallet_rows : 1, nc = c->pallet_cols > 1 ? c->pallet_cols : 1;
     for (int k = 0; k < 4; k++) {
-        vec3_t o = vm_v3(((k & 1) ? nr - 1 : 0) * c->pallet_pitch[0],
+        vec3_t q = vm_v3(((k & 1) ? nr - 1 : 0) * c->pallet_pitch[0],
                          ((k & 2) ? nc - 1 : 0) * c->pallet_pitch[1], 0);
-        vec3_t q = vm_mat3_apply(&pinv.r, o);
         x0 = fmin(x0, q.x); x1 = fmax(x1, q.x);
         y0 = fmin(y0, q.y); y1 = fmax(y1, q.y);
     }

@@ -862,6 +862,15 @@ static void check_part(val_t *v, const cell_t *c)
         verr(v, "part.batch", "%d parts do not fit the pallet (%d x %d x %d places)", c->batch,
              c->pallet_rows, c->pallet_cols, c->pallet_layers);
     pose_ok(v, "pallet.pitch", c->pallet_pitch);
+    /* the pitches run along the pallet frame's own axes: a dimension with
+     * more than one place needs a step, or every slot is the same */
+    static const char *const dim[3] = { "rows", "cols", "layers" };
+    static const char *const axis[3] = { "x", "y", "z" };
+    const int cnt[3] = { c->pallet_rows, c->pallet_cols, c->pallet_layers };
+    for (int j = 0; j < 3 && v->cross; j++)
+        if (cnt[j] > 1 && c->pallet_pitch[j] == 0.0)
+            verr(v, "pallet.pitch", "pitch[%d] is 0 but pallet.%s is %d (the step along the "
+                 "pallet frame's %s)", j, dim[j], cnt[j], axis[j]);
 }
 
 /* Process parameters: job name characters, comment, speeds, P range. */

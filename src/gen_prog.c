@@ -16,7 +16,7 @@
 #include <stdlib.h>   /* calloc, free */
 #include <string.h>   /* memset, strcmp */
 
-#include "press_time.h" /* press_wait_time, press_wait_timeout, press_wait_explain */
+#include "press_time.h" /* press_wait_time, press_wait_timeout, press_wait_explain, press_depth */
 #include "robot.h"    /* robot_ik_nearest, robot_conf */
 
 #define GEN_MAX_WAITS 2048         /* WAITs with an alarm block in one job */
@@ -80,6 +80,7 @@ typedef struct {
     int multi;                     /* batch > 1: scratch variables */
     int paper;                     /* process.handshake paper */
     xform_t a_r, a_p, tool_inv;
+    xform_t pal;                   /* pallet.pose in A: the pitches run along its axes */
     mat3_t r_ra;                   /* rotation A -> R */
     vec3_t yp, zp, za;             /* press y, press z, assembly z in R */
     xform_t tcp;                   /* TCP at the current visit (R) */
@@ -790,10 +791,12 @@ static void plan_vars(gen_t *g)
         for (int j = 0; j < 3; j++) {
             if (cnt[j] <= 1)
                 continue;
-            vec3_t pa = V0;
-            if (j == 0) pa.x = c->pallet_pitch[0];
-            if (j == 1) pa.y = c->pallet_pitch[1];
-            if (j == 2) pa.z = c->pallet_pitch[2];
+            /* the pitch along the pallet frame's axis j, turned into R */
+            vec3_t pp = V0;
+            if (j == 0) pp.x = c->pallet_pitch[0];
+            if (j == 1) pp.y = c->pallet_pitch[1];
+            if (j == 2) pp.z = c->pallet_pitch[2];
+            vec3_t pa = vm_mat3_apply(&g->pal.r, pp);
             vec3_t pr = vm_mat3_apply(&g->r_ra, pa);
             g->p_dim[j] = pv_offset(g, pr, "pallet pitch");
             if (j != last && g->p_dim[j] >= 0)
@@ -810,6 +813,149 @@ static void plan_vars(gen_t *g)
     for (int s = 0; s < g->nsteps; s++)
         if (g->steps[s].kind == GEN_BEND && g->st[s].paper)
             g->st[s].copy = pv_copy(g, g->st[s].p1, "A pose (copy)");
+}
+
+/* ==== the formed part on the pallet ==== */
+
+#define GEN_PART_PTS (4 * (CELL_MAX_BENDS + 2))
+
+/* Corner points of the part's flanges (both faces) in A, with each point's
+ * distance along the flat blank (part x) that tells the flanges apart. */
+typedef struct {
+    vec3_t p[GEN_PART_PTS];
+    double sx[GEN_PART_PTS];
+    int n;
+} part_pts_t;
+
+/* Apply x to every point. */
+static void pts_move(part_pts_t *pp, const xform_t *x)
+{
+    for (int i = 0; i < pp->n; i++)
+        pp->p[i] = vm_xf_apply(x, pp->p[i]);
+}
+
+/* Form bend k of the part lying at step s (doc/conventions.md "Part
+ * model"): in the forming frame, the robot-side flange (press y > 0) by
+ * Trans(0,0,-d) Rx(+phi), the far one by Trans(0,0,-d) Rx(-phi). The
+ * flanges are told apart by their side of the bend line on the blank. */
+static void pts_form(const gen_t *g, int s, part_pts_t *pp, int k)
+{
+    const cell_t *c = g->c;
+    double phi = (180.0 - c->bends[k].angle) / 2.0;
+    if (!(phi > 0.0))
+        return;
+    double d = press_depth(c, c->bends[k].angle);
+    double xb = c->bends[k].pos - c->blank[0] / 2.0;
+    xform_t af;
+    a_in_forming(g, s, &af);
+    xform_t ifr = vm_xf_inv(&af);
+    double ylow = 0.0;
+    int nlow = 0;
+    for (int i = 0; i < pp->n; i++)
+        if (pp->sx[i] < xb) {
+            ylow += vm_xf_apply(&ifr, pp->p[i]).y;
+            nlow++;
+        }
+    double sgn_low = nlow > 0 && ylow / nlow > 0.0 ? 1.0 : -1.0;
+    for (int i = 0; i < pp->n; i++) {
+        double sg = pp->sx[i] < xb ? sgn_low : -sgn_low;
+        xform_t m = vm_xf_identity();
+        m.r = vm_rotx(sg * phi * VM_DEG);
+        m.p = vm_v3(0.0, 0.0, -d);
+        vec3_t q = vm_xf_apply(&m, vm_xf_apply(&ifr, pp->p[i]));
+        pp->p[i] = vm_xf_apply(&af, q);
+    }
+}
+
+/* The formed part's extent along the pallet frame's x, y, z when step_N
+ * puts it down: the blank taken from the stack (lying in the stack frame)
+ * at the pick, released and formed at every A pose, taken again at B, at
+ * G and by a grasp in the press, carried to the place (every pose in A). */
+static void place_extent(const gen_t *g, double ext[3])
+{
+    const cell_t *c = g->c;
+    part_pts_t pp;
+    double xs[CELL_MAX_BENDS + 2];
+    int nx = 0;
+    xs[nx++] = -c->blank[0] / 2.0;
+    for (int k = 0; k < c->nbends; k++)
+        xs[nx++] = c->bends[k].pos - c->blank[0] / 2.0;
+    xs[nx++] = c->blank[0] / 2.0;
+    pp.n = 0;
+    for (int i = 0; i < nx; i++)
+        for (int k = 0; k < 4; k++) {
+            pp.p[pp.n] = vm_v3(xs[i], (k & 1 ? 0.5 : -0.5) * c->blank[1], k & 2 ? c->thickness : 0.0);
+            pp.sx[pp.n++] = xs[i];
+        }
+    /* the first sheet on top of the stack (the picks go down with it) */
+    xform_t stk = vm_xf_from_pose(c->stack.v), up = vm_xf_identity();
+    up.p.z = (c->stack_count - 1) * c->thickness;
+    xform_t world = vm_xf_mul(&stk, &up);
+    pts_move(&pp, &world);
+    for (int s = 0; s < g->nsteps; s++) {
+        const stp_t *st = &g->st[s];
+        xform_t t1 = vm_xf_mul(&g->a_r, &st->t1), t2 = vm_xf_mul(&g->a_r, &st->t2);
+        xform_t i1 = vm_xf_inv(&t1), i2 = vm_xf_inv(&t2);
+        switch (g->steps[s].kind) {
+        case GEN_PICK:
+            pts_move(&pp, &i1);                          /* now in the TCP frame */
+            break;
+        case GEN_BEND:
+            if (st->grasp)                               /* lying in the press: grip */
+                pts_move(&pp, &i1);
+            pts_move(&pp, &t1);                          /* released on the die */
+            if (st->bend >= 0)
+                pts_form(g, s, &pp, st->bend);
+            if (g->steps[s].f2)
+                pts_move(&pp, &i2);                      /* taken at B */
+            break;
+        case GEN_REGRASP:
+            pts_move(&pp, &t1);
+            pts_move(&pp, &i2);
+            break;
+        case GEN_FREE:
+            break;
+        case GEN_PLACE: {
+            xform_t ip = vm_xf_inv(&g->pal), x = vm_xf_mul(&ip, &t1);
+            pts_move(&pp, &x);                           /* in the pallet frame */
+            break;
+        }
+        }
+    }
+    for (int j = 0; j < 3; j++) {
+        double lo = INFINITY, hi = -INFINITY;
+        for (int i = 0; i < pp.n; i++) {
+            double v = j == 0 ? pp.p[i].x : j == 1 ? pp.p[i].y : pp.p[i].z;
+            lo = fmin(lo, v);
+            hi = fmax(hi, v);
+        }
+        ext[j] = hi - lo;
+    }
+}
+
+/* Every pallet dimension with more than one place steps at least the
+ * formed part's extent along its axis, or the parts would overlap. */
+static int check_pitch(gen_t *g)
+{
+    const cell_t *c = g->c;
+    static const char *const dim[3] = { "rows", "cols", "layers" };
+    static const char *const axis[3] = { "x", "y", "z" };
+    const int cnt[3] = { c->pallet_rows, c->pallet_cols, c->pallet_layers };
+    if (cnt[0] <= 1 && cnt[1] <= 1 && cnt[2] <= 1)
+        return 0;
+    double ext[3];
+    place_extent(g, ext);
+    const frame_t *f = g->steps[g->nsteps - 1].f1;
+    int bad = 0;
+    for (int j = 0; j < 3; j++)
+        if (cnt[j] > 1 && fabs(c->pallet_pitch[j]) < ext[j] - 1e-6)
+            bad |= diag_error(g->d, g->file, f->line, f->col,
+                              "%s: pallet.pitch[%d] = %g mm (%s, along the pallet's %s) is smaller "
+                              "than the formed part's extent of %.1f mm along the pallet's %s",
+                              f->raw, j, c->pallet_pitch[j], dim[j], axis[j], ext[j], axis[j]);
+    if (bad)
+        g->bad = 1;
+    return bad ? -1 : 0;
 }
 
 /* ==== body ==== */
@@ -1211,7 +1357,8 @@ static int check_cell(gen_t *g)
     if (c->pl < 0 || c->pl > 8)
         bad |= diag_error(d, f, 0, 0, "process.pl %d is outside 0..8", c->pl);
     if (!(c->wait_timeout == 0.0 || (c->wait_timeout >= 0.01 && c->wait_timeout <= 655.35)))
-        bad |= diag_error(d, f, 0, 0, "process.wait_timeout %g: T= must be in 0.01..655.35", c->wait_timeout);
+        bad |= diag_error(d, f, 0, 0, "process.wait_timeout %g: T= must be in 0.01..655.35 (or 0: from the press model)",
+                          c->wait_timeout);
     if (!(c->release_time >= 0.0 && c->release_time <= 655.35))
         bad |= diag_error(d, f, 0, 0, "gripper.release_time %g: T= must be in 0.01..655.35", c->release_time);
     if (!(c->paper_beam_wait >= 0.0 && c->paper_beam_wait <= 655.35))
@@ -1290,6 +1437,7 @@ static void setup_frames(gen_t *g)
     const cell_t *c = g->c;
     g->a_r = vm_xf_from_pose(c->base.v);
     g->a_p = vm_xf_from_pose(c->press_frame.v);
+    g->pal = vm_xf_from_pose(c->pallet.v);
     xform_t tool = vm_xf_from_pose(c->tool);
     g->tool_inv = vm_xf_inv(&tool);
     g->r_ra = vm_mat3_transpose(&g->a_r.r);
@@ -1368,7 +1516,7 @@ int gen_job(const cell_t *c, const frames_t *fr, const gen_opts_t *o,
     if (g->bad)
         goto done;
     plan_vars(g);
-    if (g->bad)
+    if (g->bad || check_pitch(g) != 0)
         goto done;
     if (g->next - 1 > c->p_max) {
         diag_error(d, g->file, 0, 0,

@@ -112,12 +112,13 @@ L="$B/tests/tool_jbilint"
 ok "lint: default job" "$L" "$T/a.jbi"
 ok "lint: -o - job" "$L" "$T/dash.jbi"
 ok "lint: paper handshake job" "$L" --paper "$T/p.jbi"
-# the paper sample with a pallet pattern and a larger batch
+# the paper sample with a pallet pattern and a larger batch (layers one
+# channel height apart: the formed part is 100 mm tall)
 python3 - samples/paper/frames.json "$T/pal.json" <<'PY'
 import json, sys
 d = json.load(open(sys.argv[1]))
 d["cell"]["part"]["batch"] = 6
-d["cell"].setdefault("pallet", {}).update({"rows": 1, "cols": 2, "layers": 3, "pitch": [0, 400, 2]})
+d["cell"].setdefault("pallet", {}).update({"rows": 1, "cols": 2, "layers": 3, "pitch": [0, 400, 100]})
 json.dump(d, open(sys.argv[2], "w"))
 PY
 "$C" --date "2026/12/12 10:30" "$T/pal.json" > "$T/pal.jbi" 2> "$T/pal.err"

@@ -278,7 +278,7 @@ static int t_signals(void)
  * stack.count; the locations follow the file that gave the key last. */
 static int t_two_sources(void)
 {
-    static const char emb[] = "{\"part\": {\"batch\": 20}, \"pallet\": {\"rows\": 20}}";
+    static const char emb[] = "{\"part\": {\"batch\": 20}, \"pallet\": {\"rows\": 20, \"pitch\": [700, 400, 0]}}";
     static const char file[] = "{\"stack\": {\"count\": 15}}";
     static const char fix[] = "{\"stack\": {\"count\": 30}}";
     diag_t d;

@@ -597,6 +597,8 @@ static int test_structure_default(void)
     c.pallet_cols = 2;
     c.pallet_pitch[0] = 50;
     c.pallet_pitch[1] = 60;
+    c.blank[0] = 40;                              /* a part that fits the 50 x 60 slots */
+    c.blank[1] = 30;
     c.wait_timeout = 10;                          /* one T= for every WAIT */
     CHECK(run(&c, &x.fr, &d, &len) == 0);
     CHECK(check_text(len) == 0);
@@ -652,7 +654,7 @@ static int test_determinism(void)
     paper_frames(&x);
     c.batch = 3;
     c.pallet_layers = 3;
-    c.pallet_pitch[2] = 10;
+    c.pallet_pitch[2] = 200;                      /* above the part tilted by B */
     CHECK(run(&c, &x.fr, &d, &l1) == 0);
     char *first = malloc(l1 + 1);
     CHECK(first != NULL);
@@ -680,6 +682,7 @@ static int test_batch_reach(void)
     c.stack_count = 60;
     c.thickness = 20.0;                            /* part 60 is 1180 mm lower */
     c.pallet_layers = 60;
+    c.pallet_pitch[2] = 20;                        /* one part thickness per layer */
     CHECK(run(&c, &x.fr, &d, &len) == -1);
     int found = 0;
     for (int i = 0; i < d.n; i++)
