@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "emu_press.h"
+#include "press_time.h"
 #include "test.h"
 
 /* The test cell: numbers chosen so that the phase times are easy to check
@@ -75,6 +76,45 @@ static int test_stroke_time(void)
     CHECK_NEAR(s.total, 2.15 + 0.8 + 0.3 + 1.04, 1e-12);
     CHECK_NEAR(press_depth(&c, 180), 0.0, 0);
     CHECK_NEAR(press_depth(&c, 120), 8 * tan(30 * VM_DEG), 1e-12);
+    return 0;
+}
+
+/* The waits the generator times (press_time.h) on a slow press: the
+ * modelled durations, the timeouts with their margin, and the ram ticked
+ * through a stroke reaching each event after exactly that long. */
+static int test_wait_times(void)
+{
+    cell_t c;
+    mkcell(&c);
+    c.work_speed = 0.5;
+    CHECK_NEAR(press_wait_time(&c, PRESS_WAIT_CLAMPED, 90), 1.15 + 20.0, 1e-12);
+    CHECK_NEAR(press_wait_time(&c, PRESS_WAIT_END_BEND, 90), 16.0, 1e-12);
+    CHECK_NEAR(press_wait_time(&c, PRESS_WAIT_UDP, 90), 0.3 + 156.0 / 150.0, 1e-12);
+    CHECK_NEAR(press_wait_time(&c, PRESS_WAIT_GAUGE, 90), 1.0, 0);
+    CHECK_NEAR(press_wait_time(&c, PRESS_WAIT_VACUUM, 90), 0.3, 0);
+    CHECK_NEAR(press_wait_timeout(21.15), 32.73, 1e-9);       /* 1.5 D + 1, up to 0.01 */
+    CHECK_NEAR(press_wait_timeout(0.3), 1.45, 1e-9);
+    CHECK_NEAR(press_wait_timeout(16.0), 25.0, 1e-9);
+    char b[200];
+    const char *who;
+    press_wait_explain(&c, PRESS_WAIT_CLAMPED, 90, &who, b, sizeof b);
+    CHECK(strcmp(who, "the press") == 0);
+    CHECK(strcmp(b, "from beam down to the clamping point (138.0 mm at press.fast_speed 120 mm/s, "
+                    "10.0 mm at press.work_speed 0.5 mm/s)") == 0);
+    /* the press model itself: beam down at t = 0, resets held */
+    emu_press_t p;
+    emu_press_init(&p, &c);
+    emu_fault_t f;
+    emu_press_cmd_t o = { .beam_down = 1, .reset_cp = 1, .reset_eob = 1 };
+    double t = 0;
+    CHECK(run(&p, &o, NULL, &t, 60.0, 0.004, &f) == 0);
+    CHECK(p.state == EMU_PRESS_UDP && p.formed == 1);
+    CHECK_NEAR(p.t_ev[EMU_PEV_CP] - p.t_ev[EMU_PEV_START],
+               press_wait_time(&c, PRESS_WAIT_CLAMPED, 90), 1e-9);
+    CHECK_NEAR(p.t_ev[EMU_PEV_EOB] - p.t_ev[EMU_PEV_FORM],
+               press_wait_time(&c, PRESS_WAIT_END_BEND, 90), 1e-9);
+    CHECK_NEAR(p.t_ev[EMU_PEV_UDP] - p.t_ev[EMU_PEV_EOB], press_wait_time(&c, PRESS_WAIT_UDP, 90),
+               1e-9);
     return 0;
 }
 
@@ -417,6 +457,7 @@ static int test_no_part(void)
 int main(void)
 {
     RUN(test_stroke_time);
+    RUN(test_wait_times);
     RUN(test_full_stroke);
     RUN(test_odd_dt);
     RUN(test_event_steps);
