@@ -104,7 +104,7 @@ typedef struct {
     cell_pose_t regrasp;       /* top face of the re-grasp station */
     cell_pose_t pallet;        /* top face of the output pallet */
     int pallet_rows, pallet_cols, pallet_layers;
-    double pallet_pitch[3];    /* row (x), column (y), layer (z) steps in A */
+    double pallet_pitch[3];    /* row, column, layer steps along the pallet frame's x, y, z */
 
     /* process */
     char job[16];              /* job name */
@@ -117,7 +117,7 @@ typedef struct {
     double v_fast;             /* MOVL speed in free space, mm/s */
     double v_slow;             /* MOVL speed near the press/part, mm/s */
     int pl;                    /* PL of via moves */
-    double wait_timeout;       /* T= of every handshake WAIT */
+    double wait_timeout;       /* T= of every handshake WAIT; 0: each from the press model */
     int p_first;               /* first P variable number used */
     int p_max;                 /* highest P variable number allowed */
     /* generator process extras (doc/generator.md); 0 selects the default */
