@@ -223,7 +223,7 @@ void cell_defaults(cell_t *c)
     c->v_fast = 500.0;
     c->v_slow = 100.0;
     c->pl = 0;
-    c->wait_timeout = 10.0;
+    c->wait_timeout = 0.0;       /* 0: each WAIT from the press model */
     c->p_first = 0;
     c->p_max = 127;
 }
@@ -887,6 +887,15 @@ static void check_part(val_t *v, const cell_t *c)
         verr(v, "part.batch", "%d parts do not fit the pallet (%d x %d x %d places)", c->batch,
              c->pallet_rows, c->pallet_cols, c->pallet_layers);
     pose_ok(v, "pallet.pitch", c->pallet_pitch);
+    /* the pitches run along the pallet frame's own axes: a dimension with
+     * more than one place needs a step, or every slot is the same */
+    static const char *const dim[3] = { "rows", "cols", "layers" };
+    static const char *const axis[3] = { "x", "y", "z" };
+    const int cnt[3] = { c->pallet_rows, c->pallet_cols, c->pallet_layers };
+    for (int j = 0; j < 3 && v->cross; j++)
+        if (cnt[j] > 1 && c->pallet_pitch[j] == 0.0)
+            verr(v, "pallet.pitch", "pitch[%d] is 0 but pallet.%s is %d (the step along the "
+                 "pallet frame's %s)", j, dim[j], cnt[j], axis[j]);
 }
 
 /* Process parameters: job name characters, comment, speeds, P range. */
@@ -928,8 +937,9 @@ static void check_process(val_t *v, const cell_t *c)
         verr(v, "process.v_slow", "%g is outside 0.1..1500 mm/s", c->v_slow);
     if (c->pl < 0 || c->pl > 8)
         verr(v, "process.pl", "%d is outside 0..8", c->pl);
-    if (!(c->wait_timeout >= 0.01 && c->wait_timeout <= 655.35))
-        verr(v, "process.wait_timeout", "%g is outside [0.01, 655.35] s", c->wait_timeout);
+    if (!(c->wait_timeout == 0.0 || (c->wait_timeout >= 0.01 && c->wait_timeout <= 655.35)))
+        verr(v, "process.wait_timeout", "%g is outside [0.01, 655.35] s (0: from the press model)",
+             c->wait_timeout);
     if (c->p_first < 0)
         verr(v, "process.p_first", "must be >= 0 (got %d)", c->p_first);
     if (c->p_max > 9999)

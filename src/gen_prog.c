@@ -16,6 +16,7 @@
 #include <stdlib.h>   /* calloc, free */
 #include <string.h>   /* memset, strcmp */
 
+#include "press_time.h" /* press_wait_time, press_wait_timeout, press_wait_explain, press_depth */
 #include "robot.h"    /* robot_ik_nearest, robot_conf */
 
 #define GEN_MAX_WAITS 2048         /* WAITs with an alarm block in one job */
@@ -61,6 +62,9 @@ typedef struct {
 
 typedef struct { int step; int sig; const char *name; } wait_t;
 
+/* The longest modelled wait of the job (checked against process.wait_timeout). */
+typedef struct { double d; int step; press_wait_t kind; double angle; } wait_need_t;
+
 typedef struct {
     const cell_t *c;
     const gen_opts_t *o;
@@ -77,6 +81,7 @@ typedef struct {
     int paper;                     /* process.handshake paper */
     int pz_hint;                   /* no A pose on a line: try press z + pbh */
     xform_t a_r, a_p, tool_inv;
+    xform_t pal;                   /* pallet.pose in A: the pitches run along its axes */
     mat3_t r_ra;                   /* rotation A -> R */
     vec3_t yp, zp, za;             /* press y, press z, assembly z in R */
     xform_t tcp;                   /* TCP at the current visit (R) */
@@ -87,6 +92,7 @@ typedef struct {
     gen_w_t *w;
     wait_t waits[GEN_MAX_WAITS];
     int nwaits;
+    wait_need_t need;              /* longest modelled WAIT (d < 0: none yet) */
     int vdec;                      /* decimals of V= (1; 2 in paper mode) */
 } gen_t;
 
@@ -411,8 +417,30 @@ static void timer(gen_t *g, double t)
     gen_w_line(g->w, "TIMER T=%s", num(b, sizeof b, r < 0.01 ? 0.01 : r, 2));
 }
 
+/* The T= of a WAIT at step s for kind (doc/generator.md 5.6): the modelled
+ * duration (src/press_time.c) of what it waits for, with the margin, or
+ * process.wait_timeout when the cell gives one. The first pass keeps the
+ * longest duration for the check against process.wait_timeout. */
+static double wait_time_for(gen_t *g, int s, press_wait_t kind)
+{
+    const cell_t *c = g->c;
+    int b = g->st[s].bend;
+    double angle = b >= 0 ? c->bends[b].angle : 180.0;
+    double d = press_wait_time(c, kind, angle);
+    if (g->dry && g->part == 0 && d > g->need.d) {
+        g->need.d = d;
+        g->need.step = s;
+        g->need.kind = kind;
+        g->need.angle = angle;
+    }
+    if (c->wait_timeout > 0.0)
+        return c->wait_timeout;
+    double t = press_wait_timeout(d);
+    return t > 655.35 ? 655.35 : t;
+}
+
 /* WAIT on an input with the timeout, then the alarm jump (DESIGN 6.2). */
-static void wait_in(gen_t *g, int s, const cell_sig_t *sig, const char *name)
+static void wait_in(gen_t *g, int s, const cell_sig_t *sig, const char *name, press_wait_t kind)
 {
     char t[32];
     int k = g->nwaits;
@@ -428,7 +456,7 @@ static void wait_in(gen_t *g, int s, const cell_sig_t *sig, const char *name)
         g->waits[k].name = name;
         g->nwaits++;
     }
-    num(t, sizeof t, g->c->wait_timeout, 2);
+    num(t, sizeof t, wait_time_for(g, s, kind), 2);
     gen_w_line(g->w, "*WT%03d", k + 1);
     gen_w_line(g->w, "WAIT IN#(%d)=ON T=%s", sig->n, t);
     gen_w_line(g->w, "JUMP *AL%03d IF IN#(%d)=OFF", k + 1, sig->n);
@@ -780,10 +808,12 @@ static void plan_vars(gen_t *g)
         for (int j = 0; j < 3; j++) {
             if (cnt[j] <= 1)
                 continue;
-            vec3_t pa = V0;
-            if (j == 0) pa.x = c->pallet_pitch[0];
-            if (j == 1) pa.y = c->pallet_pitch[1];
-            if (j == 2) pa.z = c->pallet_pitch[2];
+            /* the pitch along the pallet frame's axis j, turned into R */
+            vec3_t pp = V0;
+            if (j == 0) pp.x = c->pallet_pitch[0];
+            if (j == 1) pp.y = c->pallet_pitch[1];
+            if (j == 2) pp.z = c->pallet_pitch[2];
+            vec3_t pa = vm_mat3_apply(&g->pal.r, pp);
             vec3_t pr = vm_mat3_apply(&g->r_ra, pa);
             g->p_dim[j] = pv_offset(g, pr, "pallet pitch");
             if (j != last && g->p_dim[j] >= 0)
@@ -802,6 +832,149 @@ static void plan_vars(gen_t *g)
             g->st[s].copy = pv_copy(g, g->st[s].p1, "A pose (copy)");
 }
 
+/* ==== the formed part on the pallet ==== */
+
+#define GEN_PART_PTS (4 * (CELL_MAX_BENDS + 2))
+
+/* Corner points of the part's flanges (both faces) in A, with each point's
+ * distance along the flat blank (part x) that tells the flanges apart. */
+typedef struct {
+    vec3_t p[GEN_PART_PTS];
+    double sx[GEN_PART_PTS];
+    int n;
+} part_pts_t;
+
+/* Apply x to every point. */
+static void pts_move(part_pts_t *pp, const xform_t *x)
+{
+    for (int i = 0; i < pp->n; i++)
+        pp->p[i] = vm_xf_apply(x, pp->p[i]);
+}
+
+/* Form bend k of the part lying at step s (doc/conventions.md "Part
+ * model"): in the forming frame, the robot-side flange (press y > 0) by
+ * Trans(0,0,-d) Rx(+phi), the far one by Trans(0,0,-d) Rx(-phi). The
+ * flanges are told apart by their side of the bend line on the blank. */
+static void pts_form(const gen_t *g, int s, part_pts_t *pp, int k)
+{
+    const cell_t *c = g->c;
+    double phi = (180.0 - c->bends[k].angle) / 2.0;
+    if (!(phi > 0.0))
+        return;
+    double d = press_depth(c, c->bends[k].angle);
+    double xb = c->bends[k].pos - c->blank[0] / 2.0;
+    xform_t af;
+    a_in_forming(g, s, &af);
+    xform_t ifr = vm_xf_inv(&af);
+    double ylow = 0.0;
+    int nlow = 0;
+    for (int i = 0; i < pp->n; i++)
+        if (pp->sx[i] < xb) {
+            ylow += vm_xf_apply(&ifr, pp->p[i]).y;
+            nlow++;
+        }
+    double sgn_low = nlow > 0 && ylow / nlow > 0.0 ? 1.0 : -1.0;
+    for (int i = 0; i < pp->n; i++) {
+        double sg = pp->sx[i] < xb ? sgn_low : -sgn_low;
+        xform_t m = vm_xf_identity();
+        m.r = vm_rotx(sg * phi * VM_DEG);
+        m.p = vm_v3(0.0, 0.0, -d);
+        vec3_t q = vm_xf_apply(&m, vm_xf_apply(&ifr, pp->p[i]));
+        pp->p[i] = vm_xf_apply(&af, q);
+    }
+}
+
+/* The formed part's extent along the pallet frame's x, y, z when step_N
+ * puts it down: the blank taken from the stack (lying in the stack frame)
+ * at the pick, released and formed at every A pose, taken again at B, at
+ * G and by a grasp in the press, carried to the place (every pose in A). */
+static void place_extent(const gen_t *g, double ext[3])
+{
+    const cell_t *c = g->c;
+    part_pts_t pp;
+    double xs[CELL_MAX_BENDS + 2];
+    int nx = 0;
+    xs[nx++] = -c->blank[0] / 2.0;
+    for (int k = 0; k < c->nbends; k++)
+        xs[nx++] = c->bends[k].pos - c->blank[0] / 2.0;
+    xs[nx++] = c->blank[0] / 2.0;
+    pp.n = 0;
+    for (int i = 0; i < nx; i++)
+        for (int k = 0; k < 4; k++) {
+            pp.p[pp.n] = vm_v3(xs[i], (k & 1 ? 0.5 : -0.5) * c->blank[1], k & 2 ? c->thickness : 0.0);
+            pp.sx[pp.n++] = xs[i];
+        }
+    /* the first sheet on top of the stack (the picks go down with it) */
+    xform_t stk = vm_xf_from_pose(c->stack.v), up = vm_xf_identity();
+    up.p.z = (c->stack_count - 1) * c->thickness;
+    xform_t world = vm_xf_mul(&stk, &up);
+    pts_move(&pp, &world);
+    for (int s = 0; s < g->nsteps; s++) {
+        const stp_t *st = &g->st[s];
+        xform_t t1 = vm_xf_mul(&g->a_r, &st->t1), t2 = vm_xf_mul(&g->a_r, &st->t2);
+        xform_t i1 = vm_xf_inv(&t1), i2 = vm_xf_inv(&t2);
+        switch (g->steps[s].kind) {
+        case GEN_PICK:
+            pts_move(&pp, &i1);                          /* now in the TCP frame */
+            break;
+        case GEN_BEND:
+            if (st->grasp)                               /* lying in the press: grip */
+                pts_move(&pp, &i1);
+            pts_move(&pp, &t1);                          /* released on the die */
+            if (st->bend >= 0)
+                pts_form(g, s, &pp, st->bend);
+            if (g->steps[s].f2)
+                pts_move(&pp, &i2);                      /* taken at B */
+            break;
+        case GEN_REGRASP:
+            pts_move(&pp, &t1);
+            pts_move(&pp, &i2);
+            break;
+        case GEN_FREE:
+            break;
+        case GEN_PLACE: {
+            xform_t ip = vm_xf_inv(&g->pal), x = vm_xf_mul(&ip, &t1);
+            pts_move(&pp, &x);                           /* in the pallet frame */
+            break;
+        }
+        }
+    }
+    for (int j = 0; j < 3; j++) {
+        double lo = INFINITY, hi = -INFINITY;
+        for (int i = 0; i < pp.n; i++) {
+            double v = j == 0 ? pp.p[i].x : j == 1 ? pp.p[i].y : pp.p[i].z;
+            lo = fmin(lo, v);
+            hi = fmax(hi, v);
+        }
+        ext[j] = hi - lo;
+    }
+}
+
+/* Every pallet dimension with more than one place steps at least the
+ * formed part's extent along its axis, or the parts would overlap. */
+static int check_pitch(gen_t *g)
+{
+    const cell_t *c = g->c;
+    static const char *const dim[3] = { "rows", "cols", "layers" };
+    static const char *const axis[3] = { "x", "y", "z" };
+    const int cnt[3] = { c->pallet_rows, c->pallet_cols, c->pallet_layers };
+    if (cnt[0] <= 1 && cnt[1] <= 1 && cnt[2] <= 1)
+        return 0;
+    double ext[3];
+    place_extent(g, ext);
+    const frame_t *f = g->steps[g->nsteps - 1].f1;
+    int bad = 0;
+    for (int j = 0; j < 3; j++)
+        if (cnt[j] > 1 && fabs(c->pallet_pitch[j]) < ext[j] - 1e-6)
+            bad |= diag_error(g->d, g->file, f->line, f->col,
+                              "%s: pallet.pitch[%d] = %g mm (%s, along the pallet's %s) is smaller "
+                              "than the formed part's extent of %.1f mm along the pallet's %s",
+                              f->raw, j, c->pallet_pitch[j], dim[j], axis[j], ext[j], axis[j]);
+    if (bad)
+        g->bad = 1;
+    return bad ? -1 : 0;
+}
+
 /* ==== body ==== */
 
 /* step_1: pick from the stack, one thickness lower per part. */
@@ -816,7 +989,7 @@ static void emit_pick(gen_t *g, int s)
     movj(g, pka, sh, 1);
     movl(g, pk, sh, c->v_slow);
     dout(g, &c->sig_gripper, 1);
-    wait_in(g, s, &c->sig_vacuum_ok, "VACUUM_OK");
+    wait_in(g, s, &c->sig_vacuum_ok, "VACUUM_OK", PRESS_WAIT_VACUUM);
     movl(g, pka, sh, c->v_slow);
     if (g->multi) {
         gen_w_line(g->w, "SUB %s %s", pref(g, a, sizeof a, pk), pref(g, b, sizeof b, g->p_inc));
@@ -834,7 +1007,7 @@ static void emit_bend_end(gen_t *g, int s)
      * wait for the upper dead point before moving the part */
     dout(g, &c->sig_beam_down, 0);
     dout(g, &c->sig_reset_eob, 1);
-    wait_in(g, s, &c->sig_udp, "UDP");
+    wait_in(g, s, &c->sig_udp, "UDP", PRESS_WAIT_UDP);
     /* the resets are levels: clear them for the next stroke */
     dout(g, &c->sig_reset_cp, 0);
     dout(g, &c->sig_reset_eob, 0);
@@ -857,13 +1030,13 @@ static void emit_bend_mid(gen_t *g, int s)
     movl(g, st->clr, V0, c->v_slow);
     dout(g, &c->sig_reset_cp, 1);
     /* 4. the ram holds at depth d (end_bend) until reset_eob */
-    wait_in(g, s, &c->sig_end_bend, "END_BEND");
+    wait_in(g, s, &c->sig_end_bend, "END_BEND", PRESS_WAIT_END_BEND);
     /* 5. go to B along the tool axis, grip, wait for the vacuum */
     if (g->steps[s].f2) {
         movl(g, st->bapp, V0, c->v_slow);
         movl(g, st->p2, V0, c->v_slow);
         dout(g, &c->sig_gripper, 1);
-        wait_in(g, s, &c->sig_vacuum_ok, "VACUUM_OK");
+        wait_in(g, s, &c->sig_vacuum_ok, "VACUUM_OK", PRESS_WAIT_VACUUM);
     }
 }
 
@@ -879,14 +1052,14 @@ static void emit_bend(gen_t *g, int s)
     /* the previous bend left the part here: take it first (doc 5.3) */
     if (st->grasp) {
         dout(g, &c->sig_gripper, 1);
-        wait_in(g, s, &c->sig_vacuum_ok, "VACUUM_OK");
+        wait_in(g, s, &c->sig_vacuum_ok, "VACUUM_OK", PRESS_WAIT_VACUUM);
     }
     /* 2. back gauge in position, then request the stroke (a rising edge
      * at UDP starts it; the level is held while closing and forming) */
-    wait_in(g, s, &c->sig_gauge_ok, "GAUGE_OK");
+    wait_in(g, s, &c->sig_gauge_ok, "GAUGE_OK", PRESS_WAIT_GAUGE);
     dout(g, &c->sig_beam_down, 1);
     /* 3. the ram stops at the clamping point until reset_cp */
-    wait_in(g, s, &c->sig_clamped, "CLAMPED");
+    wait_in(g, s, &c->sig_clamped, "CLAMPED", PRESS_WAIT_CLAMPED);
     if (st->follow) {
         /* bend following: keep the grip, form at once and ride the
          * flange to B, each MOVL timed to the ram (doc 5.4) */
@@ -894,7 +1067,7 @@ static void emit_bend(gen_t *g, int s)
         for (int i = 0; i < st->narc; i++)
             movl(g, st->arc0 + i, V0, st->arc_v[i]);
         movl(g, st->p2, V0, st->arc_v[st->narc]);
-        wait_in(g, s, &c->sig_end_bend, "END_BEND");
+        wait_in(g, s, &c->sig_end_bend, "END_BEND", PRESS_WAIT_END_BEND);
     } else {
         /* release before forming: the press model alarms when the
          * gripper still holds a part that is formed */
@@ -949,7 +1122,8 @@ static void emit_bend_paper(gen_t *g, int s)
      * handshake timeout, then go on at *STEPA; alarm and retry otherwise */
     gen_w_line(g->w, "JUMP *STEPC%d", n);
     gen_w_line(g->w, "*STEPB%d", n);
-    gen_w_line(g->w, "WAIT IN#(%d)=ON T=%s", c->sig_clamped.n, num(t, sizeof t, c->wait_timeout, 2));
+    gen_w_line(g->w, "WAIT IN#(%d)=ON T=%s", c->sig_clamped.n,
+               num(t, sizeof t, wait_time_for(g, s, PRESS_WAIT_CLAMPED), 2));
     gen_w_line(g->w, "JUMP *STEPA%d IF IN#(%d)=ON", n, c->sig_clamped.n);
     gen_w_line(g->w, "MSG \"STEP %d: NO CLAMPED IN#(%d)\"", n, c->sig_clamped.n);
     gen_w_line(g->w, "PAUSE");
@@ -978,7 +1152,7 @@ static void emit_regrasp(gen_t *g, int s)
     movj(g, st->ab2, V0, 1);
     movl(g, st->p2, V0, c->v_slow);
     dout(g, &c->sig_gripper, 1);
-    wait_in(g, s, &c->sig_vacuum_ok, "VACUUM_OK");
+    wait_in(g, s, &c->sig_vacuum_ok, "VACUUM_OK", PRESS_WAIT_VACUUM);
     movl(g, st->ab2, V0, c->v_slow);
 }
 
@@ -1035,7 +1209,7 @@ static void emit_part(gen_t *g)
              * the old position: let the pulse run out first. */
             if (s > 0 && g->steps[s - 1].kind == GEN_BEND)
                 timer(g, GEN_PULSE_T);
-            wait_in(g, s, &c->sig_gauge_ok, "GAUGE_OK");
+            wait_in(g, s, &c->sig_gauge_ok, "GAUGE_OK", PRESS_WAIT_GAUGE);
         }
         switch (g->steps[s].kind) {
         case GEN_PICK: emit_pick(g, s); break;
@@ -1203,8 +1377,9 @@ static int check_cell(gen_t *g)
         bad |= diag_error(d, f, 0, 0, "process.v_slow and process.v_fast must be at least %.1f mm/s", GEN_V_MIN);
     if (c->pl < 0 || c->pl > 8)
         bad |= diag_error(d, f, 0, 0, "process.pl %d is outside 0..8", c->pl);
-    if (!(c->wait_timeout >= 0.01 && c->wait_timeout <= 655.35))
-        bad |= diag_error(d, f, 0, 0, "process.wait_timeout %g: T= must be in 0.01..655.35", c->wait_timeout);
+    if (!(c->wait_timeout == 0.0 || (c->wait_timeout >= 0.01 && c->wait_timeout <= 655.35)))
+        bad |= diag_error(d, f, 0, 0, "process.wait_timeout %g: T= must be in 0.01..655.35 (or 0: from the press model)",
+                          c->wait_timeout);
     if (!(c->release_time >= 0.0 && c->release_time <= 655.35))
         bad |= diag_error(d, f, 0, 0, "gripper.release_time %g: T= must be in 0.01..655.35", c->release_time);
     if (!(c->paper_beam_wait >= 0.0 && c->paper_beam_wait <= 655.35))
@@ -1245,6 +1420,30 @@ static int check_cell(gen_t *g)
     return bad ? -1 : 0;
 }
 
+/* Every WAIT must be able to outlast what it waits for: a timeout shorter
+ * than the modelled duration alarms in a correct cycle. Reports the longest
+ * wait of the job (doc/generator.md 5.6); 0 or -1. */
+static int check_waits(gen_t *g)
+{
+    const cell_t *c = g->c;
+    if (g->need.d < 0.0)
+        return 0;                              /* no WAIT in the job */
+    char why[200];
+    const char *who;
+    double need = ceil(g->need.d * 100.0 - 1e-6) / 100.0;    /* as T= carries it */
+    const char *at = g->steps[g->need.step].f1->raw;
+    press_wait_explain(c, g->need.kind, g->need.angle, &who, why, sizeof why);
+    if (c->wait_timeout > 0.0 && c->wait_timeout < need)
+        return diag_error(g->d, g->file, 0, 0,
+                          "process.wait_timeout: %g s is shorter than the %.2f s %s needs at %s %s",
+                          c->wait_timeout, need, who, at, why);           // [timeout too short]
+    if (c->wait_timeout == 0.0 && need > 655.35)
+        return diag_error(g->d, g->file, 0, 0,
+                          "the %.2f s %s needs at %s %s is longer than a WAIT can wait (T= at most "
+                          "655.35 s)", need, who, at, why);               // [beyond T= range]
+    return 0;
+}
+
 /* ==== entry ==== */
 
 /* Lines the limits allow, each with its CRLF, plus the NUL. */
@@ -1259,6 +1458,7 @@ static void setup_frames(gen_t *g)
     const cell_t *c = g->c;
     g->a_r = vm_xf_from_pose(c->base.v);
     g->a_p = vm_xf_from_pose(c->press_frame.v);
+    g->pal = vm_xf_from_pose(c->pallet.v);
     xform_t tool = vm_xf_from_pose(c->tool);
     g->tool_inv = vm_xf_inv(&tool);
     g->r_ra = vm_mat3_transpose(&g->a_r.r);
@@ -1397,7 +1597,7 @@ int gen_job(const cell_t *c, const frames_t *fr, const gen_opts_t *o,
     if (g->bad)
         goto done;
     plan_vars(g);
-    if (g->bad)
+    if (g->bad || check_pitch(g) != 0)
         goto done;
     if (g->next - 1 > c->p_max) {
         diag_error(d, g->file, 0, 0,
@@ -1410,8 +1610,9 @@ int gen_job(const cell_t *c, const frames_t *fr, const gen_opts_t *o,
     gen_w_init(&w, NULL, 0);
     g->w = &w;
     g->dry = 1;
+    g->need.d = -1.0;
     emit_body(g);
-    if (g->bad)
+    if (g->bad || check_waits(g) != 0)
         goto done;
     /* a copy and its original carry one configuration (SET copies it) */
     for (int i = 0; i < g->npv; i++) {

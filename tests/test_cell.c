@@ -86,7 +86,7 @@ static int t_defaults(void)
     CHECK(strcmp(cell.handshake, "default") == 0);
     CHECK(cell.approach == 100.0 && cell.clear == 50.0 && cell.lift == 80.0);
     CHECK(cell.vj == 25.0 && cell.v_fast == 500.0 && cell.v_slow == 100.0 && cell.pl == 0);
-    CHECK(cell.wait_timeout == 10.0 && cell.p_first == 0 && cell.p_max == 127);
+    CHECK(cell.wait_timeout == 0.0 && cell.p_first == 0 && cell.p_max == 127);
     /* path NULL: a robot-only cell, base at the cell frame, tool the flange */
     memset(&cell, 0x55, sizeof cell);
     CHECK(cell_load_file(&cell, NULL, &d) == 0);
@@ -305,7 +305,7 @@ static int t_signals(void)
  * stack.count; the locations follow the file that gave the key last. */
 static int t_two_sources(void)
 {
-    static const char emb[] = "{\"part\": {\"batch\": 20}, \"pallet\": {\"rows\": 20}}";
+    static const char emb[] = "{\"part\": {\"batch\": 20}, \"pallet\": {\"rows\": 20, \"pitch\": [700, 400, 0]}}";
     static const char file[] = "{\"stack\": {\"count\": 15}}";
     static const char fix[] = "{\"stack\": {\"count\": 30}}";
     diag_t d;

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "emu_press.h"
+#include "press_time.h"
 #include "test.h"
 
 /* The test cell: numbers chosen so that the phase times are easy to check
@@ -64,7 +65,7 @@ static int test_stroke_time(void)
 {
     cell_t c;
     mkcell(&c);
-    emu_stroke_time_t s = emu_press_stroke_time(&c, 90);
+    press_stroke_t s = press_stroke_time(&c, 90);
     CHECK_NEAR(s.depth, 8.0, 1e-12);
     CHECK_NEAR(s.fast, (150.0 - 12.0) / 120.0, 1e-12);   /* 1.15 */
     CHECK_NEAR(s.slow, 1.0, 1e-12);                      /* 10 mm at 10 mm/s */
@@ -73,8 +74,47 @@ static int test_stroke_time(void)
     CHECK_NEAR(s.decompress, 0.3, 1e-12);
     CHECK_NEAR(s.open, 156.0 / 150.0, 1e-12);            /* from -6 to 150 */
     CHECK_NEAR(s.total, 2.15 + 0.8 + 0.3 + 1.04, 1e-12);
-    CHECK_NEAR(emu_press_depth(&c, 180), 0.0, 0);
-    CHECK_NEAR(emu_press_depth(&c, 120), 8 * tan(30 * VM_DEG), 1e-12);
+    CHECK_NEAR(press_depth(&c, 180), 0.0, 0);
+    CHECK_NEAR(press_depth(&c, 120), 8 * tan(30 * VM_DEG), 1e-12);
+    return 0;
+}
+
+/* The waits the generator times (press_time.h) on a slow press: the
+ * modelled durations, the timeouts with their margin, and the ram ticked
+ * through a stroke reaching each event after exactly that long. */
+static int test_wait_times(void)
+{
+    cell_t c;
+    mkcell(&c);
+    c.work_speed = 0.5;
+    CHECK_NEAR(press_wait_time(&c, PRESS_WAIT_CLAMPED, 90), 1.15 + 20.0, 1e-12);
+    CHECK_NEAR(press_wait_time(&c, PRESS_WAIT_END_BEND, 90), 16.0, 1e-12);
+    CHECK_NEAR(press_wait_time(&c, PRESS_WAIT_UDP, 90), 0.3 + 156.0 / 150.0, 1e-12);
+    CHECK_NEAR(press_wait_time(&c, PRESS_WAIT_GAUGE, 90), 1.0, 0);
+    CHECK_NEAR(press_wait_time(&c, PRESS_WAIT_VACUUM, 90), 0.3, 0);
+    CHECK_NEAR(press_wait_timeout(21.15), 32.73, 1e-9);       /* 1.5 D + 1, up to 0.01 */
+    CHECK_NEAR(press_wait_timeout(0.3), 1.45, 1e-9);
+    CHECK_NEAR(press_wait_timeout(16.0), 25.0, 1e-9);
+    char b[200];
+    const char *who;
+    press_wait_explain(&c, PRESS_WAIT_CLAMPED, 90, &who, b, sizeof b);
+    CHECK(strcmp(who, "the press") == 0);
+    CHECK(strcmp(b, "from beam down to the clamping point (138.0 mm at press.fast_speed 120 mm/s, "
+                    "10.0 mm at press.work_speed 0.5 mm/s)") == 0);
+    /* the press model itself: beam down at t = 0, resets held */
+    emu_press_t p;
+    emu_press_init(&p, &c);
+    emu_fault_t f;
+    emu_press_cmd_t o = { .beam_down = 1, .reset_cp = 1, .reset_eob = 1 };
+    double t = 0;
+    CHECK(run(&p, &o, NULL, &t, 60.0, 0.004, &f) == 0);
+    CHECK(p.state == EMU_PRESS_UDP && p.formed == 1);
+    CHECK_NEAR(p.t_ev[EMU_PEV_CP] - p.t_ev[EMU_PEV_START],
+               press_wait_time(&c, PRESS_WAIT_CLAMPED, 90), 1e-9);
+    CHECK_NEAR(p.t_ev[EMU_PEV_EOB] - p.t_ev[EMU_PEV_FORM],
+               press_wait_time(&c, PRESS_WAIT_END_BEND, 90), 1e-9);
+    CHECK_NEAR(p.t_ev[EMU_PEV_UDP] - p.t_ev[EMU_PEV_EOB], press_wait_time(&c, PRESS_WAIT_UDP, 90),
+               1e-9);
     return 0;
 }
 
@@ -108,10 +148,10 @@ static int test_full_stroke(void)
     double e4[EMU_PEV_N], e1[EMU_PEV_N], i4[EMU_PIN_N], i1[EMU_PIN_N];
     CHECK(stroke_events(0.004, e4, i4) == 0);
     CHECK(stroke_events(0.001, e1, i1) == 0);
-    emu_stroke_time_t s;
+    press_stroke_t s;
     cell_t c;
     mkcell(&c);
-    s = emu_press_stroke_time(&c, 90);
+    s = press_stroke_time(&c, 90);
     const double want[EMU_PEV_N] = { 0, s.fast, s.close, s.close, s.close + s.form,
                                      s.close + s.form + s.decompress, s.total };
     for (int e = 0; e < EMU_PEV_N; e++) {
@@ -161,7 +201,7 @@ static int test_event_steps(void)
     }
     CHECK(p.state == EMU_PRESS_UDP && p.formed == 1);
     CHECK(n <= 6);                          /* mute, CP..EOB, opening, UDP */
-    emu_stroke_time_t s = emu_press_stroke_time(&c, 90);
+    press_stroke_t s = press_stroke_time(&c, 90);
     CHECK_NEAR(p.t_ev[EMU_PEV_MUTE], s.fast, 1e-9);
     CHECK_NEAR(p.t_ev[EMU_PEV_EOB], s.close + s.form, 1e-9);
     CHECK_NEAR(p.t_ev[EMU_PEV_UDP], s.total, 1e-9);
@@ -417,6 +457,7 @@ static int test_no_part(void)
 int main(void)
 {
     RUN(test_stroke_time);
+    RUN(test_wait_times);
     RUN(test_full_stroke);
     RUN(test_odd_dt);
     RUN(test_event_steps);

@@ -600,6 +600,9 @@ static int test_structure_default(void)
     c.pallet_cols = 2;
     c.pallet_pitch[0] = 50;
     c.pallet_pitch[1] = 60;
+    c.blank[0] = 40;                              /* a part that fits the 50 x 60 slots */
+    c.blank[1] = 30;
+    c.wait_timeout = 10;                          /* one T= for every WAIT */
     CHECK(run(&c, &x.fr, &d, &len) == 0);
     CHECK(check_text(len) == 0);
     CHECK(strstr(job, "\r\n///DATE 2026/12/12 10:30\r\n") != NULL);
@@ -609,7 +612,9 @@ static int test_structure_default(void)
     int waits = 0;
     for (const char *q = job; (q = strstr(q, "\r\nWAIT IN#(")) != NULL; q += 2) {
         int n;
-        CHECK(sscanf(q + 2, "WAIT IN#(%d)=ON T=10.00\r\n", &n) == 1);
+        char tt[16] = "";
+        CHECK(sscanf(q + 2, "WAIT IN#(%d)=ON T=%15[0-9.]\r\n", &n, tt) == 2);
+        CHECK(strcmp(tt, "10.00") == 0);
         const char *e = strstr(q + 2, "\r\n");
         int al = 0, m = 0;
         char tail[8] = "";
@@ -652,7 +657,7 @@ static int test_determinism(void)
     paper_frames(&x);
     c.batch = 3;
     c.pallet_layers = 3;
-    c.pallet_pitch[2] = 10;
+    c.pallet_pitch[2] = 200;                      /* above the part tilted by B */
     CHECK(run(&c, &x.fr, &d, &l1) == 0);
     char *first = malloc(l1 + 1);
     CHECK(first != NULL);
@@ -680,6 +685,7 @@ static int test_batch_reach(void)
     c.stack_count = 60;
     c.thickness = 20.0;                            /* part 60 is 1180 mm lower */
     c.pallet_layers = 60;
+    c.pallet_pitch[2] = 20;                        /* one part thickness per layer */
     CHECK(run(&c, &x.fr, &d, &len) == -1);
     int found = 0;
     for (int i = 0; i < d.n; i++)
