@@ -337,8 +337,41 @@ static int t_slice(void)
     return 0;
 }
 
+/* The canonical cell text reads back to the same cell: written, loaded
+ * over the defaults and written again, the texts are equal, and every
+ * layout value survives (the paper sample, resolved). */
+static int t_canonical(void)
+{
+    diag_t d;
+    diag_init(&d);
+    CHECK(cell_load_file(&cell, "samples/paper/frames.json", &d) == 0);
+    size_t n1 = 0, n2 = 0;
+    char *t1 = cell_canonical(&cell, &n1);
+    CHECK(t1 != NULL && n1 > 1000 && strlen(t1) == n1);
+    static cell_t back;
+    cell_defaults(&back);
+    CHECK(cell_load_json(&back, t1, 0, n1, "canon.json", &d) == 0);
+    CHECK(cell_check(&back, "canon.json", &d) == 0);
+    char *t2 = cell_canonical(&back, &n2);
+    CHECK(t2 != NULL && n1 == n2 && memcmp(t1, t2, n1) == 0);
+    /* in the ROBOT frame: the base is the identity, pbh moved with it */
+    CHECK(back.base.v[0] == 0.0 && back.base.v[2] == 0.0 && back.base.v[5] == 0.0);
+    CHECK_NEAR(back.pbh, cell.pbh - cell.base.v[2], 1e-9);
+    CHECK(back.nbends == 4 && back.bends[3].pos == 760.0 && back.nstations == 3);
+    CHECK(back.nobstacles == 5 && back.thickness == 2.0 && back.batch == 2);
+    CHECK(back.sig_gauge_ok.n == cell.sig_gauge_ok.n && back.pallet_cols == 2);
+    /* a buffer without room for the NUL is refused, with the length */
+    size_t need = 0;
+    CHECK(cell_write_json(&back, t2, n2, &need) == -1 && need == n2);
+    CHECK(cell_write_json(&back, t2, n2 + 1, &need) == 0 && need == n2 && t2[n2] == 0);
+    free(t1);
+    free(t2);
+    return 0;
+}
+
 int main(void)
 {
+    RUN(t_canonical);
     RUN(t_defaults);
     RUN(t_full);
     RUN(t_partial);
