@@ -62,7 +62,7 @@ $(LIBCAD): $(LIB_OBJ)
 $(LIBEMU): $(EMU_OBJ)
 	$(Q)rm -f $@ && ar rcs $@ $^
 
-$(BUILD)/cadolp: $(BUILD)/src/main_gen.o $(LIBCAD)
+$(BUILD)/cadolp: $(BUILD)/src/main_gen.o $(LIBEMU) $(LIBCAD)
 	$(Q)$(CC) $(LDFLAGS) -o $@ $^ $(LDLIBS)
 $(BUILD)/nx100emu: $(BUILD)/emu/main_emu.o $(LIBEMU) $(LIBCAD)
 	$(Q)$(CC) $(LDFLAGS) -o $@ $^ $(LDLIBS)

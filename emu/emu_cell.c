@@ -85,6 +85,19 @@ void emu_cell_alarm(emu_cell_t *c, int line, const char *code, const char *fmt, 
     a->tcp[1] = w.p.y;
     a->tcp[2] = w.p.z;
     a->file = c->job_file;
+    a->joint = -1;
+    a->joint_value = 0.0;
+}
+
+/* Raise the alarm of a motion error, with the joint it names. */
+static void motion_alarm(emu_cell_t *c, int line, const emu_mo_err_t *e)
+{
+    int n = c->nalarms;
+    emu_cell_alarm(c, line, e->code, "%s", e->msg);
+    if (c->nalarms > n) {
+        c->alarms[n].joint = e->joint;
+        c->alarms[n].joint_value = e->value;
+    }
 }
 
 /* Which job's lines the VM is running (see emu.h). */
@@ -317,7 +330,7 @@ static int target_xf(emu_cell_t *c, const emu_target_t *t, int line, xform_t *x)
 /* Raise the alarm of a refused move. */
 static int move_fail(emu_cell_t *c, int line, const emu_mo_err_t *e)
 {
-    emu_cell_alarm(c, line, e->code, "%s", e->msg);
+    motion_alarm(c, line, e);
     return -1;
 }
 
@@ -582,7 +595,7 @@ void emu_cell_tick(emu_cell_t *c)
     int was_busy = emu_motion_busy(&c->mo);
     int r = emu_motion_step(&c->mo, &e);
     if (r < 0)
-        emu_cell_alarm(c, c->mo_line, e.code, "%s", e.msg);
+        motion_alarm(c, c->mo_line, &e);
     if (was_busy)
         run_check(c);
     advance_models(c, 1);

@@ -53,6 +53,8 @@ typedef struct {
     char msg[256];
     double tcp[3];        /* TCP in A when raised */
     const char *file;     /* called job's file the line is in; NULL: the main job */
+    int joint;            /* motion alarms: the joint concerned (0..5), else -1 */
+    double joint_value;   /* its angle (deg) or speed (deg/s) */
 } emu_alarm_t;
 
 /* Time breakdown categories (report "motion", "wait_press", ...). */

@@ -68,10 +68,22 @@ static int fail(emu_mo_err_t *err, const char *code, const char *fmt, ...)
 {
     if (err) {
         va_list ap;
+        err->joint = -1;
+        err->value = 0.0;
         snprintf(err->code, sizeof err->code, "%s", code);
         va_start(ap, fmt);
         vsnprintf(err->msg, sizeof err->msg, fmt, ap);
         va_end(ap);
+    }
+    return -1;
+}
+
+/* Name the joint of a failure already filled by fail(); returns -1. */
+static int at_joint(emu_mo_err_t *err, int j, double v)
+{
+    if (err) {
+        err->joint = j;
+        err->value = v;
     }
     return -1;
 }
@@ -153,9 +165,9 @@ static int explain(const emu_motion_t *mo, const xform_t *flange, const robot_co
                     "inside the joint limits", what, conf ? conf->f[0] : 0,
                     conf ? conf->f[1] : 0, conf ? conf->f[2] : 0, conf ? conf->f[3] : 0,
                     conf ? conf->f[4] : 0, conf ? conf->f[5] : 0);
-    return fail(err, "A_JOINT_LIMIT", "%s needs joint %s at %.2f deg, past its limit "
-                "(%.2f..%.2f)", what, jname[j], sols[best][j], mo->m->lim_lo[j],
-                mo->m->lim_hi[j]);
+    fail(err, "A_JOINT_LIMIT", "%s needs joint %s at %.2f deg, past its limit "
+         "(%.2f..%.2f)", what, jname[j], sols[best][j], mo->m->lim_lo[j], mo->m->lim_hi[j]);
+    return at_joint(err, j, sols[best][j]);
 }
 
 /* ==== init and state ==== */
@@ -251,10 +263,11 @@ int emu_motion_movj_q(emu_motion_t *mo, const double q1[ROBOT_NJ], double vj, in
     if (!(vj > 0.0) || vj > 100.0)
         return fail(err, "A_SPEED", "VJ=%.2f outside 0..100 %%", vj);   /* [bad VJ] */
     int j = robot_limit_violation(mo->m, q1);
-    if (j >= 0)
-        return fail(err, "A_JOINT_LIMIT", "target needs joint %s at %.2f deg, past its "
-                    "limit (%.2f..%.2f)", jname[j], q1[j], mo->m->lim_lo[j],
-                    mo->m->lim_hi[j]);                  /* [target outside limits] */
+    if (j >= 0) {
+        fail(err, "A_JOINT_LIMIT", "target needs joint %s at %.2f deg, past its "
+             "limit (%.2f..%.2f)", jname[j], q1[j], mo->m->lim_lo[j], mo->m->lim_hi[j]);
+        return at_joint(err, j, q1[j]);                 /* [target outside limits] */
+    }
     memcpy(mo->q0, mo->q, sizeof mo->q0);
     memcpy(mo->q1, q1, sizeof mo->q1);
     plan_j(mo->m, mo->q0, mo->q1, vj, acc, dec, &mo->prof);
@@ -448,9 +461,10 @@ static int limit_instead(const emu_motion_t *mo, const xform_t *flange, const xf
     int j = robot_limit_violation(mo->m, qw);
     if (j < 0)
         return 0;
-    return fail(err, "A_JOINT_LIMIT", "%s needs joint %s at %.2f deg, past its limit "
-                "(%.2f..%.2f), at (%.1f, %.1f, %.1f)", what, jname[j], qw[j], mo->m->lim_lo[j],
-                mo->m->lim_hi[j], x->p.x, x->p.y, x->p.z);
+    fail(err, "A_JOINT_LIMIT", "%s needs joint %s at %.2f deg, past its limit "
+         "(%.2f..%.2f), at (%.1f, %.1f, %.1f)", what, jname[j], qw[j], mo->m->lim_lo[j],
+         mo->m->lim_hi[j], x->p.x, x->p.y, x->p.z);
+    return at_joint(err, j, qw[j]);
 }
 
 /* One tick of a path move: IK nearest the last joints, then the flags of
@@ -473,19 +487,23 @@ static int step_path(emu_motion_t *mo, double s, emu_mo_err_t *err)
         if (c.f[f] != mo->conf.f[f]) {          /* [tracked solution changes branch] */
             if (limit_instead(mo, &flange, &x, what, err))
                 return -1;
-            return fail(err, "A_SINGULARITY", "%s crosses a %s changes %d -> %d at "
-                        "(%.1f, %.1f, %.1f)", what, flag_what[f], mo->conf.f[f], c.f[f],
-                        x.p.x, x.p.y, x.p.z);
+            static const int flag_joint[3] = { 4, 2, 0 };   /* l: B, m: U, n: S */
+            fail(err, "A_SINGULARITY", "%s crosses a %s changes %d -> %d at "
+                 "(%.1f, %.1f, %.1f)", what, flag_what[f], mo->conf.f[f], c.f[f],
+                 x.p.x, x.p.y, x.p.z);
+            return at_joint(err, flag_joint[f], mo->q[flag_joint[f]]);
         }
     if (!within_speed(mo, mo->q, qn)) {
         if (limit_instead(mo, &flange, &x, what, err))
             return -1;
         for (int j = 0; j < ROBOT_NJ; j++) {
             double w = fabs(qn[j] - mo->q[j]) / mo->period;
-            if (w > mo->m->vmax[j] * (1.0 + 1e-9) + 1e-9)   /* [joint too fast] */
-                return fail(err, "A_JOINT_SPEED", "%s needs joint %s at %.1f deg/s, above "
-                            "its max %.1f deg/s, at (%.1f, %.1f, %.1f)", what, jname[j], w,
-                            mo->m->vmax[j], x.p.x, x.p.y, x.p.z);
+            if (w > mo->m->vmax[j] * (1.0 + 1e-9) + 1e-9) {   /* [joint too fast] */
+                fail(err, "A_JOINT_SPEED", "%s needs joint %s at %.1f deg/s, above "
+                     "its max %.1f deg/s, at (%.1f, %.1f, %.1f)", what, jname[j], w,
+                     mo->m->vmax[j], x.p.x, x.p.y, x.p.z);
+                return at_joint(err, j, w);
+            }
         }
     }
     memcpy(mo->q, qn, sizeof mo->q);

@@ -52,6 +52,11 @@ typedef enum { EMU_MO_IDLE = 0, EMU_MO_J, EMU_MO_L, EMU_MO_C } emu_mo_kind_t;
 typedef struct {
     char code[24];              /* "A_JOINT_LIMIT", "A_UNREACHABLE", ... */
     char msg[200];
+    int joint;                  /* the joint concerned (0..5: S..T), -1 none:
+                                   past its limit (A_JOINT_LIMIT), too fast
+                                   (A_JOINT_SPEED), the flag's joint
+                                   (A_SINGULARITY: B wrist, U elbow, S shoulder) */
+    double value;               /* its angle (deg) or speed (deg/s) */
 } emu_mo_err_t;
 
 typedef struct {

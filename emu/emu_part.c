@@ -429,16 +429,28 @@ static int in_area(vec3_t p, double x0, double x1, double y0, double y1, double 
 /* Rest the part on the plane z = h of support frame S if its lowest point is
  * within tolerance; shifts it down onto the plane. *gap gets the height.
  * The footprint (the box x0..x1, y0..y1 grown by the blank's longer side)
- * stands in for the support's size, which the cell file does not give. */
+ * stands in for the support's size, which the cell file does not give.
+ * A miss is kept as the nearest one (emu_part_t.miss_name) when it is
+ * nearer than the last, a support under the part before any other. */
 static int rest_on_plane(emu_part_t *pt, const xform_t *s, double h,
-                         double x0, double x1, double y0, double y1, double *gap)
+                         double x0, double x1, double y0, double y1, double *gap,
+                         const char *name)
 {
     xform_t sinv = vm_xf_inv(s);
     vec3_t low = part_lowest(pt, &sinv);
     double e = fmax(pt->cell->blank[0], pt->cell->blank[1]);
     *gap = low.z - h;
-    if (!in_area(low, x0, x1, y0, y1, e) || fabs(low.z - h) > EMU_PART_REST_TOL)
+    int inside = in_area(low, x0, x1, y0, y1, e);
+    if (!inside || fabs(low.z - h) > EMU_PART_REST_TOL) {
+        if (!pt->miss_name || (inside && !pt->miss_inside) ||
+            (inside == pt->miss_inside && fabs(*gap) < fabs(pt->miss_gap))) {
+            pt->miss_name = name;
+            pt->miss_gap = *gap;
+            pt->miss_normal = col(&s->r, 2);
+            pt->miss_inside = inside;
+        }
         return 0;
+    }
     part_shift(pt, vm_scale(col(&s->r, 2), h - low.z));
     return 1;
 }
@@ -472,7 +484,7 @@ static int rest_on_pallet(emu_part_t *pt, double *gap, emu_fault_t *f, int *faul
             && bb[1] < o[4] - EMU_PART_REST_TOL && bb[4] > o[1] + EMU_PART_REST_TOL)
             h = fmax(h, o[5]);
     }
-    if (!rest_on_plane(pt, &pal, h, x0, x1, y0, y1, gap))
+    if (!rest_on_plane(pt, &pal, h, x0, x1, y0, y1, gap, "pallet"))
         return 0;
     long cap = (long)nr * nc * (c->pallet_layers > 1 ? c->pallet_layers : 1);
     if (cap > EMU_PART_PALLET_MAX)
@@ -489,13 +501,13 @@ static int rest_on_pallet(emu_part_t *pt, double *gap, emu_fault_t *f, int *faul
 
 /* The vacuum is gone: find the support the part rests on, or fault.
  * The die comes first (a part clamped or lying across the die line), then
- * the re-grasp station, the pallet and the stack; the nearest miss is
- * kept for the message so that a wrong height is easy to see. */
+ * the re-grasp station, the pallet and the stack; the nearest miss (a
+ * support under the part first) is kept for the message so that a wrong
+ * height is easy to see. */
 static int settle(emu_part_t *pt, emu_fault_t *f)
 {
     const cell_t *c = pt->cell;
-    double gap, best = INFINITY;
-    const char *near = "die";
+    double gap;
     int fault = 0;
     pt->attached = 0;
     if (pt->clamped) {
@@ -510,35 +522,34 @@ static int settle(emu_part_t *pt, emu_fault_t *f)
         return 0;
     }
     xform_t rg = xf_pose(&c->regrasp);
-    if (rest_on_plane(pt, &rg, 0, 0, 0, 0, 0, &gap)) {
+    pt->miss_name = NULL;
+    if (rest_on_plane(pt, &rg, 0, 0, 0, 0, 0, &gap, "re-grasp station")) {
         pt->state = EMU_PART_REGRASP;
         return 0;
     }
-    if (fabs(gap) < best) { best = fabs(gap); near = "re-grasp station"; }
     if (rest_on_pallet(pt, &gap, f, &fault)) {
         pt->state = EMU_PART_PALLET;
         return 0;
     }
     if (fault)
         return -1;
-    if (fabs(gap) < best) { best = fabs(gap); near = "pallet"; }
     xform_t st = xf_pose(&c->stack);
     int below = c->stack_count - pt->picked;      /* sheets under this part */
     if (below < 0)
         below = 0;
-    if (rest_on_plane(pt, &st, below * c->thickness, 0, 0, 0, 0, &gap)) {
+    if (rest_on_plane(pt, &st, below * c->thickness, 0, 0, 0, 0, &gap, "stack")) {
         pt->picked--;
         pt->state = EMU_PART_STACK;
         return 0;
     }
-    if (fabs(gap) < best) { best = fabs(gap); near = "stack"; }
     pt->state = EMU_PART_FREE;
     xform_t id = vm_xf_identity();
     vec3_t low = part_lowest(pt, &id);
     return emu_fault_set(f, "A_RELEASE_MIDAIR",
                          "part %d released in mid-air: lowest point (%.1f, %.1f, %.1f) rests on "
                          "no support (nearest: %s, %.1f mm)",
-                         pt->part_no, low.x, low.y, low.z, near, best);    // [mid-air]
+                         pt->part_no, low.x, low.y, low.z,
+                         pt->miss_name ? pt->miss_name : "none", fabs(pt->miss_gap));  // [mid-air]
 }
 
 /* Gripper ON edge at time t. */

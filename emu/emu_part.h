@@ -168,6 +168,13 @@ typedef struct {
     int on_pallet;       /* parts put on the pallet */
     double pallet_bb[EMU_PART_PALLET_MAX][6];  /* pallet-frame AABBs:
                             xmin,ymin,zmin,xmax,ymax,zmax of each part */
+
+    /* the nearest support a release in mid-air missed (A_RELEASE_MIDAIR),
+     * for the message and the verifier's hint */
+    const char *miss_name;   /* "re-grasp station", "pallet", "stack"; NULL none */
+    double miss_gap;         /* lowest point above (+) or below (-) its plane, mm */
+    vec3_t miss_normal;      /* the plane's normal (support z) in A */
+    int miss_inside;         /* the part was over its footprint */
 } emu_part_t;
 
 /* ---------- API ---------- */

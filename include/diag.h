@@ -28,6 +28,9 @@ int diag_error(diag_t *d, const char *file, int line, int col, const char *fmt, 
 /* Same with severity "warning" or "note"; does not count as an error. */
 void diag_warn(diag_t *d, const char *file, int line, int col, const char *fmt, ...)
     __attribute__((format(printf, 5, 6)));
+/* Severity "note": more about the message before it (not an error). */
+void diag_note(diag_t *d, const char *file, int line, int col, const char *fmt, ...)
+    __attribute__((format(printf, 5, 6)));
 /* Print every message, one per line, to f. */
 void diag_print(const diag_t *d, FILE *f);
 /* Map byte offset off in buf to a 1-based line and column. */

@@ -15,6 +15,7 @@
 #include <stddef.h>   /* size_t */
 #include <stdio.h>    /* FILE */
 #include "cell.h"     /* cell_t */
+#include "config.h"   /* JBI_MAX_POS */
 #include "diag.h"     /* diag_t */
 #include "frames.h"   /* frames_t, frame_t */
 #include "jbi.h"      /* jbi_profile_t */
@@ -59,10 +60,22 @@ xform_t gen_tcp_in_robot(const xform_t *a_r, const xform_t *a_tool);
 
 /* ---------- the job ---------- */
 
+/* Where the P variables and the steps of a job come from, for messages
+ * about the job (the verifier's): frames of the export (pointers into the
+ * frames_t given to gen_job). */
+typedef struct {
+    const frame_t *pvar[JBI_MAX_POS];      /* by P number: the step frame P<n> is
+                                              derived from (the B or G frame for
+                                              B/G poses); NULL: home, offsets */
+    const frame_t *step[GEN_MAX_STEPS + 1];   /* by step number n: step_n's first
+                                              frame (A, R or the only one) */
+} gen_map_t;
+
 typedef struct {
     const char *file;              /* input name used in diagnostics */
     const jbi_profile_t *prof;     /* NULL: NX100 */
     char date[20];                 /* "YYYY/MM/DD HH:MM" */
+    gen_map_t *map;                /* NULL, or filled by a successful gen_job */
 } gen_opts_t;
 
 /* Generate the job for cell c (resolved and checked) and frames fr into

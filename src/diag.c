@@ -54,6 +54,15 @@ void diag_warn(diag_t *d, const char *file, int line, int col, const char *fmt, 
     va_end(ap);
 }
 
+/* Record a note. */
+void diag_note(diag_t *d, const char *file, int line, int col, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    put(d, "note", file, line, col, fmt, ap);
+    va_end(ap);
+}
+
 /* Print all stored messages and a count of the dropped ones. */
 void diag_print(const diag_t *d, FILE *f)
 {

@@ -26,8 +26,6 @@
 #define GEN_PERIOD 0.004           /* interpolation period: a move ends on a tick */
 #define GEN_FOLLOW_TOL_MM 5.0      /* bend following: B this close to the path end */
 #define GEN_FOLLOW_TOL_DEG 5.0
-#define GEN_LINE_STEP_MM 5.0       /* MOVL check: one IK every 5 mm ... */
-#define GEN_LINE_STEP_DEG 2.0      /* ... and every 2 deg of orientation */
 
 /* ==== context ==== */
 
@@ -82,7 +80,6 @@ typedef struct {
     robot_model_t wide;            /* the model with joint limits +-180 */
     double q[ROBOT_NJ];            /* joints at the current visit */
     int dry, part, bad;
-    int notrack;                   /* after a motion error: targets only, no lines */
     gen_w_t *w;
     wait_t waits[GEN_MAX_WAITS];
     int nwaits;
@@ -263,62 +260,13 @@ static void perr(gen_t *g, pvar_t *p, const char *msg)
         diag_error(g->d, g->file, 0, 0, "%s", msg);
     }
     p->failed = 1;
-    g->notrack = 1;                /* later lines would start from a wrong pose */
-}
-
-/* MOVL: follow the straight line from the current TCP to tcp the way the
- * controller does (IK nearest the last solution every few mm); q gets the
- * joints at the end. The wrist, elbow or shoulder flag must not change on
- * the way (DESIGN 7: a MOVL through a singularity is an alarm). 0 or -1. */
-static int track_line(gen_t *g, pvar_t *p, vec3_t sh, const xform_t *tcp, double q[ROBOT_NJ])
-{
-    const robot_model_t *m = &g->c->model;
-    xform_t from = g->tcp;
-    double dist = vm_norm(vm_sub(tcp->p, from.p));
-    double ang = vm_mat3_angle(&from.r, &tcp->r) / VM_DEG;
-    int n = (int)ceil(fmax(dist / GEN_LINE_STEP_MM, ang / GEN_LINE_STEP_DEG));
-    if (n < 1)
-        n = 1;
-    if (n > 4000)
-        n = 4000;
-    quat_t qa = vm_quat_from_mat3(&from.r), qb = vm_quat_from_mat3(&tcp->r);
-    robot_conf_t c0, cn;
-    double qc[ROBOT_NJ], qn[ROBOT_NJ];
-    memcpy(qc, g->q, sizeof qc);
-    robot_conf(m, qc, &c0);
-    for (int k = 1; k <= n; k++) {
-        double t = (double)k / n;
-        xform_t x;
-        x.p = vm_add(from.p, vm_scale(vm_sub(tcp->p, from.p), t));
-        x.r = k == n ? tcp->r : vm_mat3_from_quat(vm_quat_slerp(qa, qb, t));
-        xform_t fl = vm_xf_mul(&x, &g->tool_inv);
-        char what[160], why[160], msg[DIAG_MSG_LEN];
-        if (robot_ik_nearest(m, &fl, qc, qn) != 0) {
-            what_text(g, p, sh, what, sizeof what);
-            why_unreachable(g, &fl, why, sizeof why);
-            snprintf(msg, sizeof msg, "the MOVL to %.100s is unreachable %d%% along the line: %.100s",
-                     what, (int)(100.0 * t), why);
-            perr(g, p, msg);
-            return -1;
-        }
-        robot_conf(m, qn, &cn);
-        if (cn.f[0] != c0.f[0] || cn.f[1] != c0.f[1] || cn.f[2] != c0.f[2]) {
-            what_text(g, p, sh, what, sizeof what);
-            snprintf(msg, sizeof msg, "the MOVL to %.100s crosses a singularity %d%% along the line "
-                     "(RCONF %d,%d,%d becomes %d,%d,%d)", what, (int)(100.0 * t), c0.f[0], c0.f[1],
-                     c0.f[2], cn.f[0], cn.f[1], cn.f[2]);
-            perr(g, p, msg);
-            return -1;
-        }
-        memcpy(qc, qn, sizeof qc);
-    }
-    memcpy(q, qc, sizeof qc);
-    return 0;
 }
 
 /* Visit variable i shifted by sh (first pass only): choose or check its
- * IK solution from the previous joints. lin: reached by MOVL (tracked
- * along the line), else by MOVJ (solved with the variable's RCONF). */
+ * IK solution from the previous joints. lin: reached by MOVL, which the
+ * controller solves nearest the joints it comes from (the line itself is
+ * checked by running the job on the emulator, doc/generator.md "Verify");
+ * else by MOVJ, solved with the variable's RCONF once it has one. */
 static void visit(gen_t *g, int i, vec3_t sh, int lin)
 {
     if (!g->dry || i < 0)
@@ -329,17 +277,8 @@ static void visit(gen_t *g, int i, vec3_t sh, int lin)
     xform_t tcp = shifted(&p->xf, sh);
     xform_t fl = vm_xf_mul(&tcp, &g->tool_inv);
     double q[ROBOT_NJ];
-    int r;
-    if (lin && g->notrack)
-        lin = 0;
-    if (lin) {
-        if (track_line(g, p, sh, &tcp, q) != 0)
-            return;
-        r = 0;
-    } else {
-        r = p->conf_set ? robot_ik_conf(&g->c->model, &fl, &p->conf, g->q, q)
-                        : robot_ik_nearest(&g->c->model, &fl, g->q, q);
-    }
+    int r = p->conf_set && !lin ? robot_ik_conf(&g->c->model, &fl, &p->conf, g->q, q)
+                                : robot_ik_nearest(&g->c->model, &fl, g->q, q);
     if (r == 0) {
         if (!p->conf_set) {
             robot_conf(&g->c->model, q, &p->conf);
@@ -1246,10 +1185,15 @@ static void setup_frames(gen_t *g)
     g->yp = vm_mat3_apply(&g->r_ra, ya);
     g->zp = vm_mat3_apply(&g->r_ra, za);
     g->za = vm_mat3_apply(&g->r_ra, vm_v3(0.0, 0.0, 1.0));
+    /* the limits opened to +-180 at least, as the emulator opens them
+     * (T keeps its wider range): a solution found only here is past a
+     * real limit */
     g->wide = c->model;
     for (int j = 0; j < ROBOT_NJ; j++) {
-        g->wide.lim_lo[j] = -180.0;
-        g->wide.lim_hi[j] = 180.0;
+        if (g->wide.lim_lo[j] > -180.0)
+            g->wide.lim_lo[j] = -180.0;
+        if (g->wide.lim_hi[j] < 180.0)
+            g->wide.lim_hi[j] = 180.0;
     }
 }
 
@@ -1283,6 +1227,22 @@ static void plan_steps(gen_t *g)
     if (c->nbends > 0 && stroke != c->nbends)
         diag_warn(g->d, g->file, 0, 0, "part.bends lists %d bends but the export has %d step_mA frames",
                   c->nbends, stroke);
+}
+
+/* The frames each P variable and each step come from (gen_map_t). */
+static void fill_map(const gen_t *g, gen_map_t *m)
+{
+    memset(m, 0, sizeof *m);
+    for (int i = 0; i < g->npv; i++) {
+        const pvar_t *p = &g->pv[i];
+        if (p->step < 0 || p->num < 0 || p->num >= JBI_MAX_POS)
+            continue;
+        const gen_step_t *st = &g->steps[p->step];
+        m->pvar[p->num] = p->second && st->f2 ? st->f2 : st->f1;
+    }
+    for (int s = 0; s < g->nsteps; s++)
+        if (g->steps[s].n >= 0 && g->steps[s].n <= GEN_MAX_STEPS)
+            m->step[g->steps[s].n] = g->steps[s].f1;
 }
 
 int gen_job(const cell_t *c, const frames_t *fr, const gen_opts_t *o,
@@ -1360,6 +1320,8 @@ int gen_job(const cell_t *c, const frames_t *fr, const gen_opts_t *o,
         goto done;
     }
     *len = w.len;
+    if (o->map)
+        fill_map(g, o->map);
     rc = 0;
 done:
     free(g);

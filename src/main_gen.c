@@ -15,6 +15,7 @@
 
 #include "cell.h"     /* cell_t, cell_defaults, cell_load_json, cell_check */
 #include "diag.h"     /* diag_t */
+#include "emu_verify.h" /* emu_verify_run, emu_verify_explain */
 #include "frames.h"   /* frames_load, frames_read_file, cell_resolve */
 #include "gen.h"      /* gen_job */
 #include "jbi.h"      /* jbi_profile */
@@ -32,6 +33,7 @@ static const char usage[] =
     "  --profile NX100|DX100  controller profile (default NX100)\n"
     "  -o FILE                write the job to FILE (only on success)\n"
     "  -v                     list ignored frames on stderr\n"
+    "  --no-verify            write the job without running it on the emulator first\n"
     "  --fk S,L,U,R,B,T       print the pose for joints\n"
     "  --ik x,y,z,rx,ry,rz    print the joint solutions for a pose\n"
     "  --tool x,y,z,rx,ry,rz  TCP for --fk/--ik (default: the flange)\n"
@@ -41,7 +43,7 @@ static const char usage[] =
 typedef struct {
     const char *cell, *format, *units, *handshake, *date, *profile, *out;
     const char *fk, *ik, *tool, *input;
-    int verbose;
+    int verbose, no_verify;
 } opts_t;
 
 /* Command-line error in diag format; returns the exit code 2. */
@@ -94,6 +96,10 @@ static int parse_args(int argc, char **argv, opts_t *o)
         }
         if (!strcmp(a, "-v")) {
             o->verbose = 1;
+            continue;
+        }
+        if (!strcmp(a, "--no-verify")) {
+            o->no_verify = 1;
             continue;
         }
         if (a[0] != '-' || !strcmp(a, "-")) {
@@ -241,6 +247,42 @@ static int finish(const diag_t *d, int rc)
     return rc;
 }
 
+/* Run the job on the emulator before anything is written (doc/generator.md
+ * "Verification"). An alarm is an error at the export frame it comes from,
+ * with a hint: exit 2. *summary gets the run's result for the summary
+ * line. 0 or an exit code. */
+static int verify_job(const cell_t *c, const gen_map_t *map, const char *file, const char *job,
+                      const char *text, size_t len, const jbi_profile_t *prof, diag_t *d,
+                      char *summary, size_t cap)
+{
+    emu_verify_opts_t vo;
+    emu_verify_opts_default(&vo);
+    vo.prof = prof;
+    emu_verify_t v;
+    int r = emu_verify_run(&v, c, job, text, len, &vo, d);
+    int rc = 0;
+    if (r == EMU_VERIFY_ALARM) {
+        emu_verify_src_t src = { file, map->pvar, JBI_MAX_POS, map->step, GEN_MAX_STEPS + 1 };
+        emu_verify_explain(&v, &src, d);
+        rc = 2;
+    } else if (r == EMU_VERIFY_NOMEM || (r == EMU_VERIFY_REJECTED && !v.prog)) {
+        diag_error(d, file, 0, 0, "the generated job does not load on the emulator "
+                   "(an internal error)");                 /* [generator bug or memory] */
+        rc = 3;
+    } else if (r == EMU_VERIFY_REJECTED) {
+        rc = 2;                                            /* [the cell state: d says why] */
+    } else {
+        int np = 0;
+        for (int i = 0; i < v.cell->nsteps; i++)
+            if (v.cell->steps[i].part > np)
+                np = v.cell->steps[i].part;
+        snprintf(summary, cap, "verified on the emulator: END after %.3f s, %d part%s",
+                 v.cell->t_end, np, np == 1 ? "" : "s");
+    }
+    emu_verify_free(&v);
+    return rc;
+}
+
 /* Load --cell FILE over c. 0 or an exit code. */
 static int load_cell_file(cell_t *c, const char *path, diag_t *d)
 {
@@ -292,7 +334,9 @@ int main(int argc, char **argv)
     }
 
     gen_opts_t go;
+    gen_map_t map;
     memset(&go, 0, sizeof go);
+    go.map = &map;
     go.file = file;
     go.prof = jbi_profile(o.profile ? o.profile : "NX100");
     rc = job_date(&o, go.date);
@@ -358,6 +402,19 @@ int main(int argc, char **argv)
         rc = finish(d, g == -2 ? 3 : 2);
         goto out;
     }
+    /* the emulator runs the job as the controller would: a job that
+     * alarms there is not written (--no-verify skips this) */
+    char summary[128] = "not verified (--no-verify)";
+    char job[sizeof c->job + 8];
+    snprintf(job, sizeof job, "%s.JBI", c->job);
+    if (!o.no_verify) {
+        rc = verify_job(c, &map, file, o.out && strcmp(o.out, "-") ? o.out : job, out, olen,
+                        go.prof, d, summary, sizeof summary);
+        if (rc != 0) {
+            rc = finish(d, rc);
+            goto out;
+        }
+    }
     diag_print(d, stderr);                                /* warnings, if any */
     if (o.out) {
         rc = write_file(o.out, out, olen);
@@ -366,6 +423,8 @@ int main(int argc, char **argv)
         if (rc)
             fprintf(stderr, "cadolp: error: cannot write the job to standard output\n");
     }
+    if (rc == 0)
+        fprintf(stderr, "cadolp: %s: %s\n", o.out && strcmp(o.out, "-") ? o.out : job, summary);
 out:
     free(out);
     free(fbuf);
