@@ -306,25 +306,24 @@ static void hint_joint(const emu_cell_t *c, const emu_vm_t *vm, const emu_alarm_
     const char *jn = emu_motion_joint_name(j);
     if (!strcmp(a->code, "A_JOINT_LIMIT") && j >= 0) {
         double lim = a->joint_value > m->lim_hi[j] ? m->lim_hi[j] : m->lim_lo[j];
-        static const char why[ROBOT_NJ][64] = {
-            "the target lies too far round the base",
-            "the target is too far out or too low", "the target is too close or too high",
-            "turn the tool less about the forearm", "tilt the tool less",
-            "turn the tool about its z axis the other way",
+        static const char why[ROBOT_NJ][48] = {
+            "it lies too far round the base", "it lies too far out or too low",
+            "it lies too close or too high", "turn the tool less about the forearm",
+            "tilt the tool the other way against the forearm",
+            "turn the tool about its z the other way",
         };
-        snprintf(out, cap, "joint %s needs %.1f deg, %.1f deg past its limit %.1f "
-                 "(robot limits %.1f..%.1f): change %s so that %s stays inside (%s)", jn,
-                 a->joint_value, fabs(a->joint_value - lim), lim, m->lim_lo[j], m->lim_hi[j],
-                 frame, jn, why[j]);
+        snprintf(out, cap, "joint %s needs %.2f deg, %.2f past its limit %.2f (limits "
+                 "%.2f..%.2f): change %s, %s", jn, a->joint_value,
+                 fabs(a->joint_value - lim), lim, m->lim_lo[j], m->lim_hi[j], frame, why[j]);
     } else if (!strcmp(a->code, "A_SINGULARITY") && j >= 0) {
-        static const char what[ROBOT_NJ][64] = {
-            "the wrist passes over the S axis", "", "the arm stretches straight (U)",
-            "", "joint B crosses 0 deg (tool along the forearm)", "",
+        static const char what[ROBOT_NJ][80] = {
+            "the shoulder singularity (wrist over the S axis)", "",
+            "the elbow singularity (arm stretched straight)", "",
+            "the wrist singularity (B = 0, tool along the forearm)", "",
         };
-        snprintf(out, cap, "on the way to %s %s (joint %s at %.1f deg at the last good "
-                 "point): tilt or move %s, or the pose before it, so that the straight line "
-                 "does not pass it, or reach %s with a joint move", frame, what[j], jn,
-                 a->joint_value, frame, frame);
+        snprintf(out, cap, "the line to %s passes %s, %s %.1f deg at the last good point: "
+                 "move or tilt %s or the pose before it, or reach it with a joint move", frame,
+                 what[j], jn, tenth(a->joint_value), frame);
     } else if (!strcmp(a->code, "A_JOINT_SPEED") && j >= 0) {
         snprintf(out, cap, "joint %s would turn at %.1f deg/s (max %.1f): the line to %s "
                  "passes close to a singularity; move %s away from it or slow the move "
@@ -463,13 +462,23 @@ int emu_verify_explain(const emu_verify_t *v, const emu_verify_src_t *src, diag_
     char ins[JBI_LINE_MAX + 1] = "";
     if (!a->file)
         emu_report_src_line(v->text, v->len, a->line, ins, sizeof ins);
-    diag_error(d, file, line, col, "%s: %s", where, a->msg);
+    /* the job line the robot was at goes to the note: the error speaks of
+     * the export */
+    char msg[sizeof a->msg], at[40] = "";
+    snprintf(msg, sizeof msg, "%s", a->msg);
+    char *w = strstr(msg, " (while at line ");
+    int wl;
+    if (w && sscanf(w, " (while at line %d)", &wl) == 1) {
+        snprintf(at, sizeof at, " while at line %d", wl);
+        *w = '\0';
+    }
+    diag_error(d, file, line, col, "%s: %s", where, msg);
     diag_note(d, file, line, col, "hint: %s", hint);
     if (ins[0])
-        diag_note(d, file, line, col, "nx100emu alarm %s at %s:%d (%.60s), t=%.3f s", a->code,
-                  a->file ? a->file : v->file, a->line, ins, a->t);
+        diag_note(d, file, line, col, "nx100emu alarm %s at %s:%d (%.60s)%s, t=%.3f s", a->code,
+                  a->file ? a->file : v->file, a->line, ins, at, a->t);
     else
-        diag_note(d, file, line, col, "nx100emu alarm %s at %s:%d, t=%.3f s", a->code,
-                  a->file ? a->file : v->file, a->line, a->t);
+        diag_note(d, file, line, col, "nx100emu alarm %s at %s:%d%s, t=%.3f s", a->code,
+                  a->file ? a->file : v->file, a->line, at, a->t);
     return -1;
 }
