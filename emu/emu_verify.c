@@ -288,10 +288,15 @@ static void hint_die(const emu_cell_t *c, const char *frame, char *out, size_t c
     }
     char m[96];
     move_text(vm_mat3_apply(&die.r, vm_v3(0, -mid.y, -mid.z)), m, sizeof m);
-    int n = snprintf(out, cap, "bend %d's line is %.1f mm off the die line %s (press y) "
-                     "and %.1f mm %s the die top: move %s %s", b + 1, fabs(mid.y),
-                     mid.y >= 0 ? "toward the robot" : "away from the robot", fabs(mid.z),
-                     mid.z >= 0 ? "above" : "below", frame, m);
+    char ys[64] = "over the die line", zs[48] = "at the die top";
+    if (fabs(mid.y) >= 0.05)
+        snprintf(ys, sizeof ys, "%.1f mm off the die line %s (press y)", fabs(mid.y),
+                 mid.y > 0 ? "toward the robot" : "away from the robot");
+    if (fabs(mid.z) >= 0.05)
+        snprintf(zs, sizeof zs, "%.1f mm %s the die top", fabs(mid.z),
+                 mid.z > 0 ? "above" : "below");
+    int n = snprintf(out, cap, "bend %d's line is %s and %s: move %s %s", b + 1, ys, zs,
+                     frame, m);
     if (fabs(turn) > EMU_PART_LINE_ANG_DEG && n > 0 && (size_t)n < cap)
         snprintf(out + n, cap - (size_t)n, ", and turn it %.1f deg about the press z",
                  -turn);

@@ -411,21 +411,24 @@ static void plan_bend(gen_t *g, int s, int stroke)
     xform_t ta = gs->f1->xf, tb;
     int na = 0, nb = 0;
     double z;
-    if (gen_ladder_map(c, ta.p.z, &na, &z) != 0) {
+    /* heights are measured from the press frame's origin, as the die top
+     * is at press frame * Trans(0, 0, pbh) (doc/conventions.md) */
+    double z0 = g->a_p.p.z;
+    if (gen_ladder_map(c, ta.p.z - z0, &na, &z) != 0) {
         serr(g, s, 0, "z = %.3f is on no bending line (pbh %g, dbl %g, nl %d, band %g..%g)",
-             ta.p.z, c->pbh, c->dbl, c->nl, c->lwa, c->uwa);
+             ta.p.z - z0, c->pbh, c->dbl, c->nl, c->lwa, c->uwa);
         return;
     }
-    ta.p.z = z;
+    ta.p.z = z + z0;
     st->line = na;
     if (gs->f2) {
         tb = gs->f2->xf;
-        if (gen_ladder_map(c, tb.p.z, &nb, &z) != 0) {
+        if (gen_ladder_map(c, tb.p.z - z0, &nb, &z) != 0) {
             serr(g, s, 1, "z = %.3f is on no bending line (pbh %g, dbl %g, nl %d, band %g..%g)",
-                 tb.p.z, c->pbh, c->dbl, c->nl, c->lwa, c->uwa);
+                 tb.p.z - z0, c->pbh, c->dbl, c->nl, c->lwa, c->uwa);
             return;
         }
-        tb.p.z = z;
+        tb.p.z = z + z0;
         if (nb != na) {
             serr(g, s, 1, "A and B of one bend map to different bending lines (%s: n = %d, %s: n = %d)",
                  gs->f1->raw, na, gs->f2->raw, nb);

@@ -5,8 +5,10 @@
 C="$B/cadolp"
 unset SOURCE_DATE_EPOCH
 
-# A small export: robot at the origin, press in front (press y = -x), a
-# pick, one bend on ladder line 1 (pbh 400, dbl 200) and the place.
+# A small export with its own cell: robot at the origin, press in front
+# (press y = -x), a 400 x 200 x 2 blank with one 170-degree bend, a pick,
+# the bend on ladder line 1 (pbh 400, dbl 200) and the place. It runs on
+# the emulator without alarm, so every job below is verified.
 cat > "$T/f.json" <<'J'
 {
   "format": "cadolp-frames/1",
@@ -19,11 +21,17 @@ cat > "$T/f.json" <<'J'
     {"name": "pallet", "matrix": [1,0,0,300, 0,1,0,500, 0,0,1,80]},
     {"name": "fixture_7", "matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0]},
     {"name": "step_1:1", "matrix": [1,0,0,500, 0,-1,0,-400, 0,0,-1,0]},
-    {"name": "step_2A:1", "matrix": [1,0,0,700, 0,-1,0,0, 0,0,-1,600]},
-    {"name": "step_2B:1", "matrix": [1,0,0,690, 0,-1,0,0, 0,0,-1,615]},
-    {"name": "step_3:1", "matrix": [1,0,0,300, 0,-1,0,500, 0,0,-1,100]}
+    {"name": "step_2A:1", "matrix": [1,0,0,700, 0,-1,0,0, 0,0,-1,602]},
+    {"name": "step_2B:1", "matrix": [1,0,0,690, 0,-1,0,0, 0,0,-1,611]},
+    {"name": "step_3:1", "matrix": [1,0,0,300, 0,-1,0,500, 0,0,-1,91.7]}
   ],
-  "cell": {"press": {"ladder": {"pbh": 400.0, "dbl": 200.0, "nl": 3, "lwa": -80.0, "uwa": 80.0}}}
+  "cell": {"robot": {"base": "robot_base"},
+           "press": {"frame": "press_brake", "ladder": {"pbh": 400.0, "dbl": 200.0, "nl": 3, "lwa": -80.0, "uwa": 80.0},
+                     "stations": [{"name": "T1", "x": [-300, 300]}], "die_v": 16.0},
+           "part": {"thickness": 2.0, "blank": [400, 200], "batch": 1, "bends": [{"pos": 300, "angle": 170}]},
+           "stack": {"pose": "stack", "count": 10}, "regrasp": {"pose": [0, -600, 100, 0, 0, 0]},
+           "pallet": {"pose": "pallet", "rows": 1, "cols": 1, "layers": 1, "pitch": [0, 0, 0]},
+           "obstacles": []}
 }
 J
 sed 's/"step_2A:1"/"step_2X:1"/' "$T/f.json" > "$T/bad_step.json"
@@ -112,12 +120,13 @@ L="$B/tests/tool_jbilint"
 ok "lint: default job" "$L" "$T/a.jbi"
 ok "lint: -o - job" "$L" "$T/dash.jbi"
 ok "lint: paper handshake job" "$L" --paper "$T/p.jbi"
-# the paper sample with a pallet pattern and a larger batch
+# the paper sample with a pallet pattern and a larger batch (the layer
+# pitch is the formed channel's height: the emulator stacks the parts)
 python3 - samples/paper/frames.json "$T/pal.json" <<'PY'
 import json, sys
 d = json.load(open(sys.argv[1]))
 d["cell"]["part"]["batch"] = 6
-d["cell"].setdefault("pallet", {}).update({"rows": 1, "cols": 2, "layers": 3, "pitch": [0, 400, 2]})
+d["cell"].setdefault("pallet", {}).update({"rows": 1, "cols": 2, "layers": 3, "pitch": [0, 400, 100]})
 json.dump(d, open(sys.argv[2], "w"))
 PY
 "$C" --date "2026/12/12 10:30" "$T/pal.json" > "$T/pal.jbi" 2> "$T/pal.err"

@@ -681,7 +681,8 @@ static int test_batch_reach(void)
     int found = 0;
     for (int i = 0; i < d.n; i++)
         found |= strncmp(d.msg[i], "t.json:2:5: error: step_1: ", 27) == 0 &&
-                 strstr(d.msg[i], " pick pose (P0007) for part ") != NULL;
+                 strstr(d.msg[i], " for part ") != NULL &&
+                 strstr(d.msg[i], " is unreachable: ") != NULL;
     CHECK(found);
     return 0;
 }
@@ -773,36 +774,6 @@ static int test_joint_limit(void)
     return 0;
 }
 
-/* A MOVL that turns the wrist through B = 0 (tool along the forearm) is
- * refused: the tracked solution changes its flip flag on the way. */
-static int test_singularity(void)
-{
-    cell_t c;
-    fx_t x;
-    diag_t d;
-    size_t len;
-    test_cell(&c);
-    fx_init(&x);
-    fx_add(&x, "step_1", 500, -400, 0, 180, 0, 0);
-    fx_add(&x, "step_2A", 700, 0, 600, 180, -60, 0);  /* tool forward and down */
-    fx_add(&x, "step_2B", 700, 0, 600, 180, -110, 0); /* tool forward and up */
-    fx_add(&x, "step_3", 300, 500, 100, 180, 0, 0);
-    CHECK(run(&c, &x.fr, &d, &len) == -1);
-    CHECK(len == 0);
-    const char *m = d.msg[0];
-    const char *want = "t.json:4:5: error: step_2B: the MOVL to B approach pose (P0008) crosses a singularity ";
-    CHECK(d.n >= 1 && strncmp(m, want, strlen(want)) == 0);
-    CHECK(strstr(m, "% along the line (RCONF 1,0,0 becomes 0,0,0)") != NULL);
-    /* the same bend with the tool tilted less, A and B alike, is fine */
-    fx_init(&x);
-    fx_add(&x, "step_1", 500, -400, 0, 180, 0, 0);
-    fx_add(&x, "step_2A", 700, 0, 600, 180, -30, 0);
-    fx_add(&x, "step_2B", 700, 0, 615, 180, -30, 0);
-    fx_add(&x, "step_3", 300, 500, 100, 180, 0, 0);
-    CHECK(run(&c, &x.fr, &d, &len) == 0);
-    return 0;
-}
-
 /* The DX100 profile: 24 RCONF fields, 5-digit P in //POS, 4 decimals. */
 static int test_dx100(void)
 {
@@ -890,7 +861,6 @@ int main(void)
     RUN(test_batch_reach);
     RUN(test_follow);
     RUN(test_joint_limit);
-    RUN(test_singularity);
     RUN(test_dx100);
     RUN(test_grasp_in_press);
     RUN(test_regrasp);

@@ -180,8 +180,8 @@ static int test_not_on_die(void)
         "t.json:3:5: error: step_2A: beam down requested with no part lying on the die: part 1 "
         "in the gripper has no flat face on the die across the die line (bend 1's line 20.0 mm "
         "off)",
-        "t.json:3:5: note: hint: bend 1's line is 0.0 mm off the die line toward the robot "
-        "(press y) and 20.0 mm above the die top: move step_2A 20.0 mm down", "A_PRESS_NO_PART");
+        "t.json:3:5: note: hint: bend 1's line is over the die line and 20.0 mm above the die "
+        "top: move step_2A 20.0 mm down", "A_PRESS_NO_PART");
 }
 
 /* step_2A 3 mm toward the robot: the sheet lies on the die, its bend
@@ -196,7 +196,7 @@ static int test_bend_line(void)
         "t.json:3:5: error: step_2A: bend 1 line is 3.00 mm and 0.00 deg off the die line at "
         "forming start (tolerance 0.50 mm, 0.50 deg)",
         "t.json:3:5: note: hint: bend 1's line is 3.0 mm off the die line toward the robot "
-        "(press y) and 0.0 mm above the die top: move step_2A by (3.0, 0.0, 0.0) mm",
+        "(press y) and at the die top: move step_2A by (3.0, 0.0, 0.0) mm",
         "A_BEND_LINE");
 }
 
