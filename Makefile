@@ -123,7 +123,6 @@ DEMO ?= samples/paper
 demo: all
 	$(Q)mkdir -p $(BUILD)/demo
 	$(Q)$(BUILD)/cadolp -o $(BUILD)/demo/job.jbi < $(DEMO)/frames.json
-	$(Q)echo "cadolp: wrote $(BUILD)/demo/job.jbi"
 	$(Q)$(BUILD)/nx100emu --cell $(DEMO)/frames.json --trace $(BUILD)/demo/trace.csv \
 	    --svg $(BUILD)/demo/path.svg $(BUILD)/demo/job.jbi
 	$(Q)echo "nx100emu: wrote $(BUILD)/demo/trace.csv and $(BUILD)/demo/path.svg"

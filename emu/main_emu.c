@@ -14,9 +14,10 @@
 #include "cell.h"         /* cell_t */
 #include "diag.h"         /* diag_t */
 #include "emu_cell.h"     /* emu_cell_t */
-#include "emu_job.h"      /* emu_job_load_buf, emu_vm_* */
+#include "emu_job.h"      /* EMU_WAIT_TIMEOUT_CONTINUE */
 #include "emu_report.h"   /* emu_report_* */
-#include "emu_run.h"      /* emu_run */
+#include "emu_run.h"      /* emu_run_opts_t */
+#include "emu_verify.h"   /* emu_verify_run: the run path cadolp shares */
 #include "fileio.h"       /* fileio_read */
 #include "frames.h"       /* cell_load_file */
 #include "jbi.h"          /* jbi_profile */
@@ -66,6 +67,34 @@ static int six(const char *s, double v[6])
             return -1;
         }
     }
+    return 0;
+}
+
+/* --trace: the file, opened by the install hook once the cell exists. */
+typedef struct {
+    const char *path;
+    FILE *f;
+    int failed;               /* the file could not be opened: exit 3 */
+} trace_t;
+
+/* Install hook of the run: open the trace, write its header and the row
+ * at t = 0, and hook the writer to every tick. */
+static int install_trace(void *ctx, emu_cell_t *c, diag_t *d)
+{
+    trace_t *t = ctx;
+    (void)d;
+    if (!t->path)
+        return 0;
+    t->f = fopen(t->path, "w");
+    if (!t->f) {
+        fprintf(stderr, "%s: error: cannot write: %s\n", t->path, strerror(errno));
+        t->failed = 1;
+        return -1;                               /* [trace file] */
+    }
+    emu_trace_header(t->f, c);
+    emu_trace_row(t->f, c);
+    c->trace = emu_trace_row;
+    c->trace_ctx = t->f;
     return 0;
 }
 
@@ -175,10 +204,10 @@ int main(int argc, char **argv)
     diag_init(d);
     int rc = 3;
     char *src = NULL;
-    emu_prog_t *prog = NULL;
+    emu_verify_t v;
+    memset(&v, 0, sizeof v);
     emu_cell_t *c = NULL;
-    emu_vm_t *vm = NULL;
-    FILE *trace = NULL;
+    trace_t tr = { trace_path, NULL, 0 };
 
     if (cell_load_file(cell, cell_path, d) != 0) {
         rc = rejected(d, json, &info);
@@ -207,54 +236,31 @@ int main(int argc, char **argv)
     } else {
         snprintf(dir, sizeof dir, ".");
     }
-    int lr = emu_job_load_buf(&prog, job_path, src, len, dir, prof, d);
-    if (lr == -2) {
+    /* load, build the cell, hook the trace, run: the path cadolp's
+     * verification takes too */
+    emu_verify_opts_t vo;
+    emu_verify_opts_default(&vo);
+    vo.prof = prof;
+    vo.dir = dir;
+    vo.cell = co;
+    vo.run = ro;
+    if (wait_continue)
+        vo.vm.wait_mode = EMU_WAIT_TIMEOUT_CONTINUE;
+    vo.install = install_trace;
+    vo.install_ctx = &tr;
+    int r = emu_verify_run(&v, cell, job_path, src, len, &vo, d);
+    if (r == EMU_VERIFY_NOMEM || tr.failed) {
         diag_print(d, stderr);
         rc = 3;
         goto out;
     }
-    if (lr != 0) {
+    if (r == EMU_VERIFY_REJECTED) {
         rc = rejected(d, json, &info);
         goto out;
     }
-    info.job_name = prog->jobs[0]->name;
-
-    int oom;
-    c = emu_cell_create(cell, &co, d, &oom);
-    if (!c) {
-        if (oom) {
-            diag_print(d, stderr);
-            rc = 3;
-        } else {
-            rc = rejected(d, json, &info);
-        }
-        goto out;
-    }
-    if (trace_path) {
-        trace = fopen(trace_path, "w");
-        if (!trace) {
-            fprintf(stderr, "%s: error: cannot write: %s\n", trace_path, strerror(errno));
-            rc = 3;
-            goto out;
-        }
-        emu_trace_header(trace, c);
-        emu_trace_row(trace, c);
-        c->trace = emu_trace_row;
-        c->trace_ctx = trace;
-    }
-    vm = malloc(sizeof *vm);
-    if (!vm) {
-        fprintf(stderr, "nx100emu: error: out of memory\n");
-        rc = 3;
-        goto out;
-    }
-    emu_vm_opts_t vo;
-    emu_vm_opts_default(&vo);
-    if (wait_continue)
-        vo.wait_mode = EMU_WAIT_TIMEOUT_CONTINUE;
-    emu_vm_init(vm, prog, &vo);
-
-    rc = emu_run(c, vm, &ro);
+    c = v.cell;
+    info.job_name = v.prog->jobs[0]->name;
+    rc = r == EMU_VERIFY_OK ? 0 : 1;
 
     if (json)
         emu_report_json(stdout, c, &info);
@@ -269,13 +275,13 @@ int main(int argc, char **argv)
         fprintf(stderr, "%s:%d:1: alarm[%s]: %s at t=%.3fs\n", a->file ? a->file : job_path,
                 a->line, a->code, a->msg, a->t);
     }
-    if (trace && fclose(trace) != 0) {
-        trace = NULL;
+    if (tr.f && fclose(tr.f) != 0) {
+        tr.f = NULL;
         fprintf(stderr, "%s: error: write failed\n", trace_path);
         rc = 3;
         goto out;
     }
-    trace = NULL;
+    tr.f = NULL;
     if (svg_path) {
         FILE *f = fopen(svg_path, "w");
         int bad = !f || emu_report_svg(f, c, &info) != 0;
@@ -287,11 +293,9 @@ int main(int argc, char **argv)
         }
     }
 out:
-    if (trace)
-        fclose(trace);
-    free(vm);
-    emu_cell_destroy(c);
-    emu_job_free(prog);
+    if (tr.f)
+        fclose(tr.f);
+    emu_verify_free(&v);
     free(src);
     free(cell);
     free(d);

@@ -1,7 +1,10 @@
 #!/bin/sh
 # bench_gen.sh BUILD - generator figures, as "bench: NAME VALUE UNIT" lines.
 #
-#   cadolp_sample_ms       median wall time of cadolp on samples/paper (21 runs)
+#   cadolp_verify_ms       median wall time of cadolp on samples/paper, the
+#                          job verified on the emulator (the default; 21 runs)
+#   cadolp_noverify_ms     the same with --no-verify, runs interleaved with
+#                          the verified ones (the difference is the check)
 #   import_frames_per_s    frames per second on a synthetic export: the
 #                          minimal sample with N decoration frames (ignored
 #                          by the generator) spliced in, N = 100000;
@@ -26,14 +29,17 @@ run_ms() {
     awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.3f\n", (b - a) / 1e6 }'
 }
 
-# --- the paper sample
+# --- the paper sample, verified and not, interleaved
 i=0
 : > "$W/sample"
+: > "$W/nover"
 while [ $i -lt 21 ]; do
     run_ms samples/paper/frames.json >> "$W/sample" || { echo "bench_gen: cadolp failed on samples/paper" >&2; exit 1; }
+    run_ms --no-verify samples/paper/frames.json >> "$W/nover" || { echo "bench_gen: cadolp --no-verify failed on samples/paper" >&2; exit 1; }
     i=$((i + 1))
 done
-echo "bench: cadolp_sample_ms $(median < "$W/sample") ms"
+echo "bench: cadolp_verify_ms $(median < "$W/sample") ms"
+echo "bench: cadolp_noverify_ms $(median < "$W/nover") ms"
 
 # --- import throughput
 # synth N FILE: the minimal sample with N extra frames after "frames": [

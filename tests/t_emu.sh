@@ -73,8 +73,8 @@ alarm_at() {
 
 # ---- the generated samples run to completion ----
 for s in minimal paper; do
-    "$G" < samples/$s/frames.json > "$T/$s.jbi"; t_check "generate $s" $?
-    "$G" --handshake paper < samples/$s/frames.json > "$T/${s}_hs.jbi"; t_check "generate $s paper" $?
+    "$G" < samples/$s/frames.json > "$T/$s.jbi" 2> "$T/gen.err"; t_check "generate $s" $?
+    "$G" --handshake paper < samples/$s/frames.json > "$T/${s}_hs.jbi" 2> "$T/gen.err"; t_check "generate $s paper" $?
     run_ok "$s" samples/$s/frames.json "$T/$s.jbi"
     run_ok "${s}_hs" samples/$s/frames.json "$T/${s}_hs.jbi"
 done
