@@ -182,7 +182,10 @@ static void hint_grip(const emu_cell_t *c, const char *frame, char *out, size_t 
     for (int i = 0; i < pt->nseg; i++) {
         xform_t inv = vm_xf_inv(&pt->seg[i].pose);
         vec3_t q = vm_xf_apply(&inv, w.p);
-        int up = q.z >= k->thickness / 2;
+        vec3_t z = vm_mat3_apply(&inv.r, col(&w.r, 2));   /* tool z, blank frame */
+        /* the face the tool points at (a cup seals from the tool's side),
+         * the nearer one when the tool lies along the sheet */
+        int up = fabs(z.z) > 0.1 ? z.z < 0.0 : q.z >= k->thickness / 2;
         vec3_t to = vm_v3(clampd(q.x, pt->seg[i].x0, pt->seg[i].x1) - q.x,
                           clampd(q.y, -hw, hw) - q.y, (up ? k->thickness : 0.0) - q.z);
         double dn = vm_norm(to);
@@ -190,7 +193,6 @@ static void hint_grip(const emu_cell_t *c, const char *frame, char *out, size_t 
             best = dn;
             mv = vm_mat3_apply(&pt->seg[i].pose.r, to);
             face = up ? "upper" : "lower";
-            vec3_t z = vm_mat3_apply(&inv.r, col(&w.r, 2));   /* tool z, blank frame */
             ang = acos(clampd(up ? -z.z : z.z, -1, 1)) / VM_DEG;
         }
     }

@@ -71,6 +71,46 @@ for code in A_GRIP_NO_PART A_PRESS_NO_PART A_BEND_LINE A_RELEASE_MIDAIR A_WAIT_T
     t_check "a case raises $code" "$([ $hit -eq 1 ]; echo $?)"
 done
 
+# cadolp and nx100emu agree: 24 exports perturbed at random (fixed seed;
+# one step frame moved 0.5..40 mm along one axis) from the samples and the
+# fixture cell; each job is generated with --no-verify and run by nx100emu,
+# and cadolp's own verdict (exit 0, or exit 2 naming the alarm) must be the
+# emulator's (exit 0, or exit 1 with the same alarm code)
+python3 - "$B" "$T" "$D/good.json" <<'PY' > "$T/agree"
+import json, random, subprocess, sys
+b, t, good = sys.argv[1:4]
+random.seed(8)
+srcs = ["samples/paper/frames.json", "samples/minimal/frames.json", good]
+for k in range(24):
+    d = json.load(open(random.choice(srcs)))
+    unit = {"mm": 1.0, "cm": 10.0, "m": 1000.0, "in": 25.4}[d["units"]]
+    f = random.choice([f for f in d["frames"] if f["name"].lower().startswith("step_")])
+    i = random.choice([0, 1, 2])
+    dv = random.choice([-1, 1]) * random.uniform(0.5, 40) / unit
+    f["matrix"][3 + 4 * i] += dv
+    if "workpoint" in f:
+        f["workpoint"][i] += dv
+    p = "%s/p%d.json" % (t, k)
+    json.dump(d, open(p, "w"))
+    run = lambda *a: subprocess.run([b + "/" + a[0]] + list(a[1:]), capture_output=True, text=True)
+    g = run("cadolp", "--date", "2026/12/12 10:30", "--no-verify", "-o", t + "/p.jbi", p)
+    if g.returncode != 0:
+        print("p%d refused before verification" % k)
+        continue
+    e = run("nx100emu", "-q", "--cell", p, t + "/p.jbi")
+    v = run("cadolp", "--date", "2026/12/12 10:30", p)
+    ec = e.stderr.split("alarm[")[1].split("]")[0] if "alarm[" in e.stderr else "-"
+    vc = v.stderr.split("nx100emu alarm ")[1].split(" ")[0] if "nx100emu alarm " in v.stderr else "-"
+    same = (e.returncode, v.returncode) in ((0, 0), (1, 2)) and ec == vc
+    print("p%d %s emu %d %s cadolp %d %s" % (k, "same" if same else "DIFFERENT", e.returncode, ec, v.returncode, vc))
+PY
+t_check "the perturbation script ran" $?
+t_check "24 perturbed exports" "$([ "$(wc -l < "$T/agree")" -eq 24 ]; echo $?)"
+t_check "cadolp's verdict is nx100emu's on every one" "$(! grep -q DIFFERENT "$T/agree"; echo $?)"
+grep DIFFERENT "$T/agree" >&2
+t_check "some run clean" "$(grep -q ' emu 0 - cadolp 0 -$' "$T/agree"; echo $?)"
+t_check "three alarm kinds or more among them" "$([ "$(grep -o 'cadolp 2 A_[A-Z_]*' "$T/agree" | sort -u | wc -l)" -ge 3 ]; echo $?)"
+
 # --no-verify on a good export: the same job as with verification
 "$GEN" --date "$DATE" "$D/good.json" > "$T/v.jbi" 2>/dev/null
 "$GEN" --date "$DATE" --no-verify -o "$T/nv.jbi" "$D/good.json" 2> "$T/e"
