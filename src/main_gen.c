@@ -258,6 +258,9 @@ static int verify_job(const cell_t *c, const gen_map_t *map, const char *file, c
     emu_verify_opts_t vo;
     emu_verify_opts_default(&vo);
     vo.prof = prof;
+    /* every generated job ends (each WAIT has its T=): no hour limit for
+     * a long batch, only nx100emu's largest */
+    vo.run.max_time = 1e7;
     emu_verify_t v;
     int r = emu_verify_run(&v, c, job, text, len, &vo, d);
     int rc = 0;
