@@ -68,6 +68,8 @@ static int fail(emu_mo_err_t *err, const char *code, const char *fmt, ...)
 {
     if (err) {
         va_list ap;
+        err->joint = -1;
+        err->value = 0.0;
         snprintf(err->code, sizeof err->code, "%s", code);
         va_start(ap, fmt);
         vsnprintf(err->msg, sizeof err->msg, fmt, ap);
@@ -81,6 +83,16 @@ static int fail(emu_mo_err_t *err, const char *code, const char *fmt, ...)
 static int limit_dec(const robot_model_t *m, int j, double q)
 {
     return robot_limit_decimals(q, m->lim_lo[j], m->lim_hi[j], 2);
+}
+
+/* Name the joint of a failure already filled by fail(); returns -1. */
+static int at_joint(emu_mo_err_t *err, int j, double v)
+{
+    if (err) {
+        err->joint = j;
+        err->value = v;
+    }
+    return -1;
 }
 
 /* Percent override of ACC=/DEC= (absent or out of range: 100). */
@@ -161,9 +173,10 @@ static int explain(const emu_motion_t *mo, const xform_t *flange, const robot_co
                     conf ? conf->f[1] : 0, conf ? conf->f[2] : 0, conf ? conf->f[3] : 0,
                     conf ? conf->f[4] : 0, conf ? conf->f[5] : 0);
     int dd = limit_dec(mo->m, j, sols[best][j]);
-    return fail(err, "A_JOINT_LIMIT", "%s needs joint %s at %.*f deg, past its limit "
+    fail(err, "A_JOINT_LIMIT", "%s needs joint %s at %.*f deg, past its limit "
                 "(%.*f..%.*f)", what, jname[j], dd, sols[best][j], dd, mo->m->lim_lo[j],
                 dd, mo->m->lim_hi[j]);
+    return at_joint(err, j, sols[best][j]);
 }
 
 /* ==== init and state ==== */
@@ -261,9 +274,10 @@ int emu_motion_movj_q(emu_motion_t *mo, const double q1[ROBOT_NJ], double vj, in
     int j = robot_limit_violation(mo->m, q1);
     if (j >= 0) {
         int dd = limit_dec(mo->m, j, q1[j]);
-        return fail(err, "A_JOINT_LIMIT", "target needs joint %s at %.*f deg, past its "
+        fail(err, "A_JOINT_LIMIT", "target needs joint %s at %.*f deg, past its "
                     "limit (%.*f..%.*f)", jname[j], dd, q1[j], dd, mo->m->lim_lo[j],
-                    dd, mo->m->lim_hi[j]);              /* [target outside limits] */
+                    dd, mo->m->lim_hi[j]);
+        return at_joint(err, j, q1[j]);  /* [target outside limits] */
     }
     memcpy(mo->q0, mo->q, sizeof mo->q0);
     memcpy(mo->q1, q1, sizeof mo->q1);
@@ -459,9 +473,10 @@ static int limit_instead(const emu_motion_t *mo, const xform_t *flange, const xf
     if (j < 0)
         return 0;
     int dd = limit_dec(mo->m, j, qw[j]);
-    return fail(err, "A_JOINT_LIMIT", "%s needs joint %s at %.*f deg, past its limit "
+    fail(err, "A_JOINT_LIMIT", "%s needs joint %s at %.*f deg, past its limit "
                 "(%.*f..%.*f), at (%.1f, %.1f, %.1f)", what, jname[j], dd, qw[j],
                 dd, mo->m->lim_lo[j], dd, mo->m->lim_hi[j], x->p.x, x->p.y, x->p.z);
+    return at_joint(err, j, qw[j]);
 }
 
 /* One tick of a path move: IK nearest the last joints, then the flags of
@@ -484,9 +499,11 @@ static int step_path(emu_motion_t *mo, double s, emu_mo_err_t *err)
         if (c.f[f] != mo->conf.f[f]) {          /* [tracked solution changes branch] */
             if (limit_instead(mo, &flange, &x, what, err))
                 return -1;
-            return fail(err, "A_SINGULARITY", "%s crosses a %s changes %d -> %d at "
-                        "(%.1f, %.1f, %.1f)", what, flag_what[f], mo->conf.f[f], c.f[f],
-                        x.p.x, x.p.y, x.p.z);
+            static const int flag_joint[3] = { 4, 2, 0 };   /* l: B, m: U, n: S */
+            fail(err, "A_SINGULARITY", "%s crosses a %s changes %d -> %d at "
+                 "(%.1f, %.1f, %.1f)", what, flag_what[f], mo->conf.f[f], c.f[f],
+                 x.p.x, x.p.y, x.p.z);
+            return at_joint(err, flag_joint[f], mo->q[flag_joint[f]]);
         }
     if (!within_speed(mo, mo->q, qn)) {
         if (limit_instead(mo, &flange, &x, what, err))
@@ -495,9 +512,10 @@ static int step_path(emu_motion_t *mo, double s, emu_mo_err_t *err)
             double w = fabs(qn[j] - mo->q[j]) / mo->period;
             if (w > mo->m->vmax[j] * (1.0 + 1e-9) + 1e-9) {  /* [joint too fast] */
                 int dd = robot_limit_decimals(w, mo->m->vmax[j], mo->m->vmax[j], 1);
-                return fail(err, "A_JOINT_SPEED", "%s needs joint %s at %.*f deg/s, above "
+                fail(err, "A_JOINT_SPEED", "%s needs joint %s at %.*f deg/s, above "
                             "its max %.*f deg/s, at (%.1f, %.1f, %.1f)", what, jname[j], dd, w,
                             dd, mo->m->vmax[j], x.p.x, x.p.y, x.p.z);
+            return at_joint(err, j, w);
             }
         }
     }

@@ -43,7 +43,7 @@ for want in \
     "$T/seed.json:163:3: note: regrasp.pose derived from step_4R:1: the station top is where the part rests when it is released there" \
     "$T/seed.json:315:3: note: pallet.pose derived from step_8:1: the pallet top is where the first part rests when it is released there" \
     "$T/seed.json: note: press.stations not given: one station over the whole bending line" \
-    "cadolp: SEEDJOB: 8 steps (4 bends, 1 re-grasps, 1 free moves), P000..P043, batch 2; cell $T/seed/SEEDJOB.cell.json"; do
+    "cadolp: SEEDJOB: 8 steps (4 bends, 1 re-grasps, 1 free moves), P000..P043, batch 2; verified on the emulator: END after 177.160 s, 2 parts; cell $T/seed/SEEDJOB.cell.json"; do
     ok "seed: says '$(printf '%.60s' "$want" | sed "s|$T/||")...'" grep -qxF "$want" "$T/seed.err"
 done
 t_check "seed: notes only" "$(! grep -q ': error: \|: warning: ' "$T/seed.err"; echo $?)"
