@@ -3,6 +3,7 @@
 #include "emu_cell.h"
 
 #include "cell_src.h"  /* cell_has_press, cell_has_part */
+#include "emu_alarm.h" /* emu_alarm_def */
 
 #include <math.h>     /* INFINITY, fabs */
 #include <stdarg.h>   /* va_list */
@@ -450,18 +451,11 @@ static void press_cmd(const emu_cell_t *c, emu_press_cmd_t *cmd)
  * for a bad grip or release...), else the running line. */
 static int fault_line(const emu_cell_t *c, const char *code)
 {
-    static const struct { char code[24]; int sig; } map[] = {
-        { "A_PRESS_NO_PART", 1 }, { "A_PRESS_GAUGE", 1 }, { "A_PRESS_AUTO", 1 },
-        { "A_PRESS_STEP", 5 }, { "A_FORM_HELD", 3 }, { "A_BEND_LINE", 3 },
-        { "A_GRIP_NO_PART", 0 }, { "A_RELEASE_MIDAIR", 0 }, { "A_PALLET_OVERLAP", 0 },
-    };
-    const cell_t *k = c->cell;
-    const cell_sig_t *outs[6] = { &k->sig_gripper, &k->sig_beam_down, &k->sig_beam_up,
-                                  &k->sig_reset_cp, &k->sig_reset_eob, &k->sig_change_step };
-    for (size_t i = 0; i < sizeof map / sizeof map[0]; i++) {
-        if (strcmp(code, map[i].code) != 0)
+    const emu_alarm_def_t *a = emu_alarm_def(code);
+    for (int i = 0; a && a->sig && i < CELL_NSIG; i++) {
+        if (strcmp(cell_sigdefs[i].name, a->sig) != 0)
             continue;
-        const cell_sig_t *s = outs[map[i].sig];
+        const cell_sig_t *s = cell_sig_at(c->cell, i);
         if (s->kind == CELL_SIG_OT && s->n >= 1 && s->n <= EMU_IO_MAX && c->out_line[s->n] > 0)
             return c->out_line[s->n];
     }
@@ -659,19 +653,14 @@ double emu_cell_next_event(const emu_cell_t *c)
 
 /* ==== create / destroy ==== */
 
-/* The names of the IO map, in DESIGN 6.3 order. */
+/* The names of the IO map, in the order of its table (cell_sigdefs). */
 static void fill_sigmap(emu_cell_t *c)
 {
-    const cell_t *k = c->cell;
-    const emu_sigmap_t m[EMU_NSIG] = {
-        { "gripper", k->sig_gripper }, { "beam_down", k->sig_beam_down },
-        { "beam_up", k->sig_beam_up }, { "reset_cp", k->sig_reset_cp },
-        { "reset_eob", k->sig_reset_eob }, { "change_step", k->sig_change_step },
-        { "clamped", k->sig_clamped }, { "vacuum_ok", k->sig_vacuum_ok },
-        { "press_auto", k->sig_press_auto }, { "udp", k->sig_udp },
-        { "end_bend", k->sig_end_bend }, { "gauge_ok", k->sig_gauge_ok },
-    };
-    memcpy(c->sig, m, sizeof m);
+    _Static_assert(EMU_NSIG == CELL_NSIG, "one entry per signal of the IO map");
+    for (int i = 0; i < CELL_NSIG; i++) {
+        c->sig[i].name = cell_sigdefs[i].name;
+        c->sig[i].sig = *cell_sig_at(c->cell, i);
+    }
 }
 
 /* Allocate and start a cell: robot at its start, part on the stack. */

@@ -143,6 +143,20 @@ typedef struct {
     src_loc_t loc[CELL_NLOC];
 } cell_t;
 
+/* The IO map: every signal of the cell, its name (the io.* key), its
+ * direction and its default number, in one table (doc/signals.md).
+ * Outputs first (OT#(1..6)), then inputs (IN#(1..6)). */
+#define CELL_NSIG 12
+typedef struct {
+    const char *name;          /* "gripper" ... "gauge_ok" */
+    cell_sig_kind_t kind;      /* CELL_SIG_OT or CELL_SIG_IN */
+    int def;                   /* default number */
+    size_t off;                /* offset of the cell_sig_t in cell_t */
+} cell_sigdef_t;
+extern const cell_sigdef_t cell_sigdefs[CELL_NSIG];
+/* Signal i of the table (0..CELL_NSIG-1) in c. */
+const cell_sig_t *cell_sig_at(const cell_t *c, int i);
+
 /* Fill c with what every cell of this kind shares (doc/cell-file.md): the
  * HP6 model, signal map, gripper times, press dynamics, process speeds.
  * The layout has no defaults: robot.tool, press.ladder.pbh,

@@ -141,6 +141,29 @@ static int key_index(const char *path)
     return -1;
 }
 
+/* ==== the IO map ==== */
+
+#define SIG(n, k, d, f) { n, k, d, offsetof(cell_t, f) }
+const cell_sigdef_t cell_sigdefs[CELL_NSIG] = {
+    SIG("gripper", CELL_SIG_OT, 1, sig_gripper),
+    SIG("beam_down", CELL_SIG_OT, 2, sig_beam_down),
+    SIG("beam_up", CELL_SIG_OT, 3, sig_beam_up),
+    SIG("reset_cp", CELL_SIG_OT, 4, sig_reset_cp),
+    SIG("reset_eob", CELL_SIG_OT, 5, sig_reset_eob),
+    SIG("change_step", CELL_SIG_OT, 6, sig_change_step),
+    SIG("clamped", CELL_SIG_IN, 1, sig_clamped),
+    SIG("vacuum_ok", CELL_SIG_IN, 2, sig_vacuum_ok),
+    SIG("press_auto", CELL_SIG_IN, 3, sig_press_auto),
+    SIG("udp", CELL_SIG_IN, 4, sig_udp),
+    SIG("end_bend", CELL_SIG_IN, 5, sig_end_bend),
+    SIG("gauge_ok", CELL_SIG_IN, 6, sig_gauge_ok),
+};
+
+const cell_sig_t *cell_sig_at(const cell_t *c, int i)
+{
+    return (const cell_sig_t *)(const void *)((const char *)c + cell_sigdefs[i].off);
+}
+
 /* ==== defaults ==== */
 
 /* A pose naming an export frame by the convention of the export
@@ -190,15 +213,10 @@ void cell_defaults(cell_t *c)
     c->decompress_time = 0.3;
     c->gauge_time = 1.0;
 
-    cell_sig_t *out[6] = {&c->sig_gripper, &c->sig_beam_down, &c->sig_beam_up, &c->sig_reset_cp,
-                          &c->sig_reset_eob, &c->sig_change_step};
-    cell_sig_t *in[6] = {&c->sig_clamped, &c->sig_vacuum_ok, &c->sig_press_auto, &c->sig_udp,
-                         &c->sig_end_bend, &c->sig_gauge_ok};
-    for (int i = 0; i < 6; i++) {
-        out[i]->kind = CELL_SIG_OT;
-        out[i]->n = i + 1;
-        in[i]->kind = CELL_SIG_IN;
-        in[i]->n = i + 1;
+    for (int i = 0; i < CELL_NSIG; i++) {
+        cell_sig_t *sg = (cell_sig_t *)(void *)((char *)c + cell_sigdefs[i].off);
+        sg->kind = cell_sigdefs[i].kind;
+        sg->n = cell_sigdefs[i].def;
     }
 
     c->grip_time = 0.3;

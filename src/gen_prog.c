@@ -1340,15 +1340,12 @@ static int check_cell(gen_t *g)
                           c->batch, c->pallet_rows, c->pallet_cols, c->pallet_layers);
     if (c->work_speed <= 0.0)
         bad |= diag_error(d, f, 0, 0, "press.work_speed must be positive");
-    const cell_sig_t *outs[6] = { &c->sig_gripper, &c->sig_beam_down, &c->sig_beam_up,
-                                  &c->sig_reset_cp, &c->sig_reset_eob, &c->sig_change_step };
-    const cell_sig_t *ins[6] = { &c->sig_clamped, &c->sig_vacuum_ok, &c->sig_press_auto,
-                                 &c->sig_udp, &c->sig_end_bend, &c->sig_gauge_ok };
-    for (int k = 0; k < 6; k++) {
-        if (outs[k]->kind != CELL_SIG_OT || outs[k]->n < 1 || outs[k]->n > p->io_max)
-            bad |= diag_error(d, f, 0, 0, "io: output %d must be OT#(1..%d)", k + 1, p->io_max);
-        if (ins[k]->kind != CELL_SIG_IN || ins[k]->n < 1 || ins[k]->n > p->io_max)
-            bad |= diag_error(d, f, 0, 0, "io: input %d must be IN#(1..%d)", k + 1, p->io_max);
+    for (int k = 0; k < CELL_NSIG; k++) {
+        const cell_sig_t *sg = cell_sig_at(c, k);
+        int ot = cell_sigdefs[k].kind == CELL_SIG_OT;
+        if (sg->kind != cell_sigdefs[k].kind || sg->n < 1 || sg->n > p->io_max)
+            bad |= diag_error(d, f, 0, 0, "io.%s must be %s#(1..%d)", cell_sigdefs[k].name,
+                              ot ? "OT" : "IN", p->io_max);
     }
     int pmax_digits = 1;
     for (int k = 0; k < p->ref_p_digits; k++)
