@@ -123,7 +123,7 @@ DEMO ?= samples/paper
 demo: all
 	$(Q)mkdir -p $(BUILD)/demo
 	$(Q)$(BUILD)/cadolp -o $(BUILD)/demo/job.jbi < $(DEMO)/frames.json
-	$(Q)$(BUILD)/nx100emu --cell $(DEMO)/frames.json --trace $(BUILD)/demo/trace.csv \
+	$(Q)$(BUILD)/nx100emu --trace $(BUILD)/demo/trace.csv \
 	    --svg $(BUILD)/demo/path.svg $(BUILD)/demo/job.jbi
 	$(Q)echo "nx100emu: wrote $(BUILD)/demo/trace.csv and $(BUILD)/demo/path.svg"
 .PHONY: demo

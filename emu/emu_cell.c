@@ -186,7 +186,7 @@ void emu_cell_out(emu_cell_t *c, int n, int on, int line)
     c->out_line[n] = line;
     log_event(c, c->t, CELL_SIG_OT, n, on, line);
     c->grip_changed = (c->cell->sig_gripper.kind == CELL_SIG_OT && n == c->cell->sig_gripper.n);
-    /* DESIGN 6.2 step 3: release only once the punch pins the sheet; a
+    /* doc/program.md step 3: release only once the punch pins the sheet; a
      * sheet let go on the die before the clamping point loses its place
      * against the back gauge (and its robot side hangs over the die) */
     if (c->grip_changed && !on && c->has_part && emu_part_held(&c->part))

@@ -1,6 +1,6 @@
 /* emu_cell.h - the cell side of nx100emu: virtual time, the IO arrays and
  * their event log, the robot motion, the press brake, the gripper and the
- * part, alarms and the data of the report (DESIGN 7).
+ * part, alarms and the data of the report (doc/emulator.md).
  *
  * One emu_cell_t owns everything the job acts on. It is created once
  * (emu_cell_create: the only allocation, all tables are fixed capacity)

@@ -1,5 +1,5 @@
 /* emu_lex.c - splitting a JBI job into CRLF lines and instruction lines
- * into tokens (DESIGN 7 "Load", jbi-corpus/NOTES.md sections 1 and 4).
+ * into tokens (doc/emulator.md "Load", doc/jbi-format.md).
  *
  * The controller needs CRLF on every line (ERROR 3200 otherwise), ASCII
  * text and no stray carriage returns; those checks live here so that the

@@ -1,4 +1,4 @@
-/* emu_motion.h - robot motion of nx100emu in virtual time (DESIGN 7):
+/* emu_motion.h - robot motion of nx100emu in virtual time (doc/emulator.md):
  * MOVJ joint interpolation, MOVL straight TCP lines, MOVC circular arcs,
  * one interpolation period per emu_motion_step().
  *

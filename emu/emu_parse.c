@@ -1,5 +1,5 @@
 /* emu_parse.c - loading JBI jobs like an NX100 controller: every check
- * before anything runs (DESIGN 7 "Load", jbi-corpus/NOTES.md 2, 4, 5).
+ * before anything runs (doc/emulator.md "Load", doc/jbi-format.md).
  *
  * The whole job is read; every problem is reported as
  * "file:line:col: error: ..." (capped at EMU_MAX_ERRORS per job), and a
@@ -30,13 +30,13 @@
 
 /* ==== parser context ==== */
 
-/* Where the parser is in the file (NOTES 2, the canonical skeleton):
+/* Where the parser is in the file (doc/jbi-format.md, the canonical skeleton):
  * /JOB, //NAME [///FOLDERNAME], //POS (NPOS, modal lines, data lines),
  * [//ARGINFO ...], //INST (DATE, COMM, ATTR, FRAME, GROUPn, LVARS), then
  * the instructions from NOP to END. Lines out of this order are reported
  * and the parser carries on in the phase the line implies. */
 enum { PH_START, PH_JOB, PH_NAME, PH_POS, PH_ARGINFO, PH_HEAD, PH_INST };
-/* The six kinds of data lines, in ///NPOS order (NOTES 2.2). */
+/* The six kinds of data lines, in ///NPOS order (doc/jbi-format.md). */
 enum { K_C = 0, K_BC, K_EC, K_P, K_BP, K_EX };
 
 /* The state of loading one job. The modal //POS state (POSTYPE, PULSE or
@@ -187,7 +187,7 @@ static int all_digits(const char *s, int len)
 
 /* ==== operands ==== */
 
-/* Global variable letters in emu_vtype_t order (NOTES 4.5). Kept as
+/* Global variable letters in emu_vtype_t order (doc/jbi-format.md). Kept as
  * character arrays: a table of pointers would be writable data for
  * check-globals. */
 static const char vletters[EMU_V_COUNT][2] = { "B", "I", "D", "R", "S", "P" };
@@ -316,7 +316,7 @@ static int operand(pctx_t *c, int line, const emu_tok_t *t, int n, int *ip, int 
             return -1;
         }
         /* the number inside the parentheses: a constant in the profile's
-         * range, or a B/I/D variable holding it (IN#(B004), NOTES 4.2) */
+         * range, or a B/I/D variable holding it (IN#(B004), doc/jbi-format.md) */
         const emu_tok_t *num = &t[i + 2];
         long ix;
         a->kind = EMU_ARG_IO;
@@ -393,7 +393,7 @@ static int operand(pctx_t *c, int line, const emu_tok_t *t, int n, int *ip, int 
         err(c, line, k->col, "unknown operand '%.*s'", k->len, k->s);
         return -1;
     }
-    /* C points: 5 digits in exports, 3 in legacy files (NOTES 2.4) */
+    /* C points: 5 digits in exports, 3 in legacy files (doc/jbi-format.md) */
     int nd = k->len - al;
     long ix;
     parse_int(k->s + al, nd, &ix);
@@ -415,7 +415,7 @@ static int operand(pctx_t *c, int line, const emu_tok_t *t, int n, int *ip, int 
         *ip = i + 1;
         return 0;
     }
-    /* global variables: 3 digits (B000), P with 3 to 5 (NOTES 4.5: the
+    /* global variables: 3 digits (B000), P with 3 to 5 (doc/jbi-format.md: the
      * digit count follows the number of P variables of the controller) */
     int vt = vtype_of(k->s, al);
     if (vt < 0) {
@@ -509,7 +509,7 @@ static int tag_at(const emu_tok_t *t, int n, int i)
            t[i + 1].cmp == EMU_CMP_EQ && t[i + 2].kind == EMU_TOK_WORD;
 }
 
-/* Tag ranges are NOTES 5 "Suggested strict checks" item 8: VJ 0.01-100,
+/* Tag ranges are doc/jbi-format.md#instructions: VJ 0.01-100,
  * PL 0-8, ACC/DEC 20-100, T 0.01-655.35. A tag given by a variable
  * (T=LI005) names the variable as unsupported. */
 /* Read the value of tag t[i] (NAME=value) within [lo, hi] with the given
@@ -546,7 +546,7 @@ static int tag_value(pctx_t *c, int line, const emu_tok_t *t, int i, double lo, 
 
 /* ==== instructions ==== */
 
-/* The instruction subset of DESIGN 5 plus MUL and DIV; every other
+/* The instruction subset of doc/jbi-format.md plus MUL and DIV; every other
  * mnemonic is "unsupported instruction". Comments and labels are not in
  * the table: they are recognised by their first character. */
 typedef struct { char name[8]; int op; } opname_t;
@@ -665,7 +665,7 @@ static int parse_move(pctx_t *c, int line, const emu_tok_t *t, int n, emu_insn_t
 }
 
 /* T= is the WAIT timeout, the PULSE length or the TIMER time; the same
- * range applies to all three (NOTES 4.3 TIMER). */
+ * range applies to all three (doc/jbi-format.md TIMER). */
 /* Optional T= tag at t[*ip] within 0.01..655.35. */
 static int opt_time(pctx_t *c, int line, const emu_tok_t *t, int n, int *ip, emu_insn_t *in)
 {
@@ -687,7 +687,7 @@ static int aclass(const emu_arg_t *a)
     return 0;
 }
 
-/* Type rules of the arithmetic (NOTES 4.4): the destination decides.
+/* Type rules of the arithmetic (doc/jbi-format.md): the destination decides.
  * Numbers take numbers (B/I/D/R or a constant), S takes only SET with a
  * string, P takes SET/ADD/SUB of a P (element-wise) and MUL/DIV by a
  * number. Constants are range-checked for their destination here; values
@@ -1199,7 +1199,7 @@ static void pos_line(pctx_t *c, const emu_lex_line_t *ln)
     p->t.tool = c->tool;
 }
 
-/* NOTES 2.2: "The counts equal the number of data lines of each kind
+/* doc/jbi-format.md: "The counts equal the number of data lines of each kind
  * that follow". The controller's reaction to a mismatch is not documented;
  * an emulator that must not run a corrupt job refuses it. */
 /* Compare ///NPOS with the data lines (at //INST). */
@@ -1327,7 +1327,7 @@ static void inst_line(pctx_t *c, const emu_lex_line_t *ln)
 {
     const char *s = ln->s;
     int len = ln->len, col0 = 0;
-    /* Exports indent only inside IFTHEN/FOR/WHILE blocks (NOTES 1), which
+    /* Exports indent only inside IFTHEN/FOR/WHILE blocks (doc/jbi-format.md), which
      * the subset does not have: one message per job, then the line is
      * parsed without its indentation so that its own problems show too. */
     if (len > 0 && (s[0] == ' ' || s[0] == '\t')) {
@@ -1400,9 +1400,9 @@ static void inst_line(pctx_t *c, const emu_lex_line_t *ln)
     }
 }
 
-/* NOP first and END last are what ERROR 3200 is about (NOTES 5); labels
+/* NOP first and END last are what ERROR 3200 is about (doc/jbi-format.md); labels
  * are resolved only here because a JUMP may go forward. MOVC groups: a
- * circular arc needs three points (NOTES 4.1), so a run of consecutive
+ * circular arc needs three points (doc/jbi-format.md), so a run of consecutive
  * MOVC lines is 1 + 2k points: the first is reached linearly, then each
  * (mid, end) pair is one arc; FPT closes a run early. */
 /* Checks that need the whole job: NOP/END, labels, positions, MOVC groups. */
@@ -1503,7 +1503,7 @@ static void parse_job(pctx_t *c, const char *buf, size_t len)
         int n = ln.len;
         c->last_line = ln.line;
         /* the tshikina grammar marks empty lines invalid and no export
-         * has one (NOTES 1) */
+         * has one (doc/jbi-format.md) */
         if (n == 0) {
             err(c, ln.line, 1, "blank line");
             continue;
@@ -1680,7 +1680,7 @@ static int job_index(const emu_prog_t *p, const char *name)
     return -1;
 }
 
-/* P variables are global on the controller (NOTES 2.4): a P used by one
+/* P variables are global on the controller (doc/jbi-format.md): a P used by one
  * job may be given by another job's //POS or set at run time. A P that
  * nothing can ever give a value is a load error; whether a SET runs
  * before the read is the VM's business (alarm A_UNDEF_POS). */

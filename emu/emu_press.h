@@ -1,4 +1,4 @@
-/* emu_press.h - the press-brake model of nx100emu (DESIGN 6.4,
+/* emu_press.h - the press-brake model of nx100emu (doc/emulator-models.md,
  * doc/conventions.md "Press-brake handshake").
  *
  * The ram position is the punch tip's height above the die top (mm):

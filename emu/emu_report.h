@@ -1,6 +1,6 @@
 /* emu_report.h - what nx100emu prints about a run: the human-readable
  * report, the --json object, the --trace CSV and the --svg drawing
- * (DESIGN 7 and 9; formats in doc/emulator.md). Everything is read from an
+ * (doc/emulator.md, its formats and `--json`). Everything is read from an
  * emu_cell_t after (or, for the trace, during) the run; nothing here
  * changes it.
  */

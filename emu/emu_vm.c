@@ -1,4 +1,4 @@
-/* emu_vm.c - the job interpreter of nx100emu (DESIGN 7 "Run").
+/* emu_vm.c - the job interpreter of nx100emu (doc/emulator.md "Run").
  *
  * emu_vm_step() runs zero-time instructions in one switch on the opcode
  * until one blocks on the cell (a move, a TIMER, a WAIT), the job ends,
@@ -32,7 +32,7 @@ void emu_vm_opts_default(emu_vm_opts_t *o)
 
 /* All variables start at zero (a fresh controller); P variables start from
  * the //POS lines, which is what loading a job does to the global values
- * in this emulator (NOTES 2.4 leaves the controller's behaviour open). */
+ * in this emulator (doc/jbi-format.md leaves the controller's behaviour open). */
 void emu_vm_init(emu_vm_t *vm, const emu_prog_t *prog, const emu_vm_opts_t *opt)
 {
     memset(vm, 0, sizeof *vm);
@@ -170,7 +170,7 @@ static int num_value(emu_vm_t *vm, emu_cell_t *cell, const emu_arg_t *a, double 
     return 0;
 }
 
-/* The variable sizes of HSES (NOTES 4.5): B 1 byte unsigned, I 2 bytes,
+/* The variable sizes of HSES (doc/jbi-format.md): B 1 byte unsigned, I 2 bytes,
  * D 4 bytes, R float. An overflow is an alarm rather than a silent wrap:
  * a counter that wraps in an emulated job would hide the same bug the
  * real controller has. */

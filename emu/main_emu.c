@@ -1,5 +1,5 @@
 /* main_emu.c - nx100emu: load a JBI job like the NX100 would, run it in
- * virtual time against the cell model, report (DESIGN 7, doc/emulator.md).
+ * virtual time against the cell model, report (doc/emulator.md).
  *
  *   nx100emu [--cell FILE] [options] job.jbi
  *
@@ -136,7 +136,8 @@ static int job_cell_id(const char *src, size_t len, char id[17])
  * wrote beside the job (its fingerprint checked); else, for a job that
  * cadolp did not write, a robot-only cell. 0, 2 (bad input, in d) or 3. */
 static int job_cell(cell_t *cell, const char *job_path, const char *src, size_t len,
-                    const char *cell_path, const char *frames_path, double unit, diag_t *d)
+                    const char *cell_path, const char *frames_path, double unit, diag_t *d,
+                    char *used, size_t ucap)
 {
     char id[17], beside[4096];
     int has_id = job_cell_id(src, len, id) == 0;
@@ -174,6 +175,8 @@ static int job_cell(cell_t *cell, const char *job_path, const char *src, size_t 
         diag_note(d, job_path, 0, 0, "no cell given and the job names none: a robot-only cell "
                   "(no press, gripper or part model; IO is logged)");
     }
+    snprintf(used, ucap, "%s", cell_path ? cell_path : frames_path ? frames_path
+                                : "robot-only (no cell given)");
     if (cell_load_files(cell, frames_path, cell_path, unit, 0, d) != 0)
         return 2;
     if (has_id && cell_path != beside) {
@@ -300,6 +303,7 @@ int main(int argc, char **argv)
     }
 
     emu_report_info_t info = { job_path, NULL, cell_path, NULL, 0 };
+    char cell_used[4096] = "";
     diag_t *d = malloc(sizeof *d);
     cell_t *cell = malloc(sizeof *cell);
     if (!d || !cell) {
@@ -329,7 +333,9 @@ int main(int argc, char **argv)
         }
         goto out;
     }
-    rc = job_cell(cell, job_path, src, len, cell_path, frames_path, unit, d);
+    rc = job_cell(cell, job_path, src, len, cell_path, frames_path, unit, d, cell_used,
+                  sizeof cell_used);
+    info.cell_file = cell_used;
     if (rc != 0) {
         rc = rc == 3 ? 3 : rejected(d, json, &info);
         goto out;

@@ -1,4 +1,4 @@
-/* cell.h - the cell description shared by cadolp and nx100emu (DESIGN 3).
+/* cell.h - the cell description shared by cadolp and nx100emu (doc/cell-file.md).
  *
  * One cell_t holds every parameter of the bending cell. cell_defaults()
  * fills the sample cell; a cell file (or the "cell" object embedded in a
@@ -73,7 +73,7 @@ typedef struct {
 
     /* press brake */
     cell_pose_t press_frame;   /* "press_brake" */
-    double pbh, dbl, lwa, uwa; /* ladder (DESIGN 2.4) */
+    double pbh, dbl, lwa, uwa; /* ladder (doc/steps.md#ladder) */
     int nl;
     cell_station_t stations[CELL_MAX_STATIONS];
     int nstations;
@@ -86,7 +86,7 @@ typedef struct {
     double decompress_time;
     double gauge_time;         /* back gauge move after change step */
 
-    /* IO map (DESIGN 6.3) */
+    /* IO map (doc/signals.md) */
     cell_sig_t sig_gripper, sig_beam_down, sig_beam_up, sig_reset_cp,
                sig_reset_eob, sig_change_step;                /* outputs */
     cell_sig_t sig_clamped, sig_vacuum_ok, sig_press_auto, sig_udp,

@@ -1,4 +1,4 @@
-/* frames.h - the CAD frame export (DESIGN 2.1, 2.2): JSON or CSV in, a
+/* frames.h - the CAD frame export (doc/export.md): JSON or CSV in, a
  * table of named rigid frames in mm out.
  */
 #ifndef CADOLP_FRAMES_H

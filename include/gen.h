@@ -1,5 +1,5 @@
 /* gen.h - the cadolp generator: CAD frames + cell in, an NX100 JBI job out
- * (DESIGN 2.3, 2.4, 4, 5, 6; doc/generator.md).
+ * (doc/steps.md, doc/conventions.md, doc/jbi-format.md, doc/program.md; doc/generator.md).
  *
  * Stages (each one pure, no I/O):
  *   gen_steps_collect  the step grammar over the export's step_* frames
@@ -23,7 +23,7 @@
 
 #define GEN_MAX_STEPS 256          /* step numbers 1..N */
 
-/* ---------- step grammar (DESIGN 2.3) ---------- */
+/* ---------- step grammar (doc/steps.md) ---------- */
 
 typedef enum {
     GEN_PICK = 0,                  /* step_1 */
@@ -46,7 +46,7 @@ typedef struct {
 int gen_steps_collect(const frames_t *fr, gen_step_t *steps, int cap, int *n,
                       const char *file, diag_t *d);
 
-/* ---------- ladder (DESIGN 2.4) ---------- */
+/* ---------- ladder (doc/steps.md#ladder) ---------- */
 
 /* Map an assembly z to the real bending line: the lowest n in 0..nl with
  * pbh + lwa < z - n*dbl < pbh + uwa (strict). Returns 0 with *line = n and

@@ -1,7 +1,7 @@
 /* jbi.h - facts about the Motoman JBI job format shared by the generator
  * and the emulator: the controller profile table and canonical numbers.
  *
- * Profile limits follow DESIGN 5 and jbi-corpus/NOTES.md. Only the NX100
+ * Profile limits follow doc/jbi-format.md. Only the NX100
  * profile is complete; DX100 is the later, wider format.
  */
 #ifndef CADOLP_JBI_H

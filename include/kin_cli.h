@@ -1,4 +1,4 @@
-/* kin_cli.h - `cadolp --fk` and `cadolp --ik` (DESIGN section 9). */
+/* kin_cli.h - `cadolp --fk` and `cadolp --ik` (doc/kinematics.md#command-line). */
 #ifndef CADOLP_KIN_CLI_H
 #define CADOLP_KIN_CLI_H
 

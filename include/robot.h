@@ -24,7 +24,7 @@ typedef struct {
 } robot_model_t;
 
 /* RCONF flags in NX100 order: l no-flip, m lower arm, n rear, o R>=180,
- * p T>=180, q S>=180 (DESIGN section 4). */
+ * p T>=180, q S>=180 (doc/kinematics.md). */
 typedef struct { int f[6]; } robot_conf_t;
 
 /* Copy of the built-in model called name (case-insensitive), or -1. */

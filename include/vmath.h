@@ -1,7 +1,7 @@
 /* vmath.h - small, allocation-free 3-D math: vectors, rotations, rigid
  * transforms, Yaskawa Rx,Ry,Rz angles and quaternions.
  *
- * Conventions (DESIGN section 4):
+ * Conventions (doc/conventions.md#yaskawa-angles):
  *  - lengths in mm, angles in radians unless the name ends in _deg;
  *  - Yaskawa angles: R = Rz(rz) * Ry(ry) * Rx(rx) (fixed X, then Y, then Z),
  *    degrees in (-180, 180]; at |ry| = 90 rx is set to 0;

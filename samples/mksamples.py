@@ -100,14 +100,14 @@ def rot_angle(a, b):
 
 
 # ---------------------------------------------------------- HP6 kinematics
-# DESIGN 4: opw geometry a1=150 a2=-155 b=0 c1=0 c2=570 c3=635 c4=95,
+# doc/conventions.md: opw geometry a1=150 a2=-155 b=0 c1=0 c2=570 c3=635 c4=95,
 # offsets [0,0,-90,0,0,180] deg, signs [1,1,-1,-1,-1,-1]. The FK is the
-# Yaskawa-convention standard DH of kinematics/NOTES.md 1.2, written apart
+# Yaskawa-convention standard DH of kinematics/doc/jbi-format.md 1.2, written apart
 # from the IK so that each checks the other.
 A1, A2, C2, C3, C4 = 150.0, -155.0, 570.0, 635.0, 95.0
 OFFS = [0.0, 0.0, -90.0, 0.0, 0.0, 180.0]
 SIGN = [1, 1, -1, -1, -1, -1]
-# DESIGN 4 limit table (deg).
+# doc/conventions.md limit table (deg).
 LIM_LO = [-170.0, -90.0, -85.0, -180.0, -135.0, -360.0]
 LIM_HI = [170.0, 155.0, 150.0, 180.0, 135.0, 360.0]
 VMAX = [150.0, 160.0, 170.0, 335.0, 335.0, 500.0]
@@ -201,7 +201,7 @@ def equivalents(q):
 
 
 def nearest(sols, qref):
-    """The solution with the shortest joint move in time (DESIGN 4)."""
+    """The solution with the shortest joint move in time (doc/conventions.md)."""
     # ties (a T move hidden behind a longer S move) go to the smaller total move
     return min(sols, key=lambda q: (round(max(abs(q[i] - qref[i]) / VMAX[i] for i in range(6)), 9),
                                     sum((q[i] - qref[i]) ** 2 for i in range(6))))
@@ -456,7 +456,7 @@ def check_steps(steps, cell, verbose):
 
 def check_ladder(steps):
     """Every A/B pose, drawn on its line, maps back to the real line with one
-    n only (DESIGN 2.4), and the band is narrower than dbl."""
+    n only (doc/steps.md#ladder), and the band is narrower than dbl."""
     lad = LADDER
     assert lad["uwa"] - lad["lwa"] < lad["dbl"], "ambiguous ladder"
     for name, kind, tcp, line in steps:

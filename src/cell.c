@@ -1,5 +1,5 @@
 /* cell.c - the cell description: the sample cell (defaults), the cell
- * file (DESIGN 3, every key in doc/cell-file.md) and its consistency
+ * file (every key in doc/cell-file.md) and its consistency
  * checks.
  *
  * Loading is table-driven: keys[] maps every dotted key path to a field of
@@ -771,7 +771,7 @@ static void check_robot(val_t *v, const cell_t *c)
                  c->link_radius[j]);
 }
 
-/* The press section: ladder (DESIGN 2.4), stations, ram parameters. */
+/* The press section: ladder (doc/steps.md#ladder), stations, ram parameters. */
 static void check_press(val_t *v, const cell_t *c)
 {
     if (!c->press_frame.frame[0])
@@ -1127,6 +1127,8 @@ static int cw_value(cw_t *w, const cell_t *c, const ckey_t *k, int depth)
     }
     case K_POSE: {
         const cell_pose_t *p = (const cell_pose_t *)(const void *)field;
+        if (p->frame[0] && c->loc[k - keys].line == 0)
+            return 1;               /* an optional frame the export lacked: no support */
         if (p->frame[0])
             cw_str(w, p->frame);
         else

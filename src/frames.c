@@ -1,6 +1,6 @@
 /* frames.c - the frame table: format detection, names, rotation checks,
  * look-up, reading input files, and resolving the cell's frame-name poses
- * against an export (DESIGN 2, 3).
+ * against an export (doc/export.md, doc/cell-file.md).
  */
 #include "frames.h"
 
@@ -12,7 +12,7 @@
 #include "fileio.h"   /* fileio_read */
 #include "json.h"     /* json_parse, json_find */
 
-#define ROT_TOL 1e-6   /* DESIGN 2.1: orthonormal and right-handed within 1e-6 */
+#define ROT_TOL 1e-6   /* doc/export.md: orthonormal and right-handed within 1e-6 */
 
 /* ==== loading ==== */
 
@@ -31,7 +31,7 @@ int frames_load(frames_t *fr, const char *buf, size_t len, frames_format_t fmt, 
             i++;
         if (i == len)
             return diag_error(d, file, 0, 0, "empty input");
-        /* '{' is JSON (DESIGN 2.2); so is '[': no CSV header starts with
+        /* '{' is JSON (doc/export.md#csv); so is '[': no CSV header starts with
          * one, and "not an object" says more than "unknown column '[1'" */
         fmt = (buf[i] == '{' || buf[i] == '[') ? FRAMES_JSON : FRAMES_CSV;
     }

@@ -1,4 +1,4 @@
-/* frames_csv.c - the CSV frame export (DESIGN 2.2).
+/* frames_csv.c - the CSV frame export (doc/export.md#csv).
  *
  * file   -> [BOM] { blank | comment | record } ; first record is the header
  * record -> field { ',' field } ( CRLF | LF | end of input )

@@ -1,4 +1,4 @@
-/* gen_prog.c - the generated program (DESIGN 5, 6; doc/generator.md):
+/* gen_prog.c - the generated program (doc/jbi-format.md, doc/program.md; doc/generator.md):
  * step poses in the ROBOT frame, derived poses, P-variable layout, reach
  * checks of every pose the program visits, and the job text.
  *
@@ -378,7 +378,7 @@ static double wait_time_for(gen_t *g, int s, press_wait_t kind)
     return t > 655.35 ? 655.35 : t;
 }
 
-/* WAIT on an input with the timeout, then the alarm jump (DESIGN 6.2). */
+/* WAIT on an input with the timeout, then the alarm jump (doc/program.md). */
 static void wait_in(gen_t *g, int s, const cell_sig_t *sig, const char *name, press_wait_t kind)
 {
     char t[32];
@@ -559,7 +559,7 @@ static double flange_rise(const gen_t *g, int s)
     return fabs(xf0.p.y) * tan(phi * VM_DEG);
 }
 
-/* The bend-following points between A and B (DESIGN 6.2, doc/conventions.md):
+/* The bend-following points between A and B (doc/program.md, doc/conventions.md):
  * the TCP turns with the robot-side flange about the bending line while the
  * punch goes from the clamping point to depth d at the working speed. */
 static void plan_arc(gen_t *g, int s)
@@ -979,7 +979,7 @@ static void emit_bend_mid(gen_t *g, int s)
     }
 }
 
-/* step_mA/step_mB, the default handshake (DESIGN 6.2). */
+/* step_mA/step_mB, the default handshake (doc/program.md). */
 static void emit_bend(gen_t *g, int s)
 {
     const cell_t *c = g->c;
@@ -1292,7 +1292,7 @@ static int text_ok(const char *s)
 }
 
 /* The cell values the job text carries must fit the profile and the
- * INFORM tag ranges (DESIGN 5); 0 or -1 with every problem in d. */
+ * INFORM tag ranges (doc/jbi-format.md); 0 or -1 with every problem in d. */
 static int check_cell(gen_t *g)
 {
     const cell_t *c = g->c;

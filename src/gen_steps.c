@@ -1,6 +1,6 @@
 /* gen_steps.c - the generator's front stages: the step grammar over the
- * export's step_* frames (DESIGN 2.3), the ladder (DESIGN 2.4), the frame
- * correlation T_R_tcp (DESIGN 4), the -v list of ignored frames and the
+ * export's step_* frames (doc/steps.md), the ladder (doc/steps.md#ladder), the frame
+ * correlation T_R_tcp (doc/conventions.md), the -v list of ignored frames and the
  * ///DATE text. */
 #include "gen.h"
 
@@ -175,7 +175,7 @@ int gen_steps_collect(const frames_t *fr, gen_step_t *steps, int cap, int *n,
 
 /* ==== ladder ==== */
 
-/* Algorithm 1 corrected (DESIGN 2.4): n from 0, the first match wins. */
+/* Algorithm 1 corrected (doc/steps.md#ladder): n from 0, the first match wins. */
 int gen_ladder_map(const cell_t *c, double z, int *line, double *zmapped)
 {
     for (int n = 0; n <= c->nl; n++) {
@@ -191,7 +191,7 @@ int gen_ladder_map(const cell_t *c, double z, int *line, double *zmapped)
 
 /* ==== frames ==== */
 
-/* The paper's "frame correlations" (DESIGN 4). */
+/* The paper's "frame correlations" (doc/conventions.md). */
 xform_t gen_tcp_in_robot(const xform_t *a_r, const xform_t *a_tool)
 {
     xform_t inv = vm_xf_inv(a_r);
@@ -207,7 +207,7 @@ static int same_name(const char *a, const char *b)
     return *a == *b;
 }
 
-/* -v: the frames neither the steps nor the cell use (DESIGN 2.1). */
+/* -v: the frames neither the steps nor the cell use (doc/export.md). */
 int gen_list_ignored(const frames_t *fr, const cell_t *c, const char *file, FILE *f)
 {
     const char *refs[5] = { c->base.frame, c->press_frame.frame, c->stack.frame,

@@ -1,5 +1,5 @@
 /* gen_write.c - the bounded JBI line writer: every line of a job passes
- * here, so the file-level rules of DESIGN 5 hold by construction (CRLF on
+ * here, so the file-level rules of doc/jbi-format.md hold by construction (CRLF on
  * every line, ASCII only, no blank lines, no leading spaces, at most
  * JBI_LINE_MAX bytes). Overflow is an error, never a truncation. */
 #include "gen.h"

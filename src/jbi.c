@@ -1,5 +1,5 @@
 /* jbi.c - the JBI controller profile table and canonical number text
- * (DESIGN 5, jbi-corpus/NOTES.md sections 2 and 4). */
+ * (doc/jbi-format.md). */
 #include "jbi.h"
 
 #include <ctype.h>    /* toupper */
@@ -39,7 +39,7 @@ const jbi_profile_t *jbi_profile(const char *name)
 
 /* ==== names and numbers ==== */
 
-/* name -> [A-Z_-][A-Z0-9_-]{0,name_max-1} (NOTES 2.1: avoid a leading digit). */
+/* name -> [A-Z_-][A-Z0-9_-]{0,name_max-1} (doc/jbi-format.md: avoid a leading digit). */
 int jbi_name_ok(const jbi_profile_t *p, const char *s)
 {
     size_t n = s ? strlen(s) : 0;
@@ -56,7 +56,7 @@ int jbi_name_ok(const jbi_profile_t *p, const char *s)
     return 1;
 }
 
-/* Fixed decimals, as the controller canonicalises numbers (NOTES 5). */
+/* Fixed decimals, as the controller canonicalises numbers (doc/jbi-format.md). */
 void jbi_fmt(char *out, size_t cap, double v, int decimals)
 {
     if (!out || cap == 0)

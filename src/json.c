@@ -1,5 +1,5 @@
 /* json_son.c - JSON documents (strict jsmn) and the JSON frame export
- * (DESIGN 2.1).
+ * (doc/export.md).
  *
  * This is the only file that includes jsmn. Strict jsmn still accepts a
  * few things JSON does not ([1 2], [1,], {"a" "b"}, tru, 01, nan), so

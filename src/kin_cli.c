@@ -1,4 +1,4 @@
-/* kin_cli.c - `cadolp --fk` and `cadolp --ik` (DESIGN section 9): parse a
+/* kin_cli.c - `cadolp --fk` and `cadolp --ik` (doc/kinematics.md#command-line): parse a
  * comma-separated list of six numbers, run the kinematics of the cell's
  * robot, print one line per result. */
 #include <math.h>

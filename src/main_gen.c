@@ -1,5 +1,5 @@
 /* main_gen.c - the cadolp command: `cadolp [options] [frames] > job.jbi`
- * (DESIGN 1, 8, 9; doc/generator.md). All I/O of the generator is here:
+ * (doc/generator.md, doc/generator.md, 9; doc/generator.md). All I/O of the generator is here:
  * arguments, reading the export and the cell file, the clock, writing the
  * job (stdout, or -o FILE through a temporary file renamed on success).
  * Exit codes: 0 ok, 2 bad input, 3 internal or system error. */
@@ -380,7 +380,7 @@ static void summary(const cell_t *c, const frames_t *fr, const char *job, size_t
                             "give nx100emu --cell)");
 }
 
-/* cadolp: arguments, input, cell, generator, output (DESIGN 1, 8). */
+/* cadolp: arguments, input, cell, generator, output (doc/generator.md, doc/generator.md). */
 int main(int argc, char **argv)
 {
     opts_t o;
@@ -403,7 +403,7 @@ int main(int argc, char **argv)
     frame_t *fbuf = NULL;
     const char *file = o.input && strcmp(o.input, "-") ? o.input : "<stdin>";
 
-    /* --fk / --ik (DESIGN 9): the robot of --cell, nothing else is read;
+    /* --fk / --ik (doc/generator.md): the robot of --cell, nothing else is read;
      * kin_cli prints the result or its own error and gives the code. With
      * an export as well, the cell is assembled as for a job (below), so
      * that robot.base may name one of its frames. */
@@ -503,7 +503,7 @@ int main(int argc, char **argv)
         goto out;
     }
     /* the whole job is built in memory first: nothing reaches stdout or
-     * the -o file unless every check passed (DESIGN 8) */
+     * the -o file unless every check passed (doc/generator.md) */
     int g = gen_job(c, &fr, &go, out, cap, &olen, d);
     if (g != 0) {
         rc = finish(d, g == -2 ? 3 : 2);

@@ -28,7 +28,7 @@
 
 /* ==== model table ==== */
 
-/* Built-in models. The HP6 geometry is DESIGN 4 (Robotics Toolbox
+/* Built-in models. The HP6 geometry is doc/conventions.md (Robotics Toolbox
  * mdl_MotomanHP6); limits and speeds are plausible figures, and the
  * accelerations (about 4x the speed per second) are unverified guesses. */
 static const robot_model_t models[] = {
@@ -255,7 +255,7 @@ static double elbow_straight_u(const robot_model_t *m)
     return (-atan2(m->a2, m->c3) / VM_DEG + m->offset[2]) * m->sign[2];
 }
 
-/* RCONF flags (NX100 order) of joints q, DESIGN 4 and doc/kinematics.md. */
+/* RCONF flags (NX100 order) of joints q, doc/conventions.md and doc/kinematics.md. */
 void robot_conf(const robot_model_t *m, const double q[ROBOT_NJ], robot_conf_t *c)
 {
     double s2, c2, s23, c23;

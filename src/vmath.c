@@ -212,7 +212,7 @@ mat3_t vm_rot_from_rpy_deg(double rx, double ry, double rz)
 
 /* Yaskawa angles of r (degrees, each in (-180, 180]). At |ry| = 90 only
  * rz - rx (ry = +90) or rz + rx (ry = -90) is defined; rx is set to 0 and
- * the whole rotation about z goes to rz (DESIGN 4). */
+ * the whole rotation about z goes to rz (doc/conventions.md). */
 void vm_rpy_deg_from_rot(const mat3_t *r, double out[3])
 {
     double cy = sqrt(r->m[0][0] * r->m[0][0] + r->m[1][0] * r->m[1][0]);

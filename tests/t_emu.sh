@@ -1,5 +1,5 @@
 # t_emu.sh - nx100emu end to end: the generated sample jobs run to the
-# END without alarm in the handshake order of DESIGN 6.2; hand-made and
+# END without alarm in the handshake order of doc/program.md; hand-made and
 # altered jobs raise the right alarm on the right line; report, JSON,
 # trace and SVG formats; rejected jobs exit 2.
 . tests/lib.sh

@@ -3,7 +3,7 @@
 # independent JBI lint (tests/tool_jbilint.c) against hand-broken jobs and
 # a real corpus file.
 #
-# 1. The lint: a clean job that uses every instruction of the DESIGN 5
+# 1. The lint: a clean job that uses every instruction of the doc/jbi-format.md
 #    subset passes; each rule is then broken once, on its own, and the
 #    lint must report exactly that line:column and message.
 # 2. The corpus: RoboDK's PROGRAM.JBI (converted to CRLF) fails with the

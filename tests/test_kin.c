@@ -154,7 +154,7 @@ static xform_t dh_link(double th, double d, double a, double al)
 }
 
 /* FK against an independent chain with libm's trigonometry: the HP6 in
- * standard DH, Yaskawa convention (NOTES 1.2), on random joints over two
+ * standard DH, Yaskawa convention (doc/jbi-format.md), on random joints over two
  * turns each way (every quadrant of the argument reduction). */
 static int test_fk_dh(void)
 {

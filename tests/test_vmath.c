@@ -130,7 +130,7 @@ static int test_rpy_definition(void)
     mat3_t x = vm_rotx(10 * VM_DEG), y = vm_roty(20 * VM_DEG), z = vm_rotz(30 * VM_DEG);
     mat3_t zy = vm_mat3_mul(&z, &y), zyx = vm_mat3_mul(&zy, &x);
     CHECK(mat_diff(&r, &zyx) < 1e-15);
-    /* the DESIGN example: tool down is (180, 0, 0) */
+    /* the example of doc/conventions.md: tool down is (180, 0, 0) */
     mat3_t down = { { { 1, 0, 0 }, { 0, -1, 0 }, { 0, 0, -1 } } };
     double a[3];
     vm_rpy_deg_from_rot(&down, a);

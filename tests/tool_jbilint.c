@@ -1,4 +1,4 @@
-/* tool_jbilint.c - an independent checker of the JBI rules of DESIGN 5
+/* tool_jbilint.c - an independent checker of the JBI rules of doc/jbi-format.md
  * (NX100 profile), written from the spec and sharing no code with the
  * generator or the emulator: it uses libc only.
  *
@@ -8,7 +8,7 @@
  * when there was any (2 on a usage error), 0 when every file is clean.
  * --paper accepts the paper's 2-decimal MOVL speeds (Fig. 8: V=169.00).
  *
- * Rules (DESIGN 5, jbi-corpus/NOTES.md sections 1, 2, 4, 5):
+ * Rules (doc/jbi-format.md):
  *  - CRLF on every line including the last; ASCII only; no blank lines;
  *    no leading spaces;
  *  - /JOB, //NAME, //POS, ///NPOS, position block, //INST, ///DATE,
@@ -21,7 +21,7 @@
  *  - VJ= 2 decimals in 0.01..100.00, V= 1 decimal, T= 2 decimals in
  *    0.01..655.35, PL 0..8, ACC/DEC 20..100;
  *  - P references with 4 digits, defined in //POS, inside P0000..P0127;
- *  - only the DESIGN 5 instruction subset.
+ *  - only the doc/jbi-format.md instruction subset.
  */
 #include <ctype.h>    /* isdigit, isupper */
 #include <stdarg.h>   /* va_list */
