@@ -276,9 +276,7 @@ static void open_step(emu_cell_t *c, const char *name, int line)
     s->start = s->end = c->t;
 }
 
-/* Parse a banner "***** STEP <id> *******" (leading ' optional); returns
- * 1 with the id in id[], else 0. */
-static int banner_id(const char *text, char *id, size_t cap)
+int emu_cell_banner(const char *text, char *id, size_t cap)
 {
     const char *p = text;
     while (*p == '\'' || *p == ' ')
@@ -311,7 +309,7 @@ static int banner_id(const char *text, char *id, size_t cap)
 void emu_cell_comment(emu_cell_t *c, const char *text, int line)
 {
     char id[16], name[24];
-    if (!text || !banner_id(text, id, sizeof id))
+    if (!text || !emu_cell_banner(text, id, sizeof id))
         return;
     if (strcmp(id, "1") == 0)
         c->part_no++;                           /* a part starts at STEP 1 */

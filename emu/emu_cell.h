@@ -179,6 +179,10 @@ double emu_cell_next_event(const emu_cell_t *c);
 const double *emu_cell_joints(const emu_cell_t *c);
 void emu_cell_tcp(const emu_cell_t *c, xform_t *tcp_robot, xform_t *tcp_world);
 
+/* Parse a step banner comment "***** STEP <id> *******" (leading '
+ * optional): 1 with the id ("10", "4R"...) in id[cap], else 0. */
+int emu_cell_banner(const char *text, char *id, size_t cap);
+
 /* Close the open step at the current time (end of the run). */
 void emu_cell_finish(emu_cell_t *c);
 

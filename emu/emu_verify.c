@@ -75,25 +75,13 @@ void emu_verify_free(emu_verify_t *v)
 /* The step number of a banner comment "***** STEP <n> ****", or -1. */
 static int banner_step(const char *text)
 {
-    const char *p = text;
-    while (*p == '\'' || *p == ' ')
-        p++;
-    int stars = 0;
-    while (*p == '*') {
-        p++;
-        stars++;
-    }
-    while (*p == ' ')
-        p++;
-    if (stars < 3 || strncmp(p, "STEP ", 5) != 0)
+    char id[16];
+    if (!emu_cell_banner(text, id, sizeof id))
         return -1;
-    p += 5;
-    int n = 0, digits = 0;
-    while (*p >= '0' && *p <= '9' && digits < 6) {
-        n = n * 10 + (*p++ - '0');
-        digits++;
-    }
-    return digits > 0 && (*p == ' ' || *p == '*' || *p == 0) ? n : -1;
+    int n = 0, k = 0;
+    for (; id[k] >= '0' && id[k] <= '9' && k < 6; k++)
+        n = n * 10 + (id[k] - '0');
+    return k > 0 && id[k] == 0 ? n : -1;
 }
 
 /* The P variable a move goes to, or -1 (a C point, an indexed P). */
