@@ -25,7 +25,7 @@ CFLAGS   += -std=c11 $(OPT) $(WARN)
 CPPFLAGS += -D_POSIX_C_SOURCE=200809L -Iinclude -Iemu -I$(BUILD)/gen -MMD -MP
 SANFLAGS = -fsanitize=address,undefined
 LDFLAGS  += $(if $(filter 1,$(SAN)),$(SANFLAGS))
-LDLIBS   += -lm
+LDLIBS   += $(shell pkg-config --libs ode 2>/dev/null || echo -lode) -lm
 Q = @
 ifeq ($(V),1)
 Q =
@@ -111,7 +111,7 @@ fuzz:
 	@mkdir -p $(BUILD)/fuzz
 	$(Q)for f in $(filter-out tests/fuzz_replay.c,$(FUZZ_SRC)); do n=$$(basename $$f .c); \
 	  clang -std=c11 -g -O1 -fsanitize=fuzzer,address,undefined -D_POSIX_C_SOURCE=200809L -Iinclude -Iemu \
-	    $$f $(LIB_SRC) $(EMU_SRC) -lm -o $(BUILD)/fuzz/$$n || exit 1; done
+	    $$f $(LIB_SRC) $(EMU_SRC) -lode -lm -o $(BUILD)/fuzz/$$n || exit 1; done
 
 clean:
 	rm -rf build

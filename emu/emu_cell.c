@@ -516,7 +516,7 @@ void emu_cell_set_check(emu_cell_t *c, emu_cell_check_fn fn, void *ctx)
 /* Call the per-tick check with sub-steps bounded by EMU_CHECK_STEP. */
 static void run_check(emu_cell_t *c)
 {
-    if (!c->check)
+    if (!c->check || c->alarmed)
         return;
     const double *q0 = c->mo.qprev, *q1 = c->mo.q;
     xform_t a, b;
@@ -538,6 +538,8 @@ static void run_check(emu_cell_t *c)
     for (int i = 1; i <= n; i++) {
         for (int j = 0; j < ROBOT_NJ; j++)
             qb[j] = q0[j] + (q1[j] - q0[j]) * i / n;
+        c->check_frac[0] = (double)(i - 1) / n;
+        c->check_frac[1] = (double)i / n;
         if (c->check(c->check_ctx, c, qa, qb) != 0)
             return;
         memcpy(qa, qb, sizeof qa);
@@ -583,9 +585,10 @@ void emu_cell_tick(emu_cell_t *c)
     int r = emu_motion_step(&c->mo, &e);
     if (r < 0)
         emu_cell_alarm(c, c->mo_line, e.code, "%s", e.msg);
-    if (was_busy)
-        run_check(c);
+    if (!was_busy)
+        memcpy(c->mo.qprev, c->mo.q, sizeof c->mo.qprev);
     advance_models(c, 1);
+    run_check(c);                               /* everything moved: robot, part, ram */
     if (was_busy && r == 0) {
         xform_t w;
         emu_cell_tcp(c, NULL, &w);
@@ -601,6 +604,7 @@ void emu_cell_advance_idle(emu_cell_t *c, long n)
     memcpy(c->mo.qprev, c->mo.q, sizeof c->mo.qprev);
     c->ticks_skipped += n - 1;
     advance_models(c, n);
+    run_check(c);                               /* the ram and the part may move */
 }
 
 /* Time to the next press or gripper event, for idle skipping. */

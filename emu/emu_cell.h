@@ -87,10 +87,14 @@ typedef struct {
     cell_sig_t sig;
 } emu_sigmap_t;
 
-/* Per-tick check (collisions): called after the motion of every tick,
- * with the robot moved from q0 to q1 (sub-steps so that no point moves
- * more than about EMU_CHECK_STEP mm per call). Returns 0, or -1 after
- * raising an alarm with emu_cell_alarm. */
+/* Per-tick check (collisions): called at the end of every tick and of
+ * every bulk idle advance, once the motion, the part and the press have
+ * advanced, with the robot moved from q0 to q1 (sub-steps so that no point
+ * moves more than about EMU_CHECK_STEP mm per call; q0 == q1 when the
+ * robot stood still). c->check_frac[0..1] is the part of the tick (0..1)
+ * the call covers, so that the ram and the part, which the models moved
+ * over the whole tick, can be interpolated alongside. Returns 0, or -1
+ * after raising an alarm with emu_cell_alarm. */
 typedef int (*emu_cell_check_fn)(void *ctx, emu_cell_t *c, const double q0[ROBOT_NJ],
                                  const double q1[ROBOT_NJ]);
 /* Trace writer, called after every tick (and once at t = 0). */
@@ -142,6 +146,7 @@ struct emu_cell {
     emu_sigmap_t sig[EMU_NSIG];
     emu_cell_check_fn check;  /* NULL: no per-tick check */
     void *check_ctx;
+    double check_frac[2];     /* part of the tick the running check covers */
     emu_cell_trace_fn trace;  /* NULL: no trace */
     void *trace_ctx;
     long ticks_skipped;       /* idle ticks advanced in bulk */
@@ -158,8 +163,8 @@ void emu_cell_opts_default(emu_cell_opts_t *o);
 emu_cell_t *emu_cell_create(const cell_t *cell, const emu_cell_opts_t *o, diag_t *d, int *oom);
 void emu_cell_destroy(emu_cell_t *c);
 
-/* Install the per-tick check (collisions): fn(ctx, c, q0, q1) after the
- * motion of every tick; NULL removes it. */
+/* Install the per-tick check (collisions): fn(ctx, c, q0, q1) at the end
+ * of every tick; NULL removes it. */
 void emu_cell_set_check(emu_cell_t *c, emu_cell_check_fn fn, void *ctx);
 
 /* Advance n >= 1 ticks at once while only waiting (no move running): the

@@ -242,7 +242,27 @@ void emu_report_json(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
         jstr(f, text);
         fprintf(f, ", \"tcp\": [%.2f, %.2f, %.2f]}", a->tcp[0], a->tcp[1], a->tcp[2]);
     }
-    fputs("],\n \"errors\": [],\n \"timeline\": [", f);
+    fputs("],\n \"collisions\": ", f);
+    if (!in || in->ncontacts < 0) {
+        fputs("null", f);                       /* not checked */
+    } else {
+        fputc('[', f);
+        for (int i = 0; i < in->ncontacts; i++) {
+            const emu_coll_contact_t *k = &in->contacts[i];
+            fprintf(f, "%s\n  {\"time_s\": %.4f, \"file\": ", i ? "," : "", k->t);
+            jstr(f, k->file ? k->file : in->job_file ? in->job_file : "");
+            fprintf(f, ", \"line\": %d, \"step\": ", k->line);
+            jstr(f, k->step);
+            fputs(", \"bodies\": [", f);
+            jstr(f, k->a);
+            fputs(", ", f);
+            jstr(f, k->b);
+            fprintf(f, "], \"depth_mm\": %.2f, \"point\": [%.2f, %.2f, %.2f]}", k->depth,
+                    k->point[0], k->point[1], k->point[2]);
+        }
+        fputc(']', f);
+    }
+    fputs(",\n \"errors\": [],\n \"timeline\": [", f);
     for (int i = 0; i < c->nev; i++) {
         const emu_event_t *e = &c->ev[i];
         char sg[16];

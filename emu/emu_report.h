@@ -11,6 +11,7 @@
 #include <stdio.h>      /* FILE */
 #include "diag.h"       /* diag_t */
 #include "emu_cell.h"   /* emu_cell_t, EMU_TB_N */
+#include "emu_coll.h"   /* emu_coll_contact_t */
 
 typedef struct {
     const char *job_file;     /* path as given */
@@ -18,6 +19,8 @@ typedef struct {
     const char *cell_file;    /* NULL: the default cell */
     const char *src;          /* job text (for the alarm's instruction), may be NULL */
     size_t srclen;
+    const emu_coll_contact_t *contacts;   /* collisions of the run (--json "collisions") */
+    int ncontacts;            /* -1: collisions not checked (--no-collisions) */
 } emu_report_info_t;
 
 /* Totals of one part (from its steps). */

@@ -14,6 +14,7 @@
 #include "cell.h"         /* cell_t */
 #include "diag.h"         /* diag_t */
 #include "emu_cell.h"     /* emu_cell_t */
+#include "emu_coll.h"     /* emu_coll_create, emu_coll_install */
 #include "emu_job.h"      /* emu_job_load_buf, emu_vm_* */
 #include "emu_report.h"   /* emu_report_* */
 #include "emu_run.h"      /* emu_run */
@@ -32,6 +33,9 @@ static const char usage[] =
     "  --wait-continue     a WAIT T= that expires goes on with the next line\n"
     "                      (controller behaviour) instead of alarm A_WAIT_TIMEOUT\n"
     "  --no-skip           tick every period even while only waiting\n"
+    "  --no-collisions     do not check collisions (on by default)\n"
+    "  --all-collisions    record every contact and run on (--json lists them);\n"
+    "                      the first one is the alarm\n"
     "  --json              print one JSON object instead of the report\n"
     "  --trace FILE.csv    one row per tick: time, line, joints, TCP, IO\n"
     "  --svg FILE.svg      path simulation and IO timeline\n"
@@ -83,7 +87,7 @@ int main(int argc, char **argv)
 {
     const char *cell_path = NULL, *job_path = NULL, *trace_path = NULL, *svg_path = NULL;
     const char *prof_name = "NX100";
-    int json = 0, quiet = 0, wait_continue = 0;
+    int json = 0, quiet = 0, wait_continue = 0, coll_on = 1, coll_all = 0;
     emu_cell_opts_t co;
     emu_run_opts_t ro;
     emu_cell_opts_default(&co);
@@ -104,6 +108,10 @@ int main(int argc, char **argv)
             wait_continue = 1;
         } else if (!strcmp(a, "--no-skip")) {
             ro.skip_idle = 0;
+        } else if (!strcmp(a, "--no-collisions")) {
+            coll_on = 0;
+        } else if (!strcmp(a, "--all-collisions")) {
+            coll_all = 1;
         } else if (a[0] == '-' && a[1] && !v) {
             fprintf(stderr, "nx100emu: error: %s needs a value\n%s", a, usage);
             return 2;
@@ -163,7 +171,11 @@ int main(int argc, char **argv)
         return 2;
     }
 
-    emu_report_info_t info = { job_path, NULL, cell_path, NULL, 0 };
+    if (coll_all && !coll_on) {
+        fprintf(stderr, "nx100emu: error: --all-collisions and --no-collisions exclude each other\n");
+        return 2;
+    }
+    emu_report_info_t info = { job_path, NULL, cell_path, NULL, 0, NULL, -1 };
     diag_t *d = malloc(sizeof *d);
     cell_t *cell = malloc(sizeof *cell);
     if (!d || !cell) {
@@ -178,6 +190,7 @@ int main(int argc, char **argv)
     emu_prog_t *prog = NULL;
     emu_cell_t *c = NULL;
     emu_vm_t *vm = NULL;
+    emu_coll_t *coll = NULL;
     FILE *trace = NULL;
 
     if (cell_load_file(cell, cell_path, d) != 0) {
@@ -230,6 +243,18 @@ int main(int argc, char **argv)
         }
         goto out;
     }
+    if (coll_on) {
+        emu_coll_opts_t po;
+        emu_coll_opts_default(&po);
+        po.all = coll_all;
+        coll = emu_coll_create(cell, &po, d);
+        if (!coll) {
+            diag_print(d, stderr);
+            rc = 3;
+            goto out;
+        }
+        emu_coll_install(coll, c);
+    }
     if (trace_path) {
         trace = fopen(trace_path, "w");
         if (!trace) {
@@ -255,6 +280,12 @@ int main(int argc, char **argv)
     emu_vm_init(vm, prog, &vo);
 
     rc = emu_run(c, vm, &ro);
+    if (coll) {
+        if (emu_coll_finish(coll, c) > 0 && c->alarmed)
+            rc = 1;                             /* --all-collisions: the run went on */
+        info.contacts = emu_coll_contact(coll, 0);
+        info.ncontacts = emu_coll_ncontacts(coll);
+    }
 
     if (json)
         emu_report_json(stdout, c, &info);
@@ -290,6 +321,7 @@ out:
     if (trace)
         fclose(trace);
     free(vm);
+    emu_coll_destroy(coll);
     emu_cell_destroy(c);
     emu_job_free(prog);
     free(src);

@@ -47,7 +47,11 @@ typedef struct {
     char name[NAME_MAX_LEN];
     double size[3];            /* box edge lengths */
     double pose[6];            /* box centre pose in A */
+    int moves_ram;             /* 1: moves up and down with the press ram */
 } cell_obstacle_t;
+
+/* A press tool body: height (press z) and width (press y). */
+typedef struct { double height, width; } cell_tool_body_t;
 
 /* One bend of the part, in bending order (bend m of step_mA/step_mB). */
 typedef struct {
@@ -124,6 +128,13 @@ typedef struct {
     double approach_z;         /* process.approach_z: approach point above the pose, press z (0) */
     double paper_beam_wait;    /* process.paper_beam_wait: paper form TIMER after beam down (0: 2.00) */
     int p_offsets;             /* process.p_offsets: first P of the offset block (0: after the poses) */
+
+    /* collision bodies (doc/cell-file.md "Collision bodies") */
+    double coll_padding;       /* collision.padding: clearance between two bodies */
+    double grip_box[3];        /* gripper.body.box [sx, sy, len]; len 0: not given */
+    double grip_cyl[2];        /* gripper.body.cylinder [radius, len]; len 0: not given */
+    cell_tool_body_t punch, holder, die_body, lower_tool;   /* press.punch ... */
+    double beam[3];            /* press.beam length (0: the stations' span + 200), depth, height */
 
     /* obstacles for collision checks */
     cell_obstacle_t obstacles[CELL_MAX_OBSTACLES];

@@ -63,6 +63,22 @@ static const ckey_t keys[] = {
     KF("press.return_speed", K_NUM, 0, return_speed),
     KF("press.decompress_time", K_NUM, 0, decompress_time),
     KF("press.gauge_time", K_NUM, 0, gauge_time),
+    KO("press.punch"),
+    KF("press.punch.height", K_NUM, 0, punch.height),
+    KF("press.punch.width", K_NUM, 0, punch.width),
+    KO("press.holder"),
+    KF("press.holder.height", K_NUM, 0, holder.height),
+    KF("press.holder.width", K_NUM, 0, holder.width),
+    KO("press.die"),
+    KF("press.die.height", K_NUM, 0, die_body.height),
+    KF("press.die.width", K_NUM, 0, die_body.width),
+    KO("press.lower_tool"),
+    KF("press.lower_tool.height", K_NUM, 0, lower_tool.height),
+    KF("press.lower_tool.width", K_NUM, 0, lower_tool.width),
+    KO("press.beam"),
+    KF("press.beam.length", K_NUM, 0, beam[0]),
+    KF("press.beam.depth", K_NUM, 0, beam[1]),
+    KF("press.beam.height", K_NUM, 0, beam[2]),
     KO("io"),
     KF("io.gripper", K_SIG, CELL_SIG_OT, sig_gripper),
     KF("io.beam_down", K_SIG, CELL_SIG_OT, sig_beam_down),
@@ -80,6 +96,11 @@ static const ckey_t keys[] = {
     KF("gripper.grip_time", K_NUM, 0, grip_time),
     KF("gripper.release_time", K_NUM, 0, release_time),
     KF("gripper.reach", K_NUM, 0, grip_reach),
+    KO("gripper.body"),
+    KF("gripper.body.box", K_VEC, 3, grip_box),
+    KF("gripper.body.cylinder", K_VEC, 2, grip_cyl),
+    KO("collision"),
+    KF("collision.padding", K_NUM, 0, coll_padding),
     KO("part"),
     KF("part.thickness", K_NUM, 0, thickness),
     KF("part.blank", K_VEC, 2, blank),
@@ -167,11 +188,11 @@ void cell_defaults(cell_t *c)
     /* the sample part (samples/paper): a lipped channel, lips first */
     static const cell_bend_t bends[4] = {{40, 90, 0}, {140, 90, 0}, {860, 90, 0}, {760, 90, 0}};
     static const cell_obstacle_t obst[5] = {
-        {"upper_beam", {3000, 120, 500}, {0, 0, 1500, 0, 0, 0}},
-        {"lower_beam", {3000, 120, 980}, {0, 0, 490, 0, 0, 0}},
-        {"stack_table", {1000, 400, 900}, {-918, 904, 450, 0, 0, 15}},
-        {"regrasp_table", {600, 300, 950}, {-425, 414, 475, 0, 0, -30}},
-        {"pallet", {600, 800, 900}, {890, 750, 450, 0, 0, 0}},
+        {"upper_beam", {3000, 120, 500}, {0, 0, 1500, 0, 0, 0}, 0},
+        {"lower_beam", {3000, 120, 980}, {0, 0, 490, 0, 0, 0}, 0},
+        {"stack_table", {1000, 400, 900}, {-918, 904, 450, 0, 0, 15}, 0},
+        {"regrasp_table", {600, 300, 950}, {-425, 414, 475, 0, 0, -30}, 0},
+        {"pallet", {600, 800, 900}, {890, 750, 450, 0, 0, 0}, 0},
     };
 
     memset(c, 0, sizeof *c);
@@ -199,6 +220,18 @@ void cell_defaults(cell_t *c)
     c->return_speed = 150.0;
     c->decompress_time = 0.3;
     c->gauge_time = 1.0;
+    /* tool and beam bodies for collisions: plain boxes */
+    c->punch.height = 100.0;
+    c->punch.width = 30.0;
+    c->holder.height = 60.0;
+    c->holder.width = 60.0;
+    c->die_body.height = 60.0;
+    c->die_body.width = 60.0;
+    c->lower_tool.height = 60.0;
+    c->lower_tool.width = 100.0;
+    c->beam[1] = 120.0;
+    c->beam[2] = 500.0;
+    c->coll_padding = 2.0;
 
     cell_sig_t *out[6] = {&c->sig_gripper, &c->sig_beam_down, &c->sig_beam_up, &c->sig_reset_cp,
                           &c->sig_reset_eob, &c->sig_change_step};
@@ -443,7 +476,7 @@ static int get_bends(ld_t *a, int v)
 /* obstacles -> [ {"name": s, "box": {"size": [3], "pose": [6]}} ... ] */
 static int get_obstacles(ld_t *a, int v)
 {
-    static const char *const known[] = {"name", "box", NULL};
+    static const char *const known[] = {"name", "box", "moves", NULL};
     static const char *const kbox[] = {"size", "pose", NULL};
     int n = list_head(a, v, "obstacles", CELL_MAX_OBSTACLES), bad = 0;
     if (n < 0)
@@ -462,6 +495,22 @@ static int get_obstacles(ld_t *a, int v)
         if (vn < 0 || vb < 0) {
             bad = -1;
             continue;
+        }
+        memset(&o, 0, sizeof o);
+        int vm = json_find(a->doc, e, "moves", NULL);
+        if (vm >= 0) {
+            char mv[16];
+            snprintf(w, sizeof w, "obstacles[%d].moves", k);
+            if (json_get_str(a->doc, vm, w, mv, sizeof mv, a->d)) {
+                bad = -1;
+                continue;
+            }
+            if (strcmp(mv, "ram") != 0 && strcmp(mv, "fixed") != 0) {
+                json_error(a->doc, a->d, vm, "%s: expected \"ram\" or \"fixed\", got \"%s\"", w, mv);
+                bad = -1;
+                continue;
+            }
+            o.moves_ram = strcmp(mv, "ram") == 0;
         }
         snprintf(w, sizeof w, "obstacles[%d].name", k);
         int r = json_get_str(a->doc, vn, w, o.name, sizeof o.name, a->d);
@@ -948,6 +997,46 @@ static void check_obstacles(val_t *v, const cell_t *c)
     }
 }
 
+/* Collision bodies: tool and beam sizes, padding, the gripper body. */
+static void check_bodies(val_t *v, const cell_t *c)
+{
+    static const char *const tn[4][2] = {
+        {"press.punch.height", "press.punch.width"}, {"press.holder.height", "press.holder.width"},
+        {"press.die.height", "press.die.width"},
+        {"press.lower_tool.height", "press.lower_tool.width"},
+    };
+    const cell_tool_body_t *tb[4] = {&c->punch, &c->holder, &c->die_body, &c->lower_tool};
+    for (int i = 0; i < 4; i++) {
+        positive(v, tn[i][0], tb[i]->height);
+        positive(v, tn[i][1], tb[i]->width);
+        if (tb[i]->height > FRAMES_LEN_MAX || tb[i]->width > FRAMES_LEN_MAX)
+            verr(v, tn[i][0], "a size is out of range (<= 1e7 mm)");
+    }
+    nonneg(v, "press.beam.length", c->beam[0]);
+    positive(v, "press.beam.depth", c->beam[1]);
+    positive(v, "press.beam.height", c->beam[2]);
+    if (!(c->coll_padding >= 0.0 && c->coll_padding <= 100.0))
+        verr(v, "collision.padding", "%g is outside [0, 100] mm", c->coll_padding);
+    const lc_t *lb = key_loc(v, "gripper.body.box"), *lcy = key_loc(v, "gripper.body.cylinder");
+    int box = c->grip_box[2] != 0.0 || (lb && lb == &c->loc[key_index("gripper.body.box")]);
+    int cyl = c->grip_cyl[1] != 0.0 ||
+              (lcy && lcy == &c->loc[key_index("gripper.body.cylinder")]);
+    for (int k = 0; box && k < 3; k++)
+        if (!(c->grip_box[k] > 0.0 && c->grip_box[k] <= FRAMES_LEN_MAX)) {
+            verr(v, "gripper.body.box", "size %d must be in (0, 1e7] mm (got %g)", k + 1,
+                 c->grip_box[k]);
+            break;
+        }
+    for (int k = 0; cyl && k < 2; k++)
+        if (!(c->grip_cyl[k] > 0.0 && c->grip_cyl[k] <= FRAMES_LEN_MAX)) {
+            verr(v, "gripper.body.cylinder", "%s must be in (0, 1e7] mm (got %g)",
+                 k ? "length" : "radius", c->grip_cyl[k]);
+            break;
+        }
+    if (box && cyl)
+        verr(v, "gripper.body", "give either \"box\" or \"cylinder\", not both");
+}
+
 /* The rules of doc/cell-file.md: single-key rules always, the rules
  * between keys when cross is set. */
 static int validate(const cell_t *c, int cross, const char *file, diag_t *d)
@@ -959,6 +1048,7 @@ static int validate(const cell_t *c, int cross, const char *file, diag_t *d)
     check_part(&v, c);
     check_process(&v, c);
     check_obstacles(&v, c);
+    check_bodies(&v, c);
     return v.errs ? -1 : 0;
 }
 

@@ -1,0 +1,1103 @@
+/* emu_coll.c - the collision world of nx100emu (see emu_coll.h): bodies
+ * from the cell, poses from the cell state every tick, allowed contacts by
+ * phase, conservative advancement per pair and ODE's dCollide for the
+ * contact itself. The only file that includes ODE.
+ */
+#include "emu_coll.h"
+
+#include <math.h>     /* fabs, sqrt, INFINITY */
+#include <stdio.h>    /* snprintf */
+#include <stdlib.h>   /* calloc, free */
+#include <string.h>   /* memcpy, memset */
+
+#include <ode/ode.h>  /* dGeomID, dCollide, dCreate* (double precision) */
+
+#include "emu_cell.h"   /* emu_cell_t, emu_cell_alarm, emu_cell_set_check */
+#include "emu_geom.h"   /* emu_geom_* (separation bounds) */
+#include "emu_part.h"   /* emu_part_t, emu_part_boxes */
+#include "emu_press.h"  /* emu_press_t, emu_press_depth */
+
+/* ==== bodies ==== */
+
+/* Robot bodies 0..7: the capsules of the links and the gripper. */
+enum { L_BASE = 0, L_COLUMN, L_LOWER, L_UHOUSE, L_FOREARM, L_WRIST, L_FLANGE, L_GRIPPER, NLINK };
+static const char link_names[NLINK][12] = {
+    "base", "S column", "lower arm", "U housing", "forearm", "wrist", "flange", "gripper"
+};
+/* The joint (0..5) that last moves each body; -1: fixed. */
+static const int link_parent[NLINK] = { -1, 0, 1, 2, 2, 4, 4, 5 };
+/* The HP6's L axis above its mounting face (the ROBOT frame is at L-axis
+ * height, robot.h), mm: the base capsule stands on the mounting face. */
+#define BASE_HEIGHT 450.0
+
+typedef enum { K_LINK = 0, K_PART, K_RAM, K_FIXED } kind_t;
+typedef enum { R_NONE = 0, R_PUNCH, R_DIE, R_SUPPORT } role_t;
+
+#define MAX_PRESS   (4 * CELL_MAX_STATIONS + 2)
+#define MAX_BODIES  (NLINK + EMU_PART_MAX_SEG + MAX_PRESS + CELL_MAX_OBSTACLES + 1 + EMU_PART_PALLET_MAX)
+
+typedef struct {
+    char name[EMU_COLL_NAME_LEN];
+    emu_coll_shape_t shape;
+    double h[3];            /* core: box half sizes; capsule, cylinder: radius, half length */
+    kind_t kind;
+    role_t role;
+    int index;              /* link number, part segment */
+    int active;             /* exists now */
+    xform_t rel;            /* K_FIXED: pose; K_RAM: pose at ram 0 */
+    xform_t x0, x1;         /* K_PART not held: poses at the tick start and end */
+    xform_t cur;            /* pose at the parameter being tested */
+    double move;            /* bound of any point's travel over the call */
+    double ext;             /* K_LINK: farthest point from its parent joint's origin */
+    double top;             /* support / die top (z in A) */
+    double aabb[6];         /* swept bounds over the call, padded */
+    dGeomID g;              /* inflated by half the padding */
+} body_t;
+
+typedef struct { short a, b; } pair_t;
+
+struct emu_coll {
+    const cell_t *cell;
+    emu_coll_opts_t opt;
+    body_t b[MAX_BODIES];
+    int nb;
+    int part0, npart;       /* part segment bodies */
+    int stack_body, pallet0;  /* stack sheets, first pallet part */
+    pair_t *pairs;
+    int npairs;
+    unsigned char *touch;   /* per pair: in contact at the last check */
+    double pad;             /* collision.padding */
+    double res;             /* advancement resolution, mm */
+    double rest_die;        /* part below the die top allowed (forming depth + 1 mm) */
+    xform_t base, tool, press;
+    double len[ROBOT_NJ];   /* distance of joint j's origin to joint j+1's */
+    double grip_len;        /* gripper body length along tool z */
+    int grip_box;           /* gripper body is a box */
+    /* tick state */
+    long tick;
+    double t_prev, t_now;
+    double ram0, ram1;
+    int part_no, part_state;
+    xform_t seg1[EMU_PART_MAX_SEG];
+    xform_t grip_rel[EMU_PART_MAX_SEG];   /* held: inv(TCP) * segment at the tick end */
+    double part_ext;        /* held part: farthest corner from the wrist centre */
+    long phase, phase_prev;
+    int held;
+    /* chain cache */
+    double qc[ROBOT_NJ];
+    int qc_valid;
+    /* results */
+    emu_coll_contact_t con[EMU_COLL_MAX_CONTACTS];
+    int ncon, dropped;
+    int raised;
+    long checks, tests;
+    emu_cell_t *c;
+};
+
+/* Rotation with column 2 = the unit vector z (any x, y). */
+static mat3_t frame_z(vec3_t z)
+{
+    vec3_t a = fabs(z.x) < 0.9 ? vm_v3(1, 0, 0) : vm_v3(0, 1, 0);
+    vec3_t x = vm_cross(a, z);
+    x = vm_scale(x, 1.0 / vm_norm(x));
+    vec3_t y = vm_cross(z, x);
+    mat3_t r;
+    r.m[0][0] = x.x; r.m[0][1] = y.x; r.m[0][2] = z.x;
+    r.m[1][0] = x.y; r.m[1][1] = y.y; r.m[1][2] = z.y;
+    r.m[2][0] = x.z; r.m[2][1] = y.z; r.m[2][2] = z.z;
+    return r;
+}
+
+/* Pose of a capsule on the segment p0-p1 (centre, z along it). */
+static xform_t seg_pose(vec3_t p0, vec3_t p1)
+{
+    xform_t x;
+    vec3_t d = vm_sub(p1, p0);
+    double l = vm_norm(d);
+    x.r = l > 1e-9 ? frame_z(vm_scale(d, 1.0 / l)) : vm_mat3_identity();
+    x.p = vm_scale(vm_add(p0, p1), 0.5);
+    return x;
+}
+
+/* Translation transform. */
+static xform_t trans(double x, double y, double z)
+{
+    xform_t t = vm_xf_identity();
+    t.p = vm_v3(x, y, z);
+    return t;
+}
+
+/* The segment of a capsule or cylinder body at its current pose. */
+static void body_seg(const body_t *b, vec3_t *p0, vec3_t *p1)
+{
+    vec3_t z = vm_v3(b->cur.r.m[0][2], b->cur.r.m[1][2], b->cur.r.m[2][2]);
+    *p0 = vm_sub(b->cur.p, vm_scale(z, b->h[1]));
+    *p1 = vm_add(b->cur.p, vm_scale(z, b->h[1]));
+}
+
+/* Half sizes of the box around a body (a cylinder's hull; capsules: NULL). */
+static int hull_box(const body_t *b, double h[3])
+{
+    if (b->shape == EMU_COLL_BOX) {
+        memcpy(h, b->h, 3 * sizeof h[0]);
+        return 1;
+    }
+    if (b->shape == EMU_COLL_CYLINDER) {
+        h[0] = h[1] = b->h[0];
+        h[2] = b->h[1];
+        return 1;
+    }
+    return 0;
+}
+
+/* Largest distance of a body's points from point o. */
+static double body_reach(const body_t *b, vec3_t o)
+{
+    double best = 0.0;
+    if (b->shape == EMU_COLL_BOX) {
+        for (int k = 0; k < 8; k++) {
+            vec3_t c = vm_v3(k & 1 ? b->h[0] : -b->h[0], k & 2 ? b->h[1] : -b->h[1],
+                             k & 4 ? b->h[2] : -b->h[2]);
+            double d = vm_norm(vm_sub(vm_xf_apply(&b->cur, c), o));
+            if (d > best)
+                best = d;
+        }
+        return best;
+    }
+    vec3_t p0, p1;
+    body_seg(b, &p0, &p1);
+    double d0 = vm_norm(vm_sub(p0, o)), d1 = vm_norm(vm_sub(p1, o));
+    return (d0 > d1 ? d0 : d1) + b->h[0];
+}
+
+/* Lowest z of a body at its current pose. */
+static double body_low(const body_t *b)
+{
+    double h[3];
+    if (hull_box(b, h)) {
+        double z = b->cur.p.z;
+        for (int k = 0; k < 3; k++)
+            z -= h[k] * fabs(b->cur.r.m[2][k]);
+        return z;
+    }
+    vec3_t p0, p1;
+    body_seg(b, &p0, &p1);
+    return (p0.z < p1.z ? p0.z : p1.z) - b->h[0];
+}
+
+/* Highest z of a body at its current pose. */
+static double body_high(const body_t *b)
+{
+    return 2.0 * b->cur.p.z - body_low(b);
+}
+
+/* Axis-aligned bounds of a body at its current pose, grown by e. */
+static void body_aabb(const body_t *b, double e, double bb[6])
+{
+    double h[3];
+    vec3_t c = b->cur.p;
+    double ext[3];
+    if (hull_box(b, h)) {
+        for (int i = 0; i < 3; i++)
+            ext[i] = h[0] * fabs(b->cur.r.m[i][0]) + h[1] * fabs(b->cur.r.m[i][1]) +
+                     h[2] * fabs(b->cur.r.m[i][2]);
+    } else {
+        for (int i = 0; i < 3; i++)
+            ext[i] = b->h[1] * fabs(b->cur.r.m[i][2]) + b->h[0];
+    }
+    double cc[3] = { c.x, c.y, c.z };
+    for (int i = 0; i < 3; i++) {
+        bb[i] = cc[i] - ext[i] - e;
+        bb[i + 3] = cc[i] + ext[i] + e;
+    }
+}
+
+/* Two AABBs overlap. */
+static int aabb_hit(const double a[6], const double b[6])
+{
+    return a[0] <= b[3] && b[0] <= a[3] && a[1] <= b[4] && b[1] <= a[4] && a[2] <= b[5] &&
+           b[2] <= a[5];
+}
+
+/* Create the ODE geom of a body, inflated by half the padding. */
+static dGeomID make_geom(emu_coll_shape_t s, const double h[3], double e)
+{
+    switch (s) {
+    case EMU_COLL_BOX:
+        return dCreateBox(0, 2 * h[0] + 2 * e, 2 * h[1] + 2 * e, 2 * h[2] + 2 * e);
+    case EMU_COLL_CAPSULE:
+        return dCreateCapsule(0, h[0] + e, 2 * h[1]);
+    default:
+        return dCreateCylinder(0, h[0] + e, 2 * h[1] + 2 * e);
+    }
+}
+
+/* Move a geom to pose x. */
+static void geom_place(dGeomID g, const xform_t *x)
+{
+    dMatrix3 r;
+    for (int i = 0; i < 3; i++) {
+        for (int j = 0; j < 3; j++)
+            r[4 * i + j] = x->r.m[i][j];
+        r[4 * i + 3] = 0;
+    }
+    dGeomSetPosition(g, x->p.x, x->p.y, x->p.z);
+    dGeomSetRotation(g, r);
+}
+
+/* Append a body; returns its index or -1 (table full, geom failed). */
+static int add_body(emu_coll_t *w, const char *name, emu_coll_shape_t s, const double h[3],
+                    kind_t k, role_t role, int index)
+{
+    if (w->nb >= MAX_BODIES)
+        return -1;                              /* [capacity] */
+    body_t *b = &w->b[w->nb];
+    memset(b, 0, sizeof *b);
+    snprintf(b->name, sizeof b->name, "%s", name);
+    b->shape = s;
+    memcpy(b->h, h, sizeof b->h);
+    b->kind = k;
+    b->role = role;
+    b->index = index;
+    b->active = 1;
+    b->rel = b->cur = b->x0 = b->x1 = vm_xf_identity();
+    b->g = make_geom(s, h, w->pad / 2);
+    if (!b->g)
+        return -1;                              /* [ODE] */
+    return w->nb++;
+}
+
+/* ==== robot chain ==== */
+
+/* Points of the links at joints q (A): per link the two ends; the flange
+ * frame; the origins of the six joints. */
+typedef struct {
+    vec3_t end[NLINK - 1][2];
+    xform_t flange;
+    vec3_t org[ROBOT_NJ];
+} chain_t;
+
+/* Forward kinematics of every link (the opw form of robot.c). */
+static void chain(const emu_coll_t *w, const double q[ROBOT_NJ], chain_t *ch)
+{
+    const robot_model_t *m = &w->cell->model;
+    double th[ROBOT_NJ], s[ROBOT_NJ], c[ROBOT_NJ];
+    for (int j = 0; j < ROBOT_NJ; j++) {
+        th[j] = (m->sign[j] * q[j] - m->offset[j]) * VM_DEG;
+        s[j] = sin(th[j]);
+        c[j] = cos(th[j]);
+    }
+    double s23 = sin(th[1] + th[2]), c23 = cos(th[1] + th[2]);
+    /* in the plane of the arm (x forward, z up), then turned by S */
+    double lx = m->a1, lz = m->c1;
+    double ux = lx + m->c2 * s[1], uz = lz + m->c2 * c[1];
+    double ex = ux + m->a2 * c23, ez = uz - m->a2 * s23;
+    double wx = ex + m->c3 * s23, wz = ez + m->c3 * c23;
+#define TURN(x, z) vm_xf_apply(&w->base, vm_v3((x) * c[0] - m->b * s[0], (x) * s[0] + m->b * c[0], (z)))
+    vec3_t L = TURN(lx, lz), U = TURN(ux, uz), E = TURN(ex, ez), W = TURN(wx, wz);
+#undef TURN
+    /* R_0e = Rz(t1) Ry(t23) Rz(t4) Ry(t5) Rz(t6) */
+    mat3_t r = vm_mat3_mul(&(mat3_t){{{c[0], -s[0], 0}, {s[0], c[0], 0}, {0, 0, 1}}},
+                           &(mat3_t){{{c23, 0, s23}, {0, 1, 0}, {-s23, 0, c23}}});
+    mat3_t rw = vm_mat3_mul(&(mat3_t){{{c[3], -s[3], 0}, {s[3], c[3], 0}, {0, 0, 1}}},
+                            &(mat3_t){{{c[4], 0, s[4]}, {0, 1, 0}, {-s[4], 0, c[4]}}});
+    rw = vm_mat3_mul(&rw, &(mat3_t){{{c[5], -s[5], 0}, {s[5], c[5], 0}, {0, 0, 1}}});
+    r = vm_mat3_mul(&r, &rw);
+    mat3_t rb = vm_mat3_mul(&w->base.r, &r);
+    vec3_t ze = vm_v3(rb.m[0][2], rb.m[1][2], rb.m[2][2]);
+    vec3_t F = vm_add(W, vm_scale(ze, m->c4));
+    vec3_t M = vm_add(W, vm_scale(ze, 0.5 * m->c4));
+    double r0 = w->cell->link_radius[0];
+    double zb = -BASE_HEIGHT + r0 < -200.0 ? -BASE_HEIGHT + r0 : -200.0;
+    vec3_t B0 = vm_xf_apply(&w->base, vm_v3(0, 0, zb));
+    vec3_t B1 = vm_xf_apply(&w->base, vm_v3(0, 0, -200.0));
+    ch->end[L_BASE][0] = B0;
+    ch->end[L_BASE][1] = B1;
+    ch->end[L_COLUMN][0] = B1;
+    ch->end[L_COLUMN][1] = L;
+    ch->end[L_LOWER][0] = L;
+    ch->end[L_LOWER][1] = U;
+    ch->end[L_UHOUSE][0] = U;
+    ch->end[L_UHOUSE][1] = E;
+    ch->end[L_FOREARM][0] = E;
+    ch->end[L_FOREARM][1] = W;
+    ch->end[L_WRIST][0] = W;
+    ch->end[L_WRIST][1] = M;
+    ch->end[L_FLANGE][0] = M;
+    ch->end[L_FLANGE][1] = F;
+    ch->flange.r = rb;
+    ch->flange.p = F;
+    ch->org[0] = vm_xf_apply(&w->base, vm_v3(0, 0, 0));
+    ch->org[1] = L;
+    ch->org[2] = U;
+    ch->org[3] = ch->org[4] = ch->org[5] = W;
+}
+
+/* Place the robot bodies (and a held part) at joints q. */
+static void place_robot(emu_coll_t *w, const double q[ROBOT_NJ])
+{
+    if (w->qc_valid && memcmp(q, w->qc, sizeof w->qc) == 0)
+        return;
+    chain_t ch;
+    chain(w, q, &ch);
+    for (int k = 0; k < L_GRIPPER; k++)
+        w->b[k].cur = seg_pose(ch.end[k][0], ch.end[k][1]);
+    xform_t tr = vm_xf_mul(&ch.flange, &w->tool);
+    xform_t g = trans(0, 0, w->grip_len / 2);
+    tr.p = ch.flange.p;                         /* the body starts at the flange */
+    w->b[L_GRIPPER].cur = vm_xf_mul(&tr, &g);
+    if (w->held) {
+        xform_t tcp = vm_xf_mul(&ch.flange, &w->tool);
+        for (int i = 0; i < w->npart; i++)
+            if (w->b[w->part0 + i].active)
+                w->b[w->part0 + i].cur = vm_xf_mul(&tcp, &w->grip_rel[i]);
+    }
+    memcpy(w->qc, q, sizeof w->qc);
+    w->qc_valid = 1;
+}
+
+/* ==== create ==== */
+
+/* A box from its centre in the press frame. */
+static void press_box(emu_coll_t *w, const char *name, double cx, double cz, double lx, double ly,
+                      double lz, kind_t k, role_t role)
+{
+    if (!(lx > 0 && ly > 0 && lz > 0))
+        return;
+    double h[3] = { lx / 2, ly / 2, lz / 2 };
+    int i = add_body(w, name, EMU_COLL_BOX, h, k, role, 0);
+    if (i < 0)
+        return;
+    xform_t t = trans(cx, 0, cz);
+    w->b[i].rel = vm_xf_mul(&w->press, &t);
+    w->b[i].cur = w->b[i].rel;
+    if (role == R_DIE)
+        w->b[i].top = body_high(&w->b[i]);
+}
+
+/* The press bodies: per station punch, holder (ram), die, lower tool
+ * (fixed); the upper beam (ram) and the lower beam (fixed). */
+static void make_press(emu_coll_t *w)
+{
+    const cell_t *k = w->cell;
+    double x0 = INFINITY, x1 = -INFINITY;
+    char n[EMU_COLL_NAME_LEN];
+    double zp = k->pbh, hp = k->punch.height, hh = k->holder.height;
+    double hd = k->die_body.height, hl = k->lower_tool.height;
+    for (int i = 0; i < k->nstations; i++) {
+        const cell_station_t *s = &k->stations[i];
+        double cx = (s->x[0] + s->x[1]) / 2, lx = s->x[1] - s->x[0];
+        if (s->x[0] < x0)
+            x0 = s->x[0];
+        if (s->x[1] > x1)
+            x1 = s->x[1];
+        snprintf(n, sizeof n, "punch %s", s->name);
+        press_box(w, n, cx, zp + hp / 2, lx, k->punch.width, hp, K_RAM, R_PUNCH);
+        snprintf(n, sizeof n, "holder %s", s->name);
+        press_box(w, n, cx, zp + hp + hh / 2, lx, k->holder.width, hh, K_RAM, R_NONE);
+        snprintf(n, sizeof n, "die %s", s->name);
+        press_box(w, n, cx, zp - hd / 2, lx, k->die_body.width, hd, K_FIXED, R_DIE);
+        snprintf(n, sizeof n, "lower tool %s", s->name);
+        press_box(w, n, cx, zp - hd - hl / 2, lx, k->lower_tool.width, hl, K_FIXED, R_DIE);
+    }
+    double bl = k->beam[0];
+    double bc = 0.0;
+    if (k->nstations > 0) {
+        bc = (x0 + x1) / 2;
+        if (!(bl > 0))
+            bl = x1 - x0 + 200.0;
+    }
+    if (bl > 0) {
+        press_box(w, "upper beam", bc, zp + hp + hh + k->beam[2] / 2, bl, k->beam[1], k->beam[2],
+                  K_RAM, R_NONE);
+        double top = zp - (k->nstations > 0 ? hd + hl : 0.0);
+        press_box(w, "lower beam", bc, top / 2, bl, k->beam[1], top, K_FIXED, R_DIE);
+    }
+}
+
+/* A fixed or ram-moving box given by its centre pose in A. */
+static void place_box(emu_coll_t *w, int i, const double pose[6])
+{
+    w->b[i].rel = vm_xf_from_pose(pose);
+    w->b[i].cur = w->b[i].rel;
+    w->b[i].top = body_high(&w->b[i]);
+}
+
+/* Candidate pairs: robot x robot (not adjacent), robot x part, robot x
+ * environment, part x environment. */
+static int make_pairs(emu_coll_t *w)
+{
+    static const unsigned char skip[][2] = {
+        { L_BASE, L_LOWER }, { L_LOWER, L_FOREARM }, { L_FOREARM, L_FLANGE },
+        { L_FOREARM, L_GRIPPER }, { L_WRIST, L_GRIPPER },
+    };
+    w->pairs = calloc((size_t)w->nb * (size_t)w->nb / 2 + 1, sizeof *w->pairs);
+    if (!w->pairs)
+        return -1;
+    for (int a = 0; a < w->nb; a++)
+        for (int b = a + 1; b < w->nb; b++) {
+            const body_t *x = &w->b[a], *y = &w->b[b];
+            if (x->kind != K_LINK && x->kind != K_PART && y->kind != K_LINK && y->kind != K_PART)
+                continue;                       /* environment against itself */
+            if (x->kind == K_PART && y->kind == K_PART)
+                continue;                       /* the part's own segments */
+            if (x->kind == K_LINK && y->kind == K_LINK) {
+                if (b - a <= 1)
+                    continue;                   /* adjacent links */
+                int s = 0;
+                for (size_t i = 0; i < sizeof skip / sizeof skip[0]; i++)
+                    s |= skip[i][0] == a && skip[i][1] == b;
+                if (s)
+                    continue;                   /* coupled by a joint: kept apart by its limits */
+            }
+            if (x->kind == K_LINK && x->index == L_BASE && y->kind == K_FIXED)
+                continue;                       /* two bodies that never move */
+            w->pairs[w->npairs].a = (short)a;
+            w->pairs[w->npairs].b = (short)b;
+            w->npairs++;
+        }
+    w->touch = calloc((size_t)w->npairs + 1, 1);
+    return w->touch ? 0 : -1;
+}
+
+/* Default options: stop at the first collision. */
+void emu_coll_opts_default(emu_coll_opts_t *o)
+{
+    o->all = 0;
+}
+
+/* Build every body of the cell and the pair list. */
+emu_coll_t *emu_coll_create(const cell_t *k, const emu_coll_opts_t *o, diag_t *d)
+{
+    emu_coll_t *w = calloc(1, sizeof *w);
+    if (!w) {
+        diag_error(d, "nx100emu", 0, 0, "out of memory (collision world)");
+        return NULL;                            /* [allocation] */
+    }
+    dInitODE2(0);
+    dAllocateODEDataForThread(dAllocateFlagCollisionData);
+    w->cell = k;
+    if (o)
+        w->opt = *o;
+    else
+        emu_coll_opts_default(&w->opt);
+    w->pad = k->coll_padding;
+    w->res = w->pad / 2 > 0.05 ? w->pad / 2 : 0.05;
+    w->base = vm_xf_from_pose(k->base.v);
+    w->tool = vm_xf_from_pose(k->tool);
+    w->press = vm_xf_from_pose(k->press_frame.v);
+    double dmax = 0.0;
+    for (int i = 0; i < k->nbends; i++) {
+        double dd = emu_press_depth(k, k->bends[i].angle);
+        if (dd > dmax)
+            dmax = dd;
+    }
+    w->rest_die = dmax + k->thickness + 1.0;
+
+    /* robot links */
+    int bad = 0;
+    for (int l = 0; l < L_GRIPPER; l++) {
+        double h[3] = { k->link_radius[l], 0, 0 };
+        bad |= add_body(w, link_names[l], EMU_COLL_CAPSULE, h, K_LINK, R_NONE, l) < 0;
+    }
+    double h[3] = { k->link_radius[L_GRIPPER], 0, 0 };
+    emu_coll_shape_t gs = EMU_COLL_CYLINDER;
+    w->grip_len = k->tool[2] - w->pad;          /* the cup face touches the sheet */
+    if (k->grip_box[2] > 0) {
+        gs = EMU_COLL_BOX;
+        w->grip_box = 1;
+        w->grip_len = k->grip_box[2];
+        h[0] = k->grip_box[0] / 2;
+        h[1] = k->grip_box[1] / 2;
+        h[2] = k->grip_box[2] / 2;
+    } else if (k->grip_cyl[1] > 0) {
+        w->grip_len = k->grip_cyl[1];
+        h[0] = k->grip_cyl[0];
+    }
+    if (!w->grip_box)
+        h[1] = w->grip_len / 2;
+    bad |= add_body(w, "gripper", gs, h, K_LINK, R_NONE, L_GRIPPER) < 0;
+    if (!(w->grip_len > 0) || !(h[0] > 0))
+        w->b[L_GRIPPER].active = 0;
+    for (int l = 0; l < L_GRIPPER; l++)
+        if (!(k->link_radius[l] > 0))
+            w->b[l].active = 0;                 /* radius 0: no body */
+
+    /* the part: one box per segment, sized at every tick */
+    w->part0 = w->nb;
+    w->npart = k->nbends + 1;
+    if (w->npart > EMU_PART_MAX_SEG)
+        w->npart = EMU_PART_MAX_SEG;
+    for (int i = 0; i < w->npart; i++) {
+        char n[EMU_COLL_NAME_LEN];
+        double hb[3] = { 1, 1, 1 };
+        snprintf(n, sizeof n, "part flange %d", i + 1);
+        bad |= add_body(w, n, EMU_COLL_BOX, hb, K_PART, R_NONE, i) < 0;
+    }
+    make_press(w);
+    for (int i = 0; i < k->nobstacles; i++) {
+        const cell_obstacle_t *ob = &k->obstacles[i];
+        double hb[3] = { ob->size[0] / 2, ob->size[1] / 2, ob->size[2] / 2 };
+        int j = add_body(w, ob->name, EMU_COLL_BOX, hb, ob->moves_ram ? K_RAM : K_FIXED,
+                         ob->moves_ram ? R_NONE : R_SUPPORT, i);
+        if (j < 0) {
+            bad = 1;
+            continue;
+        }
+        place_box(w, j, ob->pose);
+        if (ob->moves_ram) {                    /* given with the ram at UDP */
+            vec3_t z = vm_v3(w->press.r.m[0][2], w->press.r.m[1][2], w->press.r.m[2][2]);
+            w->b[j].rel.p = vm_sub(w->b[j].rel.p, vm_scale(z, k->udp_open));
+        }
+    }
+    double hs[3] = { 1, 1, 1 };
+    w->stack_body = add_body(w, "stack", EMU_COLL_BOX, hs, K_FIXED, R_SUPPORT, 0);
+    w->pallet0 = w->nb;
+    for (int i = 0; i < EMU_PART_PALLET_MAX && i < k->pallet_rows * k->pallet_cols * k->pallet_layers; i++) {
+        char n[EMU_COLL_NAME_LEN];
+        snprintf(n, sizeof n, "pallet part %d", i + 1);
+        int j = add_body(w, n, EMU_COLL_BOX, hs, K_FIXED, R_SUPPORT, i);
+        if (j < 0)
+            break;
+        w->b[j].active = 0;
+    }
+    if (bad || w->stack_body < 0 || make_pairs(w) != 0) {
+        diag_error(d, "nx100emu", 0, 0, "out of memory (collision bodies)");
+        emu_coll_destroy(w);
+        return NULL;                            /* [allocation] */
+    }
+
+    /* joint origins and the farthest point of each link from its joint */
+    double q0[ROBOT_NJ];
+    memcpy(q0, k->home, sizeof q0);
+    chain_t ch;
+    chain(w, q0, &ch);
+    w->held = 0;
+    place_robot(w, q0);
+    for (int j = 0; j + 1 < ROBOT_NJ; j++)
+        w->len[j] = vm_norm(vm_sub(ch.org[j + 1], ch.org[j]));
+    for (int l = 0; l < NLINK; l++)
+        if (link_parent[l] >= 0)
+            w->b[l].ext = body_reach(&w->b[l], ch.org[link_parent[l]]);
+    return w;
+}
+
+/* Free everything (NULL is fine). */
+void emu_coll_destroy(emu_coll_t *w)
+{
+    if (!w)
+        return;
+    for (int i = 0; i < w->nb; i++)
+        if (w->b[i].g)
+            dGeomDestroy(w->b[i].g);
+    free(w->pairs);
+    free(w->touch);
+    free(w);
+    dCloseODE();
+}
+
+/* ==== the state of the cell ==== */
+
+/* Resize the part, stack and pallet bodies to the part model's boxes. */
+static void update_part_bodies(emu_coll_t *w, const emu_part_t *pt)
+{
+    emu_box_t bx[EMU_PART_MAX_BOXES];
+    int n = emu_part_boxes(pt, bx, EMU_PART_MAX_BOXES);
+    if (n > EMU_PART_MAX_BOXES)
+        n = EMU_PART_MAX_BOXES;
+    for (int i = 0; i < w->npart; i++)
+        w->b[w->part0 + i].active = 0;
+    w->b[w->stack_body].active = 0;
+    for (int i = w->pallet0; i < w->nb; i++)
+        w->b[i].active = 0;
+    for (int i = 0; i < n; i++) {
+        int j;
+        if (bx[i].kind == EMU_BOX_PART && bx[i].index < w->npart)
+            j = w->part0 + bx[i].index;
+        else if (bx[i].kind == EMU_BOX_STACK)
+            j = w->stack_body;
+        else if (bx[i].kind == EMU_BOX_PALLET && w->pallet0 + bx[i].index - 1 < w->nb)
+            j = w->pallet0 + bx[i].index - 1;
+        else
+            continue;
+        body_t *b = &w->b[j];
+        double h[3] = { bx[i].size[0] / 2, bx[i].size[1] / 2, bx[i].size[2] / 2 };
+        if (memcmp(h, b->h, sizeof h) != 0) {
+            memcpy(b->h, h, sizeof h);
+            dGeomBoxSetLengths(b->g, 2 * h[0] + w->pad, 2 * h[1] + w->pad, 2 * h[2] + w->pad);
+        }
+        b->active = 1;
+        b->cur = b->rel = b->x1 = bx[i].pose;
+        if (b->kind == K_FIXED)
+            b->top = body_high(b);
+    }
+}
+
+/* Phase key: what decides the allowed contacts. */
+static long phase_key(const emu_cell_t *c)
+{
+    const emu_part_t *pt = &c->part;
+    return (long)c->press.state | (long)pt->state << 4 | (long)pt->grip << 8 |
+           (long)pt->attached << 11 | (long)pt->clamped << 12 | (long)pt->grip_seg << 13 |
+           (long)(pt->on_pallet & 0x3ff) << 17 | (long)(pt->picked & 0x3ff) << 27;
+}
+
+/* The punch may touch the part lying on the die now. */
+static int punch_allowed(const emu_cell_t *c)
+{
+    const emu_part_t *pt = &c->part;
+    int on_die = pt->state == EMU_PART_DIE || pt->clamped || emu_part_on_die(pt);
+    switch (c->press.state) {
+    case EMU_PRESS_SLOW: case EMU_PRESS_CP_HOLD: case EMU_PRESS_FORMING:
+    case EMU_PRESS_EOB_HOLD:
+        return on_die;
+    case EMU_PRESS_DECOMPRESS: case EMU_PRESS_OPENING:
+        /* the punch leaves the part it formed (held again or not) */
+        return on_die || c->press.formed_stroke;
+    default:
+        return 0;
+    }
+}
+
+/* New tick: take the part, ram and phase at the tick end; the previous
+ * end becomes the start. */
+static void new_tick(emu_coll_t *w, emu_cell_t *c)
+{
+    const emu_part_t *pt = &c->part;
+    int fresh = w->tick < 0;
+    w->tick = c->tick;
+    w->t_prev = fresh ? c->t : w->t_now;
+    w->t_now = c->t;
+    w->ram0 = fresh ? c->press.ram : w->ram1;
+    w->ram1 = c->press.ram;
+    int same = !fresh && pt->part_no == w->part_no && (int)pt->state != EMU_PART_NONE &&
+               w->part_state != EMU_PART_NONE;
+    for (int i = 0; i < w->npart; i++)
+        w->seg1[i] = w->b[w->part0 + i].x1;
+    int was_active[EMU_PART_MAX_SEG];
+    for (int i = 0; i < w->npart; i++)
+        was_active[i] = w->b[w->part0 + i].active;
+    update_part_bodies(w, pt);
+    for (int i = 0; i < w->npart; i++) {
+        body_t *b = &w->b[w->part0 + i];
+        b->x0 = same && was_active[i] ? w->seg1[i] : b->x1;   /* a new sheet does not sweep */
+    }
+    w->part_no = pt->part_no;
+    w->part_state = (int)pt->state;
+    w->held = pt->attached && !pt->clamped;
+    w->qc_valid = 0;
+    if (w->held) {
+        chain_t ch;
+        chain(w, c->mo.q, &ch);
+        xform_t tcp = vm_xf_mul(&ch.flange, &w->tool), inv = vm_xf_inv(&tcp);
+        w->part_ext = 0.0;
+        for (int i = 0; i < w->npart; i++) {
+            body_t *b = &w->b[w->part0 + i];
+            w->grip_rel[i] = vm_xf_mul(&inv, &b->x1);
+            b->cur = b->x1;
+            if (b->active) {
+                double e = body_reach(b, ch.org[5]);
+                if (e > w->part_ext)
+                    w->part_ext = e;
+            }
+        }
+    }
+    w->phase_prev = w->phase;
+    w->phase = phase_key(c);
+}
+
+/* Interpolated pose between a and b at u (position lerp, rotation slerp). */
+static xform_t xf_lerp(const xform_t *a, const xform_t *b, double u)
+{
+    if (u <= 0.0)
+        return *a;
+    if (u >= 1.0)
+        return *b;
+    xform_t x;
+    x.p = vm_add(a->p, vm_scale(vm_sub(b->p, a->p), u));
+    x.r = vm_mat3_from_quat(vm_quat_slerp(vm_quat_from_mat3(&a->r), vm_quat_from_mat3(&b->r), u));
+    return x;
+}
+
+/* ==== one call of the check ==== */
+
+typedef struct {
+    const double *q0, *q1;
+    double s0, s1;           /* tick fractions of u = 0 and u = 1 */
+    double dq[ROBOT_NJ];     /* |q1 - q0|, rad */
+} span_t;
+
+/* Place body i at parameter u of the call. */
+static void place(emu_coll_t *w, const span_t *sp, int i, double u)
+{
+    body_t *b = &w->b[i];
+    if (b->kind == K_LINK || (b->kind == K_PART && w->held)) {
+        double q[ROBOT_NJ];
+        for (int j = 0; j < ROBOT_NJ; j++)
+            q[j] = sp->q0[j] + (sp->q1[j] - sp->q0[j]) * u;
+        place_robot(w, q);
+        return;
+    }
+    double s = sp->s0 + (sp->s1 - sp->s0) * u;
+    if (b->kind == K_RAM) {
+        double ram = w->ram0 + (w->ram1 - w->ram0) * s;
+        vec3_t z = vm_v3(w->press.r.m[0][2], w->press.r.m[1][2], w->press.r.m[2][2]);
+        b->cur = b->rel;
+        b->cur.p = vm_add(b->rel.p, vm_scale(z, ram));
+    } else if (b->kind == K_PART) {
+        b->cur = xf_lerp(&b->x0, &b->x1, s);
+    }
+}
+
+/* Bound of the travel of any point of body i over the call. */
+static double travel(const emu_coll_t *w, const span_t *sp, int i)
+{
+    const body_t *b = &w->b[i];
+    int par = -1;
+    double ext = b->ext;
+    if (b->kind == K_LINK) {
+        par = link_parent[b->index];
+    } else if (b->kind == K_PART && w->held) {
+        par = 5;
+        ext = w->part_ext;
+    } else if (b->kind == K_RAM) {
+        return fabs(w->ram1 - w->ram0) * (sp->s1 - sp->s0);
+    } else if (b->kind == K_PART) {
+        vec3_t d = vm_sub(b->x1.p, b->x0.p);
+        double ang = vm_mat3_angle(&b->x0.r, &b->x1.r);
+        double r = sqrt(b->h[0] * b->h[0] + b->h[1] * b->h[1] + b->h[2] * b->h[2]);
+        return (vm_norm(d) + ang * r) * (sp->s1 - sp->s0) * 1.001;
+    }
+    if (par < 0)
+        return 0.0;
+    double m = 0.0, arm = ext;
+    for (int j = par; j >= 0; j--) {            /* joint j: its origin to the body */
+        m += sp->dq[j] * arm;
+        if (j > 0)
+            arm += w->len[j - 1];
+    }
+    return m * 1.000001 + 1e-9;
+}
+
+/* Lower bound of the distance of the cores of bodies a and b (current poses). */
+static double separation(const body_t *a, const body_t *b)
+{
+    if (a->shape == EMU_COLL_BOX && b->shape == EMU_COLL_BOX)
+        return emu_geom_box_gap(&a->cur, a->h, &b->cur, b->h);
+    if (a->shape != EMU_COLL_BOX && b->shape != EMU_COLL_BOX) {
+        vec3_t p0, p1, q0, q1;
+        body_seg(a, &p0, &p1);
+        body_seg(b, &q0, &q1);
+        return emu_geom_seg_seg(p0, p1, q0, q1) - a->h[0] - b->h[0];
+    }
+    const body_t *r = a->shape == EMU_COLL_BOX ? b : a, *x = a->shape == EMU_COLL_BOX ? a : b;
+    vec3_t p0, p1;
+    body_seg(r, &p0, &p1);
+    double d = emu_geom_seg_box(p0, p1, &x->cur, x->h) - r->h[0];
+    double hh[3];
+    if (r->shape == EMU_COLL_CYLINDER && hull_box(r, hh)) {
+        double g = emu_geom_box_gap(&r->cur, hh, &x->cur, x->h);
+        if (g > d)
+            d = g;
+    }
+    return d;
+}
+
+/* ODE contact of the inflated bodies at their current poses: 1 with the
+ * depth (of the inflated bodies) and point, else 0. */
+static int ode_contact(emu_coll_t *w, const body_t *a, const body_t *b, double *depth,
+                       double pt[3])
+{
+    dContactGeom cg[8];
+    geom_place(a->g, &a->cur);
+    geom_place(b->g, &b->cur);
+    w->tests++;
+    int n = dCollide(a->g, b->g, 8, cg, sizeof cg[0]);
+    if (n <= 0)
+        return 0;
+    int best = 0;
+    for (int i = 1; i < n; i++)
+        if (cg[i].depth > cg[best].depth)
+            best = i;
+    *depth = cg[best].depth;
+    for (int k = 0; k < 3; k++)
+        pt[k] = cg[best].pos[k];
+    return 1;
+}
+
+/* The contact is part of the process now (doc/emulator-models.md). */
+static int allowed(emu_coll_t *w, const emu_cell_t *c, const span_t *sp, int ia, int ib)
+{
+    int ip = w->b[ia].kind == K_PART ? ia : ib, io = ip == ia ? ib : ia;
+    body_t *a = &w->b[ip];
+    const body_t *b = &w->b[io];
+    if (a->kind != K_PART)
+        return 0;
+    const emu_part_t *pt = &c->part;
+    if (b->role == R_DIE || b->role == R_SUPPORT) {
+        /* resting on the support: the segment's lowest point over the call */
+        double lo = INFINITY;
+        for (int e = 0; e < 2; e++) {
+            place(w, sp, ip, (double)e);
+            double z = body_low(a);
+            if (z < lo)
+                lo = z;
+        }
+        double tol = b->role == R_DIE ? w->rest_die : EMU_PART_REST_TOL;
+        return lo >= b->top - tol;
+    }
+    if (b->role == R_PUNCH)
+        return punch_allowed(c);
+    if (b->kind == K_LINK && b->index == L_GRIPPER) {
+        if ((pt->attached || pt->grip != EMU_GRIP_OFF) && pt->grip_seg == a->index)
+            return 1;
+        /* the cup on (or coming to) the face: TCP within reach of the segment */
+        double reach = w->cell->grip_reach + w->pad;
+        for (int e = 0; e < 2; e++) {
+            chain_t ch;
+            chain(w, e ? sp->q1 : sp->q0, &ch);
+            xform_t tcp = vm_xf_mul(&ch.flange, &w->tool);
+            place(w, sp, ip, (double)e);
+            if (emu_geom_point_box(tcp.p, &a->cur, a->h) > reach)
+                return 0;
+        }
+        return 1;
+    }
+    return 0;
+}
+
+/* Record a contact (first per pair episode). */
+static void record(emu_coll_t *w, const emu_cell_t *c, int ia, int ib, double u,
+                   const span_t *sp, double depth, const double p[3])
+{
+    if (w->ncon >= EMU_COLL_MAX_CONTACTS) {
+        w->dropped++;
+        return;
+    }
+    emu_coll_contact_t *k = &w->con[w->ncon++];
+    double s = sp->s0 + (sp->s1 - sp->s0) * u;
+    k->t = w->t_prev + (w->t_now - w->t_prev) * s;
+    k->line = c->line;
+    k->file = c->job_file;
+    snprintf(k->step, sizeof k->step, "%s", c->nsteps > 0 ? c->steps[c->nsteps - 1].name : "start");
+    memcpy(k->a, w->b[ia].name, sizeof k->a);  /* both EMU_COLL_NAME_LEN, NUL-terminated */
+    memcpy(k->b, w->b[ib].name, sizeof k->b);
+    k->depth = depth - w->pad;
+    memcpy(k->point, p, sizeof k->point);
+}
+
+/* Part names carry the part number. */
+static void name_part(emu_coll_t *w, const emu_cell_t *c)
+{
+    for (int i = 0; i < w->npart; i++)
+        snprintf(w->b[w->part0 + i].name, sizeof w->b[0].name, "part %d flange %d",
+                 c->part.part_no, i + 1);
+}
+
+/* Conservative advancement of one pair over the call; 1 on a contact. */
+static int pair_check(emu_coll_t *w, const emu_cell_t *c, const span_t *sp, int ia, int ib,
+                      double ma, double mb, double *u_hit, double *depth, double pt[3])
+{
+    double m = ma + mb;
+    double u = 0.0;
+    for (int guard = 0; guard < 100000; guard++) {
+        place(w, sp, ia, u);
+        place(w, sp, ib, u);
+        body_t *a = &w->b[ia], *b = &w->b[ib];
+        double d = separation(a, b) - w->pad;
+        if (d <= 0.0 && ode_contact(w, a, b, depth, pt)) {
+            *u_hit = u;
+            return 1;
+        }
+        if (u >= 1.0 || d > m * (1.0 - u))
+            return 0;                           /* clear to the end of the call */
+        double step = (d > w->res ? d : w->res) / m;
+        u = u + step < 1.0 ? u + step : 1.0;
+    }
+    (void)c;
+    return 0;
+}
+
+/* The per-tick check hook (emu_cell_check_fn). */
+static int check(void *ctx, emu_cell_t *c, const double q0[ROBOT_NJ], const double q1[ROBOT_NJ])
+{
+    emu_coll_t *w = ctx;
+    if (c->tick != w->tick)
+        new_tick(w, c);
+    span_t sp = { q0, q1, c->check_frac[0], c->check_frac[1], { 0 } };
+    int robot_moved = 0;
+    for (int j = 0; j < ROBOT_NJ; j++) {
+        sp.dq[j] = fabs(q1[j] - q0[j]) * VM_DEG;
+        robot_moved |= sp.dq[j] > 0;
+    }
+    int phase_changed = w->phase != w->phase_prev;
+    w->phase_prev = w->phase;
+    int others = w->ram1 != w->ram0;
+    for (int i = 0; i < w->npart && !others; i++)
+        others = w->b[w->part0 + i].active &&
+                 memcmp(&w->b[w->part0 + i].x0, &w->b[w->part0 + i].x1, sizeof(xform_t)) != 0;
+    if (!robot_moved && !others && !phase_changed)
+        return 0;                               /* nothing moved: the last result holds */
+    w->checks++;
+    if (phase_changed)
+        name_part(w, c);
+
+    /* swept bounds of every active body over the call */
+    for (int i = 0; i < w->nb; i++) {
+        body_t *b = &w->b[i];
+        if (!b->active)
+            continue;
+        b->move = travel(w, &sp, i);
+        place(w, &sp, i, 0.0);
+        body_aabb(b, b->move + w->pad / 2, b->aabb);
+    }
+    int hits = 0, first = w->ncon;
+    for (int p = 0; p < w->npairs; p++) {
+        int ia = w->pairs[p].a, ib = w->pairs[p].b;
+        body_t *a = &w->b[ia], *b = &w->b[ib];
+        if (!a->active || !b->active)
+            continue;
+        if (a->move == 0.0 && b->move == 0.0 && !phase_changed)
+            continue;                           /* this pair did not change */
+        if (!aabb_hit(a->aabb, b->aabb)) {
+            w->touch[p] = 0;
+            continue;
+        }
+        if (allowed(w, c, &sp, ia, ib)) {
+            w->touch[p] = 0;
+            continue;
+        }
+        double u, depth, pt[3];
+        if (!pair_check(w, c, &sp, ia, ib, a->move, b->move, &u, &depth, pt)) {
+            w->touch[p] = 0;
+            continue;
+        }
+        if (!w->touch[p])
+            record(w, c, ia, ib, u, &sp, depth, pt);
+        w->touch[p] = 1;
+        hits++;
+    }
+    if (hits == 0 || w->opt.all || w->ncon == first)
+        return 0;
+    /* the first colliding tick: the deepest contact is the alarm */
+    int best = first;
+    for (int i = first + 1; i < w->ncon; i++)
+        if (w->con[i].t < w->con[best].t ||
+            (w->con[i].t == w->con[best].t && w->con[i].depth > w->con[best].depth))
+            best = i;
+    const emu_coll_contact_t *k = &w->con[best];
+    if (k->depth >= 0)
+        emu_cell_alarm(c, k->line, "A_COLLISION", "%s and %s collide in %s: depth %.1f mm at "
+                       "(%.1f, %.1f, %.1f)", k->a, k->b, k->step, k->depth, k->point[0],
+                       k->point[1], k->point[2]);
+    else
+        emu_cell_alarm(c, k->line, "A_COLLISION", "%s and %s come within %.1f mm (padding "
+                       "%.1f mm) in %s at (%.1f, %.1f, %.1f)", k->a, k->b, -k->depth, w->pad,
+                       k->step, k->point[0], k->point[1], k->point[2]);
+    if (c->nalarms > 0 && c->nalarms <= EMU_MAX_ALARMS) {
+        c->alarms[c->nalarms - 1].t = k->t;     /* the contact's own time */
+        if (c->nalarms == 1)
+            c->t_end = k->t;
+    }
+    w->raised = 1;
+    return -1;
+}
+
+/* Install on a cell: the hook and the starting state. */
+void emu_coll_install(emu_coll_t *w, emu_cell_t *c)
+{
+    w->c = c;
+    w->tick = -1;
+    w->phase = w->phase_prev = -1;
+    new_tick(w, c);
+    name_part(w, c);
+    w->phase_prev = -1;                         /* the first call checks everything */
+    emu_cell_set_check(c, check, w);
+}
+
+/* After the run: "all" mode raises the first contact. */
+int emu_coll_finish(emu_coll_t *w, emu_cell_t *c)
+{
+    if (w->opt.all && w->ncon > 0 && !w->raised && !c->alarmed) {
+        const emu_coll_contact_t *k = &w->con[0];
+        emu_cell_alarm(c, k->line, "A_COLLISION", "%s and %s %s in %s: %s %.1f mm at "
+                       "(%.1f, %.1f, %.1f) (%d contacts in all)", k->a, k->b,
+                       k->depth >= 0 ? "collide" : "come too close", k->step,
+                       k->depth >= 0 ? "depth" : "gap", fabs(k->depth), k->point[0],
+                       k->point[1], k->point[2], w->ncon + w->dropped);
+        if (c->nalarms > 0 && c->nalarms <= EMU_MAX_ALARMS) {
+            c->alarms[c->nalarms - 1].t = k->t;
+            c->alarms[c->nalarms - 1].file = k->file;
+            c->t_end = c->ended ? c->t_end : k->t;
+        }
+        w->raised = 1;
+    }
+    return w->ncon + w->dropped;
+}
+
+int emu_coll_ncontacts(const emu_coll_t *w) { return w->ncon; }
+int emu_coll_dropped(const emu_coll_t *w) { return w->dropped; }
+
+/* Contact i, or NULL. */
+const emu_coll_contact_t *emu_coll_contact(const emu_coll_t *w, int i)
+{
+    return i >= 0 && i < w->ncon ? &w->con[i] : NULL;
+}
+
+/* Counters for the benchmark. */
+void emu_coll_stats(const emu_coll_t *w, long *checks, long *tests)
+{
+    if (checks)
+        *checks = w->checks;
+    if (tests)
+        *tests = w->tests;
+}
+
+/* ==== static scenes ==== */
+
+/* Pairs in contact among g[0..n): brute force or AABB pre-check. */
+int emu_coll_scene(const emu_coll_geom_t *g, int n, int brute, int *out, int max)
+{
+    body_t *b = calloc((size_t)n + 1, sizeof *b);
+    if (!b)
+        return -1;
+    dInitODE2(0);
+    dAllocateODEDataForThread(dAllocateFlagCollisionData);
+    int bad = 0;
+    for (int i = 0; i < n; i++) {
+        b[i].shape = g[i].shape;
+        if (g[i].shape == EMU_COLL_BOX) {
+            for (int k = 0; k < 3; k++)
+                b[i].h[k] = g[i].size[k] / 2;
+        } else {
+            b[i].h[0] = g[i].size[0];
+            b[i].h[1] = g[i].size[1] / 2;
+        }
+        b[i].cur = g[i].pose;
+        b[i].g = make_geom(g[i].shape, b[i].h, 0.0);
+        if (!b[i].g) {
+            bad = 1;
+            break;
+        }
+        geom_place(b[i].g, &b[i].cur);
+        body_aabb(&b[i], 0.0, b[i].aabb);
+    }
+    int cnt = 0;
+    for (int i = 0; i < n && !bad; i++)
+        for (int j = i + 1; j < n; j++) {
+            if (!brute && !aabb_hit(b[i].aabb, b[j].aabb))
+                continue;
+            dContactGeom cg[4];
+            if (dCollide(b[i].g, b[j].g, 4, cg, sizeof cg[0]) > 0) {
+                if (cnt < max)
+                    out[cnt] = i * n + j;
+                cnt++;
+            }
+        }
+    for (int i = 0; i < n; i++)
+        if (b[i].g)
+            dGeomDestroy(b[i].g);
+    free(b);
+    dCloseODE();
+    return bad ? -1 : cnt;
+}
