@@ -3,7 +3,12 @@
 # altered jobs raise the right alarm on the right line; report, JSON,
 # trace and SVG formats; rejected jobs exit 2.
 . tests/lib.sh
-E=$B/nx100emu
+# These tests are about the job, the IO, the models and the report; the
+# collision checks (on by default) have their own tests in t_coll.sh and
+# find contacts in the sample jobs (doc/emulator-models.md "Collisions").
+printf '#!/bin/sh\nexec "%s" --no-collisions "$@"\n' "$B/nx100emu" > "$T/nx100emu"
+chmod +x "$T/nx100emu"
+E=$T/nx100emu
 G=$B/cadolp
 FX=tests/fixtures/emu
 

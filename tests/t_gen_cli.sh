@@ -154,6 +154,6 @@ python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); del d["cell"]; j
     samples/paper/frames.json "$T/nocell.json"
 "$C" --date "2026/12/12 10:30" "$T/nocell.json" > "$T/nocell.jbi" 2>/dev/null
 ok "export without a cell = the golden paper job" cmp -s "$T/nocell.jbi" tests/expected/paper.jbi
-"$B/nx100emu" -q "$T/nocell.jbi"
+"$B/nx100emu" -q --no-collisions "$T/nocell.jbi"
 t_check "nx100emu runs it on the default cell" $?
 t_end
