@@ -573,6 +573,11 @@ emu_coll_t *emu_coll_create(const cell_t *k, const emu_coll_opts_t *o, diag_t *d
     chain_t ch;
     chain(w, q0, &ch);
     w->held = 0;
+    for (int l = 0; l < L_GRIPPER; l++) {       /* rigid links: their lengths */
+        body_t *b = &w->b[l];
+        b->h[1] = vm_norm(vm_sub(ch.end[l][1], ch.end[l][0])) / 2;
+        dGeomCapsuleSetParams(b->g, b->h[0] + w->pad / 2, 2 * b->h[1]);
+    }
     place_robot(w, q0);
     for (int j = 0; j + 1 < ROBOT_NJ; j++)
         w->len[j] = vm_norm(vm_sub(ch.org[j + 1], ch.org[j]));
