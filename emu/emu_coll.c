@@ -51,10 +51,20 @@ typedef struct {
     double ext;             /* K_LINK: farthest point from its parent joint's origin */
     double top;             /* support / die top (z in A) */
     double aabb[6];         /* swept bounds over the call, padded */
+    double bb0[6];          /* bounds at the call start, padded */
+    long stamp;             /* check call the bounds are for */
+    unsigned gen;           /* bumped when the body is resized or jumps */
     dGeomID g;              /* inflated by half the padding */
 } body_t;
 
-typedef struct { short a, b; } pair_t;
+/* A candidate pair and its clearance budget: the pair cannot touch before
+ * the two bodies together travelled `budget` mm (valid while both bodies
+ * keep the generations it was computed for). */
+typedef struct {
+    short a, b;
+    unsigned ga, gb;
+    double budget;          /* < 0: unknown */
+} pair_t;
 
 struct emu_coll {
     const cell_t *cell;
@@ -66,6 +76,7 @@ struct emu_coll {
     pair_t *pairs;
     int npairs;
     unsigned char *touch;   /* per pair: in contact at the last check */
+    int *touch_con;         /* per pair: its open contact record, -1 */
     double pad;             /* collision.padding */
     double res;             /* advancement resolution, mm */
     double rest_die;        /* part below the die top allowed (forming depth + 1 mm) */
@@ -260,6 +271,7 @@ static int add_body(emu_coll_t *w, const char *name, emu_coll_shape_t s, const d
     b->role = role;
     b->index = index;
     b->active = 1;
+    b->stamp = -1;
     b->rel = b->cur = b->x0 = b->x1 = vm_xf_identity();
     b->g = make_geom(s, h, w->pad / 2);
     if (!b->g)
@@ -454,10 +466,12 @@ static int make_pairs(emu_coll_t *w)
                 continue;                       /* two bodies that never move */
             w->pairs[w->npairs].a = (short)a;
             w->pairs[w->npairs].b = (short)b;
+            w->pairs[w->npairs].budget = -1.0;
             w->npairs++;
         }
     w->touch = calloc((size_t)w->npairs + 1, 1);
-    return w->touch ? 0 : -1;
+    w->touch_con = calloc((size_t)w->npairs + 1, sizeof *w->touch_con);
+    return w->touch && w->touch_con ? 0 : -1;
 }
 
 /* Default options: stop at the first collision. */
@@ -597,6 +611,7 @@ void emu_coll_destroy(emu_coll_t *w)
             dGeomDestroy(w->b[i].g);
     free(w->pairs);
     free(w->touch);
+    free(w->touch_con);
     free(w);
     dCloseODE();
 }
@@ -610,6 +625,9 @@ static void update_part_bodies(emu_coll_t *w, const emu_part_t *pt)
     int n = emu_part_boxes(pt, bx, EMU_PART_MAX_BOXES);
     if (n > EMU_PART_MAX_BOXES)
         n = EMU_PART_MAX_BOXES;
+    int was[MAX_BODIES];
+    for (int i = w->part0; i < w->nb; i++)
+        was[i] = w->b[i].active;
     for (int i = 0; i < w->npart; i++)
         w->b[w->part0 + i].active = 0;
     w->b[w->stack_body].active = 0;
@@ -630,8 +648,12 @@ static void update_part_bodies(emu_coll_t *w, const emu_part_t *pt)
         if (memcmp(h, b->h, sizeof h) != 0) {
             memcpy(b->h, h, sizeof h);
             dGeomBoxSetLengths(b->g, 2 * h[0] + w->pad, 2 * h[1] + w->pad, 2 * h[2] + w->pad);
+            b->gen++;
         }
+        if (!was[j] || (b->kind == K_FIXED && memcmp(&b->rel, &bx[i].pose, sizeof b->rel) != 0))
+            b->gen++;
         b->active = 1;
+        b->stamp = -1;
         b->cur = b->rel = b->x1 = bx[i].pose;
         if (b->kind == K_FIXED)
             b->top = body_high(b);
@@ -686,6 +708,8 @@ static void new_tick(emu_coll_t *w, emu_cell_t *c)
     for (int i = 0; i < w->npart; i++) {
         body_t *b = &w->b[w->part0 + i];
         b->x0 = same && was_active[i] ? w->seg1[i] : b->x1;   /* a new sheet does not sweep */
+        if (!same)
+            b->gen++;
     }
     w->part_no = pt->part_no;
     w->part_state = (int)pt->state;
@@ -887,7 +911,7 @@ static void record(emu_coll_t *w, const emu_cell_t *c, int ia, int ib, double u,
     snprintf(k->step, sizeof k->step, "%s", c->nsteps > 0 ? c->steps[c->nsteps - 1].name : "start");
     memcpy(k->a, w->b[ia].name, sizeof k->a);  /* both EMU_COLL_NAME_LEN, NUL-terminated */
     memcpy(k->b, w->b[ib].name, sizeof k->b);
-    k->depth = depth - w->pad;
+    k->depth = k->depth_max = depth - w->pad;
     memcpy(k->point, p, sizeof k->point);
 }
 
@@ -900,10 +924,9 @@ static void name_part(emu_coll_t *w, const emu_cell_t *c)
 }
 
 /* Conservative advancement of one pair over the call; 1 on a contact. */
-static int pair_check(emu_coll_t *w, const emu_cell_t *c, const span_t *sp, int ia, int ib,
-                      double ma, double mb, double *u_hit, double *depth, double pt[3])
+static int pair_check(emu_coll_t *w, const span_t *sp, int ia, int ib, double m,
+                      double *u_hit, double *depth, double pt[3], double *margin)
 {
-    double m = ma + mb;
     double u = 0.0;
     for (int guard = 0; guard < 100000; guard++) {
         place(w, sp, ia, u);
@@ -914,13 +937,44 @@ static int pair_check(emu_coll_t *w, const emu_cell_t *c, const span_t *sp, int 
             *u_hit = u;
             return 1;
         }
-        if (u >= 1.0 || d > m * (1.0 - u))
+        if (u >= 1.0 || d > m * (1.0 - u)) {
+            *margin = d - m * (1.0 - u);        /* left at the end of the call */
             return 0;                           /* clear to the end of the call */
+        }
         double step = (d > w->res ? d : w->res) / m;
         u = u + step < 1.0 ? u + step : 1.0;
     }
-    (void)c;
+    *margin = -1.0;
     return 0;
+}
+
+/* Bounds of body i for this call (start pose and swept), computed once. */
+static void bounds(emu_coll_t *w, const span_t *sp, int i)
+{
+    body_t *b = &w->b[i];
+    if (b->stamp == w->checks && b->kind != K_FIXED)
+        return;
+    if (b->kind == K_FIXED && b->stamp >= 0)
+        return;                                 /* never moves */
+    place(w, sp, i, 0.0);
+    body_aabb(b, w->pad / 2, b->bb0);
+    for (int k = 0; k < 3; k++) {
+        b->aabb[k] = b->bb0[k] - b->move;
+        b->aabb[k + 3] = b->bb0[k + 3] + b->move;
+    }
+    b->stamp = w->checks;
+}
+
+/* Gap of two AABBs along the axis that separates them most (< 0: overlap). */
+static double aabb_gap(const double a[6], const double b[6])
+{
+    double g = -INFINITY;
+    for (int k = 0; k < 3; k++) {
+        double e = a[k] - b[k + 3] > b[k] - a[k + 3] ? a[k] - b[k + 3] : b[k] - a[k + 3];
+        if (e > g)
+            g = e;
+    }
+    return g;
 }
 
 /* The per-tick check hook (emu_cell_check_fn). */
@@ -947,24 +1001,34 @@ static int check(void *ctx, emu_cell_t *c, const double q0[ROBOT_NJ], const doub
     if (phase_changed)
         name_part(w, c);
 
-    /* swept bounds of every active body over the call */
+    /* travel bound of every active body over the call */
     for (int i = 0; i < w->nb; i++) {
         body_t *b = &w->b[i];
-        if (!b->active)
-            continue;
-        b->move = travel(w, &sp, i);
-        place(w, &sp, i, 0.0);
-        body_aabb(b, b->move + w->pad / 2, b->aabb);
+        if (b->active)
+            b->move = b->kind == K_FIXED ? 0.0 : travel(w, &sp, i);
     }
     int hits = 0, first = w->ncon;
     for (int p = 0; p < w->npairs; p++) {
-        int ia = w->pairs[p].a, ib = w->pairs[p].b;
+        pair_t *pr = &w->pairs[p];
+        int ia = pr->a, ib = pr->b;
         body_t *a = &w->b[ia], *b = &w->b[ib];
         if (!a->active || !b->active)
             continue;
-        if (a->move == 0.0 && b->move == 0.0 && !phase_changed)
+        double m = a->move + b->move;
+        if (m == 0.0 && !phase_changed)
             continue;                           /* this pair did not change */
+        int known = pr->budget >= 0.0 && pr->ga == a->gen && pr->gb == b->gen && !w->touch[p];
+        if (known && pr->budget > m) {
+            pr->budget -= m;                    /* still clear: nothing to compute */
+            continue;
+        }
+        pr->budget = -1.0;
+        pr->ga = a->gen;
+        pr->gb = b->gen;
+        bounds(w, &sp, ia);
+        bounds(w, &sp, ib);
         if (!aabb_hit(a->aabb, b->aabb)) {
+            pr->budget = aabb_gap(a->bb0, b->bb0) - m;
             w->touch[p] = 0;
             continue;
         }
@@ -972,13 +1036,18 @@ static int check(void *ctx, emu_cell_t *c, const double q0[ROBOT_NJ], const doub
             w->touch[p] = 0;
             continue;
         }
-        double u, depth, pt[3];
-        if (!pair_check(w, c, &sp, ia, ib, a->move, b->move, &u, &depth, pt)) {
+        double u, depth, pt[3], margin;
+        if (!pair_check(w, &sp, ia, ib, m, &u, &depth, pt, &margin)) {
+            pr->budget = margin;
             w->touch[p] = 0;
             continue;
         }
-        if (!w->touch[p])
+        if (!w->touch[p]) {
+            w->touch_con[p] = w->ncon < EMU_COLL_MAX_CONTACTS ? w->ncon : -1;
             record(w, c, ia, ib, u, &sp, depth, pt);
+        } else if (w->touch_con[p] >= 0 && depth - w->pad > w->con[w->touch_con[p]].depth_max) {
+            w->con[w->touch_con[p]].depth_max = depth - w->pad;
+        }
         w->touch[p] = 1;
         hits++;
     }

@@ -75,6 +75,8 @@ typedef struct {
     double depth;                   /* penetration of the bodies, mm; < 0:
                                        only the padding is violated (gap = -depth) */
     double point[3];                /* contact point in A */
+    double depth_max;               /* deepest while the two stayed in contact
+                                       ("all" mode; else = depth) */
 } emu_coll_contact_t;
 
 void emu_coll_opts_default(emu_coll_opts_t *o);

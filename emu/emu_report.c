@@ -257,8 +257,8 @@ void emu_report_json(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
             jstr(f, k->a);
             fputs(", ", f);
             jstr(f, k->b);
-            fprintf(f, "], \"depth_mm\": %.2f, \"point\": [%.2f, %.2f, %.2f]}", k->depth,
-                    k->point[0], k->point[1], k->point[2]);
+            fprintf(f, "], \"depth_mm\": %.2f, \"depth_max_mm\": %.2f, \"point\": [%.2f, %.2f, "
+                    "%.2f]}", k->depth, k->depth_max, k->point[0], k->point[1], k->point[2]);
         }
         fputc(']', f);
     }
