@@ -49,6 +49,9 @@ typedef struct {
     xform_t cur;            /* pose at the parameter being tested */
     double move;            /* bound of any point's travel over the call */
     double ext;             /* K_LINK: farthest point from its parent joint's origin */
+    int blk0[2], blk1[2];   /* pairs [blk0, blk1) with fixed bodies [0] and with
+                               bodies on the ram [1] (links and part) */
+    double blk_lim[2];      /* all of them clear while the travels stay below */
     double top;             /* support / die top (z in A) */
     double aabb[6];         /* swept bounds over the call, padded */
     double bb0[6];          /* bounds at the call start, padded */
@@ -57,13 +60,13 @@ typedef struct {
     dGeomID g;              /* inflated by half the padding */
 } body_t;
 
-/* A candidate pair and its clearance budget: the pair cannot touch before
- * the two bodies together travelled `budget` mm (valid while both bodies
- * keep the generations it was computed for). */
+/* A candidate pair and its clearance: the pair cannot touch while the
+ * cumulative travels of its bodies add up to less than `lim` (valid while
+ * both bodies keep the generations it was computed for). */
 typedef struct {
     short a, b;
     unsigned ga, gb;
-    double budget;          /* < 0: unknown */
+    double lim;             /* -INFINITY: unknown */
 } pair_t;
 
 struct emu_coll {
@@ -74,7 +77,8 @@ struct emu_coll {
     int part0, npart;       /* part segment bodies */
     int stack_body, pallet0;  /* stack sheets, first pallet part */
     pair_t *pairs;
-    int npairs;
+    int npairs, nmoving;    /* pairs [0, nmoving) have two moving bodies */
+    unsigned gens;          /* sum of every body's generation (a change: recheck all) */
     unsigned char *touch;   /* per pair: in contact at the last check */
     int *touch_con;         /* per pair: its open contact record, -1 */
     double pad;             /* collision.padding */
@@ -94,9 +98,17 @@ struct emu_coll {
     double part_ext;        /* held part: farthest corner from the wrist centre */
     long phase, phase_prev;
     int held;
+    /* per body, for the pair loop: active, generation, travel of the
+     * call from joint j on (mvj[i][0] = the body's whole travel) */
+    struct { int active, rider; unsigned gen; double tr; double mvj[ROBOT_NJ + 1]; } hot[MAX_BODIES];
     /* chain cache */
-    double qc[ROBOT_NJ];
-    int qc_valid;
+    struct {
+        double q[ROBOT_NJ];
+        int valid;
+        xform_t cur[NLINK + EMU_PART_MAX_SEG];   /* links, gripper, held part */
+        xform_t tcp;
+    } slot[2];              /* the poses at the last two joint vectors */
+    int slot_next, slot_cur;
     /* results */
     emu_coll_contact_t con[EMU_COLL_MAX_CONTACTS];
     int ncon, dropped;
@@ -345,27 +357,46 @@ static void chain(const emu_coll_t *w, const double q[ROBOT_NJ], chain_t *ch)
     ch->org[3] = ch->org[4] = ch->org[5] = W;
 }
 
-/* Place the robot bodies (and a held part) at joints q. */
+/* Place the robot bodies (and a held part) at joints q; the poses of the
+ * last two joint vectors are kept (a call alternates between its ends). */
 static void place_robot(emu_coll_t *w, const double q[ROBOT_NJ])
 {
-    if (w->qc_valid && memcmp(q, w->qc, sizeof w->qc) == 0)
-        return;
+    int n = L_GRIPPER + 1 + (w->held ? w->npart : 0);
+    for (int k = 0; k < 2; k++)
+        if (w->slot[k].valid && memcmp(q, w->slot[k].q, sizeof w->slot[k].q) == 0) {
+            if (w->slot_cur != k) {
+                for (int i = 0; i < n; i++)
+                    w->b[i < NLINK ? i : w->part0 + i - NLINK].cur = w->slot[k].cur[i];
+                w->slot_cur = k;
+            }
+            return;
+        }
     chain_t ch;
     chain(w, q, &ch);
     for (int k = 0; k < L_GRIPPER; k++)
         w->b[k].cur = seg_pose(ch.end[k][0], ch.end[k][1]);
-    xform_t tr = vm_xf_mul(&ch.flange, &w->tool);
-    xform_t g = trans(0, 0, w->grip_len / 2);
+    xform_t tcp = vm_xf_mul(&ch.flange, &w->tool);
+    xform_t tr = tcp, g = trans(0, 0, w->grip_len / 2);
     tr.p = ch.flange.p;                         /* the body starts at the flange */
     w->b[L_GRIPPER].cur = vm_xf_mul(&tr, &g);
-    if (w->held) {
-        xform_t tcp = vm_xf_mul(&ch.flange, &w->tool);
+    if (w->held)
         for (int i = 0; i < w->npart; i++)
-            if (w->b[w->part0 + i].active)
-                w->b[w->part0 + i].cur = vm_xf_mul(&tcp, &w->grip_rel[i]);
-    }
-    memcpy(w->qc, q, sizeof w->qc);
-    w->qc_valid = 1;
+            w->b[w->part0 + i].cur = vm_xf_mul(&tcp, &w->grip_rel[i]);
+    int k = w->slot_next;
+    w->slot_next ^= 1;
+    memcpy(w->slot[k].q, q, sizeof w->slot[k].q);
+    for (int i = 0; i < n; i++)
+        w->slot[k].cur[i] = w->b[i < NLINK ? i : w->part0 + i - NLINK].cur;
+    w->slot[k].tcp = tcp;
+    w->slot[k].valid = 1;
+    w->slot_cur = k;
+}
+
+/* The TCP at joints q (through the pose cache). */
+static xform_t tcp_at(emu_coll_t *w, const double q[ROBOT_NJ])
+{
+    place_robot(w, q);
+    return w->slot[w->slot_cur].tcp;
 }
 
 /* ==== create ==== */
@@ -446,28 +477,45 @@ static int make_pairs(emu_coll_t *w)
     w->pairs = calloc((size_t)w->nb * (size_t)w->nb / 2 + 1, sizeof *w->pairs);
     if (!w->pairs)
         return -1;
-    for (int a = 0; a < w->nb; a++)
-        for (int b = a + 1; b < w->nb; b++) {
-            const body_t *x = &w->b[a], *y = &w->b[b];
-            if (x->kind != K_LINK && x->kind != K_PART && y->kind != K_LINK && y->kind != K_PART)
-                continue;                       /* environment against itself */
-            if (x->kind == K_PART && y->kind == K_PART)
-                continue;                       /* the part's own segments */
-            if (x->kind == K_LINK && y->kind == K_LINK) {
-                if (b - a <= 1)
-                    continue;                   /* adjacent links */
-                int s = 0;
-                for (size_t i = 0; i < sizeof skip / sizeof skip[0]; i++)
-                    s |= skip[i][0] == a && skip[i][1] == b;
-                if (s)
-                    continue;                   /* coupled by a joint: kept apart by its limits */
+    /* robot and part among themselves first, then per robot or part body
+     * its block of fixed bodies and its block of bodies on the ram */
+    for (int pass = 0; pass < 3; pass++)
+        for (int a = 0; a < w->nb; a++) {
+            if (pass > 0) {
+                w->b[a].blk0[pass - 1] = w->npairs;
+                w->b[a].blk_lim[pass - 1] = -INFINITY;
             }
-            if (x->kind == K_LINK && x->index == L_BASE && y->kind == K_FIXED)
-                continue;                       /* two bodies that never move */
-            w->pairs[w->npairs].a = (short)a;
-            w->pairs[w->npairs].b = (short)b;
-            w->pairs[w->npairs].budget = -1.0;
-            w->npairs++;
+            for (int b = 0; b < w->nb; b++) {
+                if (b == a || (pass == 0 && b < a))
+                    continue;
+                const body_t *x = &w->b[a], *y = &w->b[b];
+                int xr = x->kind == K_LINK || x->kind == K_PART;
+                int yr = y->kind == K_LINK || y->kind == K_PART;
+                if ((pass == 0 && !(xr && yr)) || (pass == 1 && !(xr && y->kind == K_FIXED)) ||
+                    (pass == 2 && !(xr && y->kind == K_RAM)))
+                    continue;
+                if (x->kind == K_PART && y->kind == K_PART)
+                    continue;                       /* the part's own segments */
+                if (x->kind == K_LINK && y->kind == K_LINK) {
+                    if (b - a <= 1)
+                        continue;                   /* adjacent links */
+                    int sk = 0;
+                    for (size_t i = 0; i < sizeof skip / sizeof skip[0]; i++)
+                        sk |= skip[i][0] == a && skip[i][1] == b;
+                    if (sk)
+                        continue;                   /* coupled by a joint: kept apart by its limits */
+                }
+                if (x->kind == K_LINK && x->index == L_BASE && y->kind == K_FIXED)
+                    continue;                       /* two bodies that never move */
+                w->pairs[w->npairs].a = (short)a;
+                w->pairs[w->npairs].b = (short)b;
+                w->pairs[w->npairs].lim = -INFINITY;
+                w->npairs++;
+            }
+            if (pass > 0)
+                w->b[a].blk1[pass - 1] = w->npairs;
+            else
+                w->nmoving = w->npairs;
         }
     w->touch = calloc((size_t)w->npairs + 1, 1);
     w->touch_con = calloc((size_t)w->npairs + 1, sizeof *w->touch_con);
@@ -714,7 +762,8 @@ static void new_tick(emu_coll_t *w, emu_cell_t *c)
     w->part_no = pt->part_no;
     w->part_state = (int)pt->state;
     w->held = pt->attached && !pt->clamped;
-    w->qc_valid = 0;
+    w->slot[0].valid = w->slot[1].valid = 0;
+    w->slot_cur = -1;
     if (w->held) {
         chain_t ch;
         chain(w, c->mo.q, &ch);
@@ -778,34 +827,54 @@ static void place(emu_coll_t *w, const span_t *sp, int i, double u)
     }
 }
 
-/* Bound of the travel of any point of body i over the call. */
-static double travel(const emu_coll_t *w, const span_t *sp, int i)
+/* The joint that last moves body i when it rides on the robot (links,
+ * the held part), -1 for the base, -2 when it does not ride on it. */
+static int rider(const emu_coll_t *w, int i)
 {
     const body_t *b = &w->b[i];
-    int par = -1;
-    double ext = b->ext;
-    if (b->kind == K_LINK) {
-        par = link_parent[b->index];
-    } else if (b->kind == K_PART && w->held) {
-        par = 5;
-        ext = w->part_ext;
-    } else if (b->kind == K_RAM) {
-        return fabs(w->ram1 - w->ram0) * (sp->s1 - sp->s0);
-    } else if (b->kind == K_PART) {
+    if (b->kind == K_LINK)
+        return link_parent[b->index];
+    if (b->kind == K_PART && w->held)
+        return 5;
+    return -2;
+}
+
+/* Travel bound of body i over the call from joints j0..its parent only
+ * (j0 = 0: its whole travel). */
+static double travel_from(const emu_coll_t *w, const span_t *sp, int i, int j0)
+{
+    const body_t *b = &w->b[i];
+    int par = rider(w, i);
+    if (par == -2) {
+        if (b->kind == K_RAM)
+            return fabs(w->ram1 - w->ram0) * (sp->s1 - sp->s0);
+        if (b->kind != K_PART)
+            return 0.0;
         vec3_t d = vm_sub(b->x1.p, b->x0.p);
         double ang = vm_mat3_angle(&b->x0.r, &b->x1.r);
         double r = sqrt(b->h[0] * b->h[0] + b->h[1] * b->h[1] + b->h[2] * b->h[2]);
         return (vm_norm(d) + ang * r) * (sp->s1 - sp->s0) * 1.001;
     }
-    if (par < 0)
-        return 0.0;
-    double m = 0.0, arm = ext;
-    for (int j = par; j >= 0; j--) {            /* joint j: its origin to the body */
+    double m = 0.0, arm = b->kind == K_PART ? w->part_ext : b->ext;
+    for (int j = par; j >= j0; j--) {           /* joint j: its origin to the body */
         m += sp->dq[j] * arm;
         if (j > 0)
             arm += w->len[j - 1];
     }
-    return m * 1.000001 + 1e-9;
+    return m > 0.0 ? m * 1.000001 + 1e-9 : 0.0;
+}
+
+/* Bound of the change of the distance of bodies a and b over the call:
+ * joints that carry both move them as one, only the joints between them
+ * count. */
+static inline double pair_travel(const emu_coll_t *w, int ia, int ib)
+{
+    int pa = w->hot[ia].rider, pb = w->hot[ib].rider;
+    if (pa == -2 || pb == -2)
+        return w->hot[ia].mvj[0] + w->hot[ib].mvj[0];
+    if (pa == pb)
+        return 0.0;                             /* rigid together */
+    return pa > pb ? w->hot[ia].mvj[pb + 1] : w->hot[ib].mvj[pa + 1];
 }
 
 /* Lower bound of the distance of the cores of bodies a and b (current poses). */
@@ -854,15 +923,34 @@ static int ode_contact(emu_coll_t *w, const body_t *a, const body_t *b, double *
     return 1;
 }
 
+/* The contacts allowed by the phase alone: the punch on the part on the
+ * die, the gripper on the segment it holds. */
+static int allowed_phase(const emu_coll_t *w, const emu_cell_t *c, int ia, int ib)
+{
+    const body_t *a = &w->b[ia], *b = &w->b[ib];
+    if (b->kind == K_PART) {
+        const body_t *t = a;
+        a = b;
+        b = t;
+    }
+    if (a->kind != K_PART)
+        return 0;
+    const emu_part_t *pt = &c->part;
+    if (b->role == R_PUNCH)
+        return punch_allowed(c);
+    if (b->kind == K_LINK && b->index == L_GRIPPER)
+        return (pt->attached || pt->grip != EMU_GRIP_OFF) && pt->grip_seg == a->index;
+    return 0;
+}
+
 /* The contact is part of the process now (doc/emulator-models.md). */
-static int allowed(emu_coll_t *w, const emu_cell_t *c, const span_t *sp, int ia, int ib)
+static int allowed(emu_coll_t *w, const span_t *sp, int ia, int ib)
 {
     int ip = w->b[ia].kind == K_PART ? ia : ib, io = ip == ia ? ib : ia;
     body_t *a = &w->b[ip];
     const body_t *b = &w->b[io];
     if (a->kind != K_PART)
         return 0;
-    const emu_part_t *pt = &c->part;
     if (b->role == R_DIE || b->role == R_SUPPORT) {
         /* resting on the support: the segment's lowest point over the call */
         double lo = INFINITY;
@@ -875,17 +963,11 @@ static int allowed(emu_coll_t *w, const emu_cell_t *c, const span_t *sp, int ia,
         double tol = b->role == R_DIE ? w->rest_die : EMU_PART_REST_TOL;
         return lo >= b->top - tol;
     }
-    if (b->role == R_PUNCH)
-        return punch_allowed(c);
     if (b->kind == K_LINK && b->index == L_GRIPPER) {
-        if ((pt->attached || pt->grip != EMU_GRIP_OFF) && pt->grip_seg == a->index)
-            return 1;
         /* the cup on (or coming to) the face: TCP within reach of the segment */
         double reach = w->cell->grip_reach + w->pad;
         for (int e = 0; e < 2; e++) {
-            chain_t ch;
-            chain(w, e ? sp->q1 : sp->q0, &ch);
-            xform_t tcp = vm_xf_mul(&ch.flange, &w->tool);
+            xform_t tcp = tcp_at(w, e ? sp->q1 : sp->q0);
             place(w, sp, ip, (double)e);
             if (emu_geom_point_box(tcp.p, &a->cur, a->h) > reach)
                 return 0;
@@ -977,6 +1059,85 @@ static double aabb_gap(const double a[6], const double b[6])
     return g;
 }
 
+/* One pair over the call: skipped while its clearance holds, else
+ * bounds, allowed contact, conservative advancement. 1 on a contact. */
+static int do_pair(emu_coll_t *w, emu_cell_t *c, const span_t *sp, int p, int all);
+
+/* The pair cannot have changed or is still clear: skip it (updating its
+ * budget). */
+static inline int pair_clear(emu_coll_t *w, int p, int all)
+{
+    pair_t *pr = &w->pairs[p];
+    int ia = pr->a, ib = pr->b;
+    if (!w->hot[ia].active || !w->hot[ib].active)
+        return 1;
+    int moving = p < w->nmoving;
+    double m = moving ? pair_travel(w, ia, ib) : w->hot[ia].mvj[0] + w->hot[ib].mvj[0];
+    if (m == 0.0 && !all)
+        return 1;
+    double t1 = moving ? m : w->hot[ia].tr + w->hot[ib].tr + m;
+    if (pr->ga == w->hot[ia].gen && pr->gb == w->hot[ib].gen && !w->touch[p] && t1 < pr->lim) {
+        if (moving)
+            pr->lim -= m;
+        return 1;
+    }
+    return 0;
+}
+
+static int do_pair(emu_coll_t *w, emu_cell_t *c, const span_t *sp, int p, int all)
+{
+    pair_t *pr = &w->pairs[p];
+    int ia = pr->a, ib = pr->b;
+    if (!w->hot[ia].active || !w->hot[ib].active)
+        return 0;
+    int moving = p < w->nmoving;                /* lim: a budget; else a travel limit */
+    double m = moving ? pair_travel(w, ia, ib) : w->hot[ia].mvj[0] + w->hot[ib].mvj[0];
+    if (m == 0.0 && !all)
+        return 0;                               /* this pair did not change */
+    double t0 = moving ? 0.0 : w->hot[ia].tr + w->hot[ib].tr;
+    double t1 = t0 + m;                         /* travel at the end of the call */
+    if (pr->ga == w->hot[ia].gen && pr->gb == w->hot[ib].gen && !w->touch[p] && t1 < pr->lim) {
+        if (moving)
+            pr->lim -= m;
+        return 0;                               /* still clear: nothing to compute */
+    }
+    body_t *a = &w->b[ia], *b = &w->b[ib];
+    pr->lim = -INFINITY;
+    pr->ga = a->gen;
+    pr->gb = b->gen;
+    if ((a->kind == K_PART || b->kind == K_PART) && allowed_phase(w, c, ia, ib)) {
+        w->touch[p] = 0;
+        return 0;
+    }
+    bounds(w, sp, ia);
+    bounds(w, sp, ib);
+    if (!aabb_hit(a->aabb, b->aabb)) {
+        /* apart along an axis at the start: clear while they travel less */
+        pr->lim = t0 + aabb_gap(a->bb0, b->bb0) - (moving ? m : 0.0);
+        w->touch[p] = 0;
+        return 0;
+    }
+    if (allowed(w, sp, ia, ib)) {
+        w->touch[p] = 0;
+        return 0;
+    }
+    double u, depth, pt[3], margin;
+    if (!pair_check(w, sp, ia, ib, m, &u, &depth, pt, &margin)) {
+        if (margin >= 0.0)
+            pr->lim = (moving ? 0.0 : t1) + margin;
+        w->touch[p] = 0;
+        return 0;
+    }
+    if (!w->touch[p]) {
+        w->touch_con[p] = w->ncon < EMU_COLL_MAX_CONTACTS ? w->ncon : -1;
+        record(w, c, ia, ib, u, sp, depth, pt);
+    } else if (w->touch_con[p] >= 0 && depth - w->pad > w->con[w->touch_con[p]].depth_max) {
+        w->con[w->touch_con[p]].depth_max = depth - w->pad;
+    }
+    w->touch[p] = 1;
+    return 1;
+}
+
 /* The per-tick check hook (emu_cell_check_fn). */
 static int check(void *ctx, emu_cell_t *c, const double q0[ROBOT_NJ], const double q1[ROBOT_NJ])
 {
@@ -1002,55 +1163,55 @@ static int check(void *ctx, emu_cell_t *c, const double q0[ROBOT_NJ], const doub
         name_part(w, c);
 
     /* travel bound of every active body over the call */
+    unsigned gens = 0;
     for (int i = 0; i < w->nb; i++) {
         body_t *b = &w->b[i];
-        if (b->active)
-            b->move = b->kind == K_FIXED ? 0.0 : travel(w, &sp, i);
+        gens += b->gen + (unsigned)b->active;
+        w->hot[i].active = b->active;
+        w->hot[i].gen = b->gen;
+        memset(w->hot[i].mvj, 0, sizeof w->hot[i].mvj);
+        b->move = 0.0;
+        int r = w->hot[i].rider = rider(w, i);
+        if (!b->active || b->kind == K_FIXED)
+            continue;
+        for (int j = 0; j <= (r >= 0 ? r : 0); j++)
+            w->hot[i].mvj[j] = travel_from(w, &sp, i, j);
+        b->move = w->hot[i].mvj[0];
     }
+    int all = phase_changed || gens != w->gens;
+
+    w->gens = gens;
     int hits = 0, first = w->ncon;
-    for (int p = 0; p < w->npairs; p++) {
-        pair_t *pr = &w->pairs[p];
-        int ia = pr->a, ib = pr->b;
-        body_t *a = &w->b[ia], *b = &w->b[ib];
-        if (!a->active || !b->active)
+    for (int p = 0; p < w->nmoving; p++)
+        if (!pair_clear(w, p, all))
+            hits += do_pair(w, c, &sp, p, all);
+    for (int i = 0; i < w->nb; i++) {
+        body_t *a = &w->b[i];
+        if (!a->active)
             continue;
-        double m = a->move + b->move;
-        if (m == 0.0 && !phase_changed)
-            continue;                           /* this pair did not change */
-        int known = pr->budget >= 0.0 && pr->ga == a->gen && pr->gb == b->gen && !w->touch[p];
-        if (known && pr->budget > m) {
-            pr->budget -= m;                    /* still clear: nothing to compute */
-            continue;
+        for (int k = 0; k < 2; k++) {
+            if (a->blk1[k] <= a->blk0[k])
+                continue;
+            /* the ram's bodies share one travel; fixed ones have none */
+            const pair_t *p0 = &w->pairs[a->blk0[k]];
+            double mb = k ? w->hot[p0->b].mvj[0] : 0.0, tb = k ? w->hot[p0->b].tr : 0.0;
+            double m = a->move + mb;
+            if (!all && (m == 0.0 || w->hot[i].tr + tb + m < a->blk_lim[k]))
+                continue;                       /* the whole block is still clear */
+            double lim = INFINITY;
+            for (int p = a->blk0[k]; p < a->blk1[k]; p++) {
+                if (!pair_clear(w, p, all))
+                    hits += do_pair(w, c, &sp, p, all);
+                const pair_t *pr = &w->pairs[p];
+                double l = w->touch[p] ? -(double)INFINITY : pr->lim;
+                if (w->b[pr->b].active && l < lim)
+                    lim = l;
+            }
+            a->blk_lim[k] = lim;
         }
-        pr->budget = -1.0;
-        pr->ga = a->gen;
-        pr->gb = b->gen;
-        bounds(w, &sp, ia);
-        bounds(w, &sp, ib);
-        if (!aabb_hit(a->aabb, b->aabb)) {
-            pr->budget = aabb_gap(a->bb0, b->bb0) - m;
-            w->touch[p] = 0;
-            continue;
-        }
-        if (allowed(w, c, &sp, ia, ib)) {
-            w->touch[p] = 0;
-            continue;
-        }
-        double u, depth, pt[3], margin;
-        if (!pair_check(w, &sp, ia, ib, m, &u, &depth, pt, &margin)) {
-            pr->budget = margin;
-            w->touch[p] = 0;
-            continue;
-        }
-        if (!w->touch[p]) {
-            w->touch_con[p] = w->ncon < EMU_COLL_MAX_CONTACTS ? w->ncon : -1;
-            record(w, c, ia, ib, u, &sp, depth, pt);
-        } else if (w->touch_con[p] >= 0 && depth - w->pad > w->con[w->touch_con[p]].depth_max) {
-            w->con[w->touch_con[p]].depth_max = depth - w->pad;
-        }
-        w->touch[p] = 1;
-        hits++;
     }
+    for (int i = 0; i < w->nb; i++)
+        w->hot[i].tr += w->b[i].move;
     if (hits == 0 || w->opt.all || w->ncon == first)
         return 0;
     /* the first colliding tick: the deepest contact is the alarm */

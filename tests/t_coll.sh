@@ -20,7 +20,7 @@ done
 # paper: MOVJ to the approach of bend 2 sweeps the formed lip through die T2.
 # minimal: the B pose on the rising flange puts the forearm over the upper beam.
 for c in "paper 119 part 1 flange 2 and die T2 collide in STEP 3" \
-         "minimal 60 forearm and upper beam come within"; do
+         "minimal 60 forearm and upper[ _]beam come within"; do
     set -- $c; s=$1; line=$2; shift 2; want="$*"
     "$E" --json --cell samples/$s/frames.json "$T/$s.jbi" > "$T/$s.json" 2> "$T/$s.err"
     t_check "$s: exit 1 on the collision" $([ $? -eq 1 ]; echo $?)
