@@ -747,6 +747,23 @@ static void new_tick(emu_coll_t *w, emu_cell_t *c)
     w->ram1 = c->press.ram;
     int same = !fresh && pt->part_no == w->part_no && (int)pt->state != EMU_PART_NONE &&
                w->part_state != EMU_PART_NONE;
+    long phase = phase_key(c);
+    if (same && phase == w->phase) {
+        /* the same phase: only the segments moved (the stack, the pallet and
+         * the grip stay as they were) */
+        for (int i = 0; i < w->npart && i < pt->nseg; i++) {
+            body_t *b = &w->b[w->part0 + i];
+            const emu_seg_t *g = &pt->seg[i];
+            xform_t ctr = trans((g->x0 + g->x1) / 2, 0, w->cell->thickness / 2);
+            b->x0 = b->x1;
+            b->x1 = vm_xf_mul(&g->pose, &ctr);
+            b->cur = b->rel = b->x1;
+        }
+        if (w->held)
+            w->slot_cur = -1;                   /* the part bodies were moved above */
+        w->phase_prev = w->phase;
+        return;
+    }
     for (int i = 0; i < w->npart; i++)
         w->seg1[i] = w->b[w->part0 + i].x1;
     int was_active[EMU_PART_MAX_SEG];
@@ -781,7 +798,7 @@ static void new_tick(emu_coll_t *w, emu_cell_t *c)
         }
     }
     w->phase_prev = w->phase;
-    w->phase = phase_key(c);
+    w->phase = phase;
 }
 
 /* Interpolated pose between a and b at u (position lerp, rotation slerp). */
@@ -848,7 +865,7 @@ static double travel_from(const emu_coll_t *w, const span_t *sp, int i, int j0)
     if (par == -2) {
         if (b->kind == K_RAM)
             return fabs(w->ram1 - w->ram0) * (sp->s1 - sp->s0);
-        if (b->kind != K_PART)
+        if (b->kind != K_PART || memcmp(&b->x0, &b->x1, sizeof b->x0) == 0)
             return 0.0;
         vec3_t d = vm_sub(b->x1.p, b->x0.p);
         double ang = vm_mat3_angle(&b->x0.r, &b->x1.r);

@@ -7,7 +7,11 @@
  *   bench: coll_off_realtime_factor_paper VALUE x   checks off, same runs
  *   bench: coll_us_per_tick VALUE us                extra time per emulated tick
  *   bench: coll_us_per_check VALUE us               extra time per check call that moved
+ *   bench: coll_us_per_tick_clean VALUE us          the same up to the sample's first contact
+ *                                                   (no contact kept open: a clean job)
  *   bench: coll_tests_per_check VALUE n             ODE pair tests per such call
+ * The full cycle goes on through the sample's contacts (doc/emulator-models.md
+ * "Collisions"); pairs that stay in contact are tested again every tick.
  */
 #define _POSIX_C_SOURCE 200809L
 #include <stdio.h>
@@ -44,9 +48,10 @@ typedef struct {
     long ticks, checks, tests;
 } run_t;
 
-/* One run of the job; coll: check collisions. 0, or -1 when the job does
- * not reach its END. */
-static int run(const cell_t *k, const emu_prog_t *prog, int coll, run_t *out)
+/* One run of the job; coll: check collisions (2: stop at the first one),
+ * up to max_time virtual s. 0, or -1 when the job does not reach its END
+ * (or, with coll = 2, when it does not stop on a collision). */
+static int run(const cell_t *k, const emu_prog_t *prog, int coll, double max_time, run_t *out)
 {
     static emu_vm_t vm;
     diag_t d;
@@ -58,7 +63,7 @@ static int run(const cell_t *k, const emu_prog_t *prog, int coll, run_t *out)
     if (coll) {
         emu_coll_opts_t o;
         emu_coll_opts_default(&o);
-        o.all = 1;
+        o.all = coll == 1;
         w = emu_coll_create(k, &o, &d);
         if (!w) {
             emu_cell_destroy(c);
@@ -69,6 +74,7 @@ static int run(const cell_t *k, const emu_prog_t *prog, int coll, run_t *out)
     emu_vm_init(&vm, prog, NULL);
     emu_run_opts_t ro;
     emu_run_opts_default(&ro);
+    ro.max_time = max_time;
     double t0 = now();
     emu_run(c, &vm, &ro);
     out->wall = now() - t0;
@@ -77,7 +83,8 @@ static int run(const cell_t *k, const emu_prog_t *prog, int coll, run_t *out)
     out->checks = out->tests = 0;
     if (w)
         emu_coll_stats(w, &out->checks, &out->tests);
-    int ok = c->ended;
+    int ok = coll == 2 ? c->nalarms > 0 && !strcmp(c->alarms[0].code, "A_COLLISION")
+                       : coll == 0 && max_time < 3600 ? 1 : c->ended;
     emu_coll_destroy(w);
     emu_cell_destroy(c);
     return ok ? 0 : -1;
@@ -107,10 +114,17 @@ int main(int argc, char **argv)
         return 1;
     }
     remove(path);
-    double on[RUNS], off[RUNS], extra[RUNS], per_check[RUNS];
-    run_t a = { 0 }, b = { 0 };
+    double on[RUNS], off[RUNS], extra[RUNS], per_check[RUNS], clean[RUNS];
+    run_t a = { 0 }, b = { 0 }, e = { 0 }, f = { 0 };
     for (int i = 0; i < RUNS; i++) {
-        if (run(&k, prog, 1, &a) != 0 || run(&k, prog, 0, &b) != 0) {
+        /* up to the sample's first contact: the check as it runs on a clean job */
+        if (run(&k, prog, 2, 3600, &e) != 0 || run(&k, prog, 0, e.cycle, &f) != 0) {
+            fprintf(stderr, "bench_coll: the paper sample does not stop on a collision\n");
+            emu_job_free(prog);
+            return 1;
+        }
+        clean[i] = (e.wall - f.wall) / (double)e.ticks * 1e6;
+        if (run(&k, prog, 1, 3600, &a) != 0 || run(&k, prog, 0, 3600, &b) != 0) {
             fprintf(stderr, "bench_coll: the paper sample does not run to its END\n");
             emu_job_free(prog);
             return 1;
@@ -125,12 +139,15 @@ int main(int argc, char **argv)
     qsort(off, RUNS, sizeof off[0], cmp_d);
     qsort(extra, RUNS, sizeof extra[0], cmp_d);
     qsort(per_check, RUNS, sizeof per_check[0], cmp_d);
+    qsort(clean, RUNS, sizeof clean[0], cmp_d);
     printf("paper sample: %.3f s virtual cycle, %ld ticks, %ld check calls with motion, "
-           "%ld ODE pair tests; median of %d runs\n", a.cycle, a.ticks, a.checks, a.tests, RUNS);
+           "%ld ODE pair tests; first contact at %.3f s; median of %d runs\n", a.cycle, a.ticks,
+           a.checks, a.tests, e.cycle, RUNS);
     printf("bench: coll_realtime_factor_paper %.0f x\n", on[RUNS / 2]);
     printf("bench: coll_off_realtime_factor_paper %.0f x\n", off[RUNS / 2]);
     printf("bench: coll_us_per_tick %.2f us\n", extra[RUNS / 2]);
     printf("bench: coll_us_per_check %.2f us\n", per_check[RUNS / 2]);
+    printf("bench: coll_us_per_tick_clean %.2f us\n", clean[RUNS / 2]);
     printf("bench: coll_tests_per_check %.2f n\n", (double)a.tests / (double)(a.checks ? a.checks : 1));
     return 0;
 }
