@@ -600,7 +600,13 @@ emu_coll_t *emu_coll_create(const cell_t *k, const emu_coll_opts_t *o, diag_t *d
     for (int i = 0; i < k->nobstacles; i++) {
         const cell_obstacle_t *ob = &k->obstacles[i];
         double hb[3] = { ob->size[0] / 2, ob->size[1] / 2, ob->size[2] / 2 };
-        int j = add_body(w, ob->name, EMU_COLL_BOX, hb, ob->moves_ram ? K_RAM : K_FIXED,
+        emu_coll_shape_t sh = EMU_COLL_BOX;
+        if (ob->shape != CELL_OBST_BOX) {       /* radius, half length */
+            sh = ob->shape == CELL_OBST_CYLINDER ? EMU_COLL_CYLINDER : EMU_COLL_CAPSULE;
+            hb[1] = ob->size[2] / 2;
+            hb[2] = 0;
+        }
+        int j = add_body(w, ob->name, sh, hb, ob->moves_ram ? K_RAM : K_FIXED,
                          ob->moves_ram ? R_NONE : R_SUPPORT, i);
         if (j < 0) {
             bad = 1;

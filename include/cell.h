@@ -43,11 +43,14 @@ typedef struct {
     double x[2];               /* x range on the bending line, press frame */
 } cell_station_t;
 
+typedef enum { CELL_OBST_BOX = 0, CELL_OBST_CYLINDER, CELL_OBST_CAPSULE } cell_obst_shape_t;
 typedef struct {
     char name[NAME_MAX_LEN];
-    double size[3];            /* box edge lengths */
-    double pose[6];            /* box centre pose in A */
+    double size[3];            /* box edge lengths; cylinder and capsule: 2r, 2r,
+                                  length (their box: a capsule's caps excluded) */
+    double pose[6];            /* centre pose in A (cylinder, capsule: axis = z) */
     int moves_ram;             /* 1: moves up and down with the press ram */
+    int shape;                 /* cell_obst_shape_t */
 } cell_obstacle_t;
 
 /* A press tool body: height (press z) and width (press y). */

@@ -188,11 +188,11 @@ void cell_defaults(cell_t *c)
     /* the sample part (samples/paper): a lipped channel, lips first */
     static const cell_bend_t bends[4] = {{40, 90, 0}, {140, 90, 0}, {860, 90, 0}, {760, 90, 0}};
     static const cell_obstacle_t obst[5] = {
-        {"upper_beam", {3000, 120, 500}, {0, 0, 1500, 0, 0, 0}, 0},
-        {"lower_beam", {3000, 120, 980}, {0, 0, 490, 0, 0, 0}, 0},
-        {"stack_table", {1000, 400, 900}, {-918, 904, 450, 0, 0, 15}, 0},
-        {"regrasp_table", {600, 300, 950}, {-425, 414, 475, 0, 0, -30}, 0},
-        {"pallet", {600, 800, 900}, {890, 750, 450, 0, 0, 0}, 0},
+        {"upper_beam", {3000, 120, 500}, {0, 0, 1500, 0, 0, 0}, 0, 0},
+        {"lower_beam", {3000, 120, 980}, {0, 0, 490, 0, 0, 0}, 0, 0},
+        {"stack_table", {1000, 400, 900}, {-918, 904, 450, 0, 0, 15}, 0, 0},
+        {"regrasp_table", {600, 300, 950}, {-425, 414, 475, 0, 0, -30}, 0, 0},
+        {"pallet", {600, 800, 900}, {890, 750, 450, 0, 0, 0}, 0, 0},
     };
 
     memset(c, 0, sizeof *c);
@@ -473,11 +473,15 @@ static int get_bends(ld_t *a, int v)
     return bad;
 }
 
-/* obstacles -> [ {"name": s, "box": {"size": [3], "pose": [6]}} ... ] */
+/* obstacles -> [ {"name": s, "box": {"size": [3], "pose": [6]}
+ *                 | "cylinder" | "capsule": {"radius": r, "length": l, "pose": [6]},
+ *                 ["moves": "ram" | "fixed"]} ... ] */
 static int get_obstacles(ld_t *a, int v)
 {
-    static const char *const known[] = {"name", "box", "moves", NULL};
+    static const char *const known[] = {"name", "box", "cylinder", "capsule", "moves", NULL};
     static const char *const kbox[] = {"size", "pose", NULL};
+    static const char *const kcyl[] = {"radius", "length", "pose", NULL};
+    static const char *const shapes[3] = {"box", "cylinder", "capsule"};
     int n = list_head(a, v, "obstacles", CELL_MAX_OBSTACLES), bad = 0;
     if (n < 0)
         return -1;
@@ -491,12 +495,26 @@ static int get_obstacles(ld_t *a, int v)
             bad = -1;
             continue;
         }
-        int vn = need(a, e, "name", w), vb = need(a, e, "box", w);
-        if (vn < 0 || vb < 0) {
+        int vn = need(a, e, "name", w), vb = -1, ns = 0;
+        memset(&o, 0, sizeof o);
+        for (int sh = 0; sh < 3; sh++) {
+            int t = json_find(a->doc, e, shapes[sh], NULL);
+            if (t >= 0) {
+                vb = t;
+                o.shape = sh;
+                ns++;
+            }
+        }
+        if (ns != 1) {
+            json_error(a->doc, a->d, e, "%s: give one of \"box\", \"cylinder\", \"capsule\"%s", w,
+                       ns ? " (not several)" : "");
             bad = -1;
             continue;
         }
-        memset(&o, 0, sizeof o);
+        if (vn < 0) {
+            bad = -1;
+            continue;
+        }
         int vm = json_find(a->doc, e, "moves", NULL);
         if (vm >= 0) {
             char mv[16];
@@ -516,19 +534,31 @@ static int get_obstacles(ld_t *a, int v)
         int r = json_get_str(a->doc, vn, w, o.name, sizeof o.name, a->d);
         if (r == 0 && !o.name[0])
             r = json_error(a->doc, a->d, vn, "%s: empty name", w);
-        snprintf(w, sizeof w, "obstacles[%d].box", k);
-        if (elem_obj(a, vb, w, kbox)) {
+        snprintf(w, sizeof w, "obstacles[%d].%s", k, shapes[o.shape]);
+        if (elem_obj(a, vb, w, o.shape == CELL_OBST_BOX ? kbox : kcyl)) {
             bad = -1;
             continue;
         }
-        int vs = need(a, vb, "size", w), vp = need(a, vb, "pose", w);
-        if (vs < 0 || vp < 0) {
+        int vs = need(a, vb, o.shape == CELL_OBST_BOX ? "size" : "radius", w);
+        int vl = o.shape == CELL_OBST_BOX ? 0 : need(a, vb, "length", w);
+        int vp = need(a, vb, "pose", w);
+        if (vs < 0 || vp < 0 || vl < 0) {
             bad = -1;
             continue;
         }
-        snprintf(w, sizeof w, "obstacles[%d].box.size", k);
-        r |= json_get_nums(a->doc, vs, w, o.size, 3, a->d);
-        snprintf(w, sizeof w, "obstacles[%d].box.pose", k);
+        if (o.shape == CELL_OBST_BOX) {
+            snprintf(w, sizeof w, "obstacles[%d].box.size", k);
+            r |= json_get_nums(a->doc, vs, w, o.size, 3, a->d);
+        } else {
+            double rad = 0, len = 0;
+            snprintf(w, sizeof w, "obstacles[%d].%s.radius", k, shapes[o.shape]);
+            r |= json_get_num(a->doc, vs, w, &rad, a->d);
+            snprintf(w, sizeof w, "obstacles[%d].%s.length", k, shapes[o.shape]);
+            r |= json_get_num(a->doc, vl, w, &len, a->d);
+            o.size[0] = o.size[1] = 2 * rad;
+            o.size[2] = len;
+        }
+        snprintf(w, sizeof w, "obstacles[%d].%s.pose", k, shapes[o.shape]);
         r |= json_get_nums(a->doc, vp, w, o.pose, 6, a->d);
         if (r) {
             bad = -1;
@@ -978,14 +1008,22 @@ static void check_obstacles(val_t *v, const cell_t *c)
         const lc_t *lk = key_loc(v, "obstacles");
         for (int k = 0; k < 3; k++)
             if (!(o->size[k] > 0.0)) {
-                verr_at(v, lc && el(v, &lc[2]) ? &lc[2] : lk,
-                        "obstacles[%d].box.size: edge %g must be > 0", i, o->size[k]);
+                if (o->shape == CELL_OBST_BOX)
+                    verr_at(v, lc && el(v, &lc[2]) ? &lc[2] : lk,
+                            "obstacles[%d].box.size: edge %g must be > 0", i, o->size[k]);
+                else
+                    verr_at(v, lc && el(v, &lc[2]) ? &lc[2] : lk,
+                            "obstacles[%d].%s: %s %g must be > 0", i,
+                            o->shape == CELL_OBST_CYLINDER ? "cylinder" : "capsule",
+                            k < 2 ? "radius" : "length", k < 2 ? o->size[k] / 2 : o->size[k]);
                 break;
             }
         for (int k = 0; k < 3; k++)
             if (fabs(o->pose[k]) > FRAMES_LEN_MAX || fabs(o->size[k]) > FRAMES_LEN_MAX) {
                 verr_at(v, lc && el(v, &lc[3]) ? &lc[3] : lk,
-                        "obstacles[%d].box: a length is out of range (|v| <= 1e7 mm)", i);
+                        "obstacles[%d].%s: a length is out of range (|v| <= 1e7 mm)", i,
+                        o->shape == CELL_OBST_BOX ? "box" : o->shape == CELL_OBST_CYLINDER ? "cylinder"
+                                                                                      : "capsule");
                 break;
             }
         for (int k = 0; k < i; k++)

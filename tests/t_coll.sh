@@ -75,6 +75,28 @@ EOF
     fi
 done
 
+# Cylinders and capsules: a vertical post (capsule) and a horizontal bar
+# (cylinder along A's x) at the same place collide with the gripper on line 36
+for sh in '"capsule": {"radius": 40, "length": 300, "pose": [-489.7, 484.0, 1303.7, 0, 0, 0]}' \
+          '"cylinder": {"radius": 40, "length": 300, "pose": [-489.7, 484.0, 1303.7, 0, 90, 0]}'; do
+    python3 - samples/minimal/frames.json "$T/post.json" "$sh" <<'EOF'
+import json, sys
+d = json.load(open(sys.argv[1]))
+d["cell"].setdefault("obstacles", []).append(json.loads('{"name": "post", ' + sys.argv[3] + '}'))
+json.dump(d, open(sys.argv[2], "w"))
+EOF
+    "$E" --json --cell "$T/post.json" "$T/minimal.jbi" > "$T/post.out" 2> /dev/null
+    m=$(jget "$T/post.out" alarms.0.message); l=$(jget "$T/post.out" alarms.0.line)
+    [ "$l" = 36 ] && echo "$m" | grep -q "^gripper and post "; t_check "${sh%%:*} obstacle: line 36, gripper and post ($l: $m)" $?
+done
+printf '{"obstacles": [{"name": "a", "box": {"size": [1,1,1], "pose": [0,0,0,0,0,0]}, "capsule": {"radius": 1, "length": 1, "pose": [0,0,0,0,0,0]}}]}\n' > "$T/bad3.json"
+"$E" -q --cell "$T/bad3.json" "$T/paper.jbi" 2> "$T/bad3.err"
+grep -q 'bad3.json:1:[0-9]*: error: obstacles\[0\]: give one of "box", "cylinder", "capsule" (not several)' "$T/bad3.err"
+t_check "two shapes in one obstacle" $?
+printf '{"obstacles": [{"name": "a", "cylinder": {"radius": 0, "length": 1, "pose": [0,0,0,0,0,0]}}]}\n' > "$T/bad4.json"
+"$E" -q --cell "$T/bad4.json" "$T/paper.jbi" 2> "$T/bad4.err"
+grep -q 'error: obstacles\[0\].cylinder: radius 0 must be > 0' "$T/bad4.err"; t_check "cylinder radius 0" $?
+
 # Bad collision keys: file:line:col errors, exit 2
 printf '{"gripper": {"body": {"box": [60, 0, 150]}}, "collision": {"padding": -1}}\n' > "$T/bad.json"
 "$E" -q --cell "$T/bad.json" "$T/paper.jbi" 2> "$T/bad.err"
