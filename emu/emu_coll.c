@@ -1197,8 +1197,19 @@ static int check(void *ctx, emu_cell_t *c, const double q0[ROBOT_NJ], const doub
         int r = w->hot[i].rider = rider(w, i);
         if (!b->active || b->kind == K_FIXED)
             continue;
-        for (int j = 0; j <= (r >= 0 ? r : 0); j++)
-            w->hot[i].mvj[j] = travel_from(w, &sp, i, j);
+        if (r < 0) {
+            b->move = w->hot[i].mvj[0] = r == -1 ? 0.0 : travel_from(w, &sp, i, 0);
+            continue;
+        }
+        /* from joint j on, for every j at once: the arm of joint j is the
+         * body's reach from its parent joint plus the links in between */
+        double arm = b->kind == K_PART ? w->part_ext : b->ext, m = 0.0;
+        for (int j = r; j >= 0; j--) {
+            m += sp.dq[j] * arm;
+            w->hot[i].mvj[j] = m > 0.0 ? m * 1.000001 + 1e-9 : 0.0;
+            if (j > 0)
+                arm += w->len[j - 1];
+        }
         b->move = w->hot[i].mvj[0];
     }
     int all = phase_changed || gens != w->gens;
