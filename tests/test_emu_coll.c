@@ -118,7 +118,6 @@ static int test_oracle(void)
             }
         CHECK(k == nb);
     }
-    printf("oracle: %ld pairs called, %ld touching, %ld apart\n", called, hits, misses);
     CHECK(called > 50000);
     CHECK(hits > 2000 && misses > 2000);
     return 0;
@@ -328,16 +327,13 @@ static int test_obstacle_in_path(void)
         double a = 30 * VM_DEG, r = in ? 600 : 1500;
         add_box(&k, "pillar", 100, 100, 1000, r * cos(a), 2000 + r * sin(a), 500);
         emu_coll_t *w;
-        long cks;
         emu_cell_t *c = start(&k, NULL, &w);
         CHECK(c != NULL);
         const double q1[6] = { -20, 0, 0, 0, -90, 0 }, q2[6] = { 60, 0, 0, 0, -90, 0 };
         CHECK(movj(c, q1, 50, 7) == 0);
         int rc = movj(c, q2, 50, 9);
-        show(c);
-        if (in && rc == 0)
-            fprintf(stderr, "  q after: %g %g %g %g %g %g, checks %ld\n", c->mo.q[0], c->mo.q[1],
-                    c->mo.q[2], c->mo.q[3], c->mo.q[4], c->mo.q[5], (emu_coll_stats(w, &cks, NULL), cks));
+        if ((rc != 0) != in)
+            show(c);
         if (!in) {
             CHECK(rc == 0);
         } else {
@@ -450,7 +446,6 @@ static int test_flange_into_gripper(void)
     CHECK(c != NULL);
     part_on_die_fresh(c, w);
     stroke(c, 30);
-    show(c);
     CHECK(emu_cell_alarmed(c) && c->nalarms == 1);
     const emu_alarm_t *al = &c->alarms[0];
     CHECK(strcmp(al->code, "A_COLLISION") == 0);
@@ -482,7 +477,8 @@ static int test_ram_on_gripper(void)
         CHECK(c != NULL);
         part_on_die_fresh(c, w);
         stroke(c, 40);
-        show(c);
+        if (emu_cell_alarmed(c) == away)
+            show(c);
         if (away) {
             if (emu_cell_alarmed(c))
                 fprintf(stderr, "%s: %s\n", c->alarms[0].code, c->alarms[0].msg);
