@@ -1313,6 +1313,14 @@ const emu_coll_contact_t *emu_coll_contact(const emu_coll_t *w, int i)
     return i >= 0 && i < w->ncon ? &w->con[i] : NULL;
 }
 
+/* The flange of the link chain at q (tests). */
+void emu_coll_flange(const emu_coll_t *w, const double q[ROBOT_NJ], xform_t *flange)
+{
+    chain_t ch;
+    chain(w, q, &ch);
+    *flange = ch.flange;
+}
+
 /* Counters for the benchmark. */
 void emu_coll_stats(const emu_coll_t *w, long *checks, long *tests)
 {

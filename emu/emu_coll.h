@@ -52,6 +52,7 @@
 #include "cell.h"       /* cell_t */
 #include "diag.h"       /* diag_t */
 #include "emu.h"        /* emu_cell_t */
+#include "robot.h"      /* ROBOT_NJ */
 #include "vmath.h"      /* xform_t */
 
 #define EMU_COLL_MAX_CONTACTS 256   /* kept; later ones are counted */
@@ -96,6 +97,9 @@ void emu_coll_destroy(emu_coll_t *w);
 int emu_coll_ncontacts(const emu_coll_t *w);
 const emu_coll_contact_t *emu_coll_contact(const emu_coll_t *w, int i);
 int emu_coll_dropped(const emu_coll_t *w);
+/* The flange pose in A at joints q from the link chain the bodies are
+ * built on (equals robot_fk in the robot's base frame; for tests). */
+void emu_coll_flange(const emu_coll_t *w, const double q[ROBOT_NJ], xform_t *flange);
 /* Calls of the check that tested pairs, and pair tests done (ODE calls). */
 void emu_coll_stats(const emu_coll_t *w, long *checks, long *tests);
 

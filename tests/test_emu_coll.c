@@ -270,6 +270,38 @@ static void show(const emu_cell_t *c)
 
 /* ==== robot motion ==== */
 
+/* The link chain of the bodies ends at robot_fk's flange (base applied),
+ * on random joints. */
+static int test_chain_fk(void)
+{
+    cell_t k;
+    const double base[6] = { 120, -340, 900, 10, -20, 75 };
+    mk_cell(&k, base);
+    diag_t d;
+    diag_init(&d);
+    emu_coll_t *w = emu_coll_create(&k, NULL, &d);
+    CHECK(w != NULL);
+    unsigned long long seed = 12345;
+    xform_t bx = vm_xf_from_pose(base);
+    int n = 0;
+    for (int i = 0; i < 2000; i++, n++) {
+        double q[6], lo[6], hi[6];
+        memcpy(lo, k.model.lim_lo, sizeof lo);
+        memcpy(hi, k.model.lim_hi, sizeof hi);
+        for (int j = 0; j < 6; j++)
+            q[j] = lo[j] + (hi[j] - lo[j]) * rnd(&seed);
+        xform_t f, fa, g;
+        robot_fk(&k.model, q, &f);
+        fa = vm_xf_mul(&bx, &f);
+        emu_coll_flange(w, q, &g);
+        CHECK_NEAR(vm_norm(vm_sub(fa.p, g.p)), 0, 1e-6);
+        CHECK_NEAR(vm_mat3_angle(&fa.r, &g.r), 0, 1e-9);
+    }
+    CHECK(n == 2000);
+    emu_coll_destroy(w);
+    return 0;
+}
+
 /* A robot of 1 mm links swinging S at full speed through a 3 mm plate is
  * caught, in the tick loop and in one call spanning 80 degrees; the same
  * plate above the arm gives nothing. */
@@ -458,13 +490,22 @@ static int test_flange_into_gripper(void)
 
 /* The ram coming down on a gripper left under the punch (horizontal,
  * pointing across the die line) collides; the same gripper beside the
- * press tools does not. */
+ * press tools does not, unless a guard moving with the ram hangs over it
+ * (away = 2). */
 static int test_ram_on_gripper(void)
 {
-    for (int away = 0; away < 2; away++) {
+    for (int run = 0; run < 3; run++) {
+        int away = run > 0;
         cell_t k;
         const double base[6] = { 0, 1300, 1000, 0, 0, -90 };
         mk_cell(&k, base);
+        if (run == 2) {                         /* 30 mm over the gripper at UDP */
+            xform_t d0;
+            emu_die_frame(&k, &d0);
+            vec3_t gc = vm_xf_apply(&d0, vm_v3(600, 60, 80 + 60 + 30 + 50));
+            add_box(&k, "guard", 300, 300, 100, gc.x, gc.y, gc.z);
+            k.obstacles[k.nobstacles - 1].moves_ram = 1;
+        }
         xform_t tcp = vm_xf_identity(), d;
         emu_die_frame(&k, &d);
         mat3_t r = {{{1, 0, 0}, {0, 0, -1}, {0, 1, 0}}};   /* tool z along -y */
@@ -477,9 +518,13 @@ static int test_ram_on_gripper(void)
         CHECK(c != NULL);
         part_on_die_fresh(c, w);
         stroke(c, 40);
-        if (emu_cell_alarmed(c) == away)
+        if (emu_cell_alarmed(c) == (run == 1))
             show(c);
-        if (away) {
+        if (run == 2) {
+            CHECK(emu_cell_alarmed(c) && c->nalarms == 1);
+            CHECK(strstr(c->alarms[0].msg, "gripper and guard ") != NULL);
+            CHECK(c->press.state == EMU_PRESS_FAST);
+        } else if (away) {
             if (emu_cell_alarmed(c))
                 fprintf(stderr, "%s: %s\n", c->alarms[0].code, c->alarms[0].msg);
             CHECK(!emu_cell_alarmed(c));
@@ -499,6 +544,7 @@ int main(void)
 {
     RUN(test_geom);
     RUN(test_oracle);
+    RUN(test_chain_fk);
     RUN(test_thin_plate);
     RUN(test_obstacle_in_path);
     RUN(test_clamp_ok);
