@@ -96,6 +96,16 @@ struct emu_coll {
     xform_t seg1[EMU_PART_MAX_SEG];
     xform_t grip_rel[EMU_PART_MAX_SEG];   /* held: inv(TCP) * segment at the tick end */
     double part_ext;        /* held part: farthest corner from the wrist centre */
+    /* forming over the tick: the exact motion of the flanges (rotation
+     * about the die line), not a pose-to-pose interpolation */
+    int form;               /* 1: the part is being formed over this tick */
+    double fx0, fx1;        /* forming depth at the tick start and end */
+    double fx_last;         /* depth at the last tick end */
+    int form_last;          /* the part was being formed at the last tick end */
+    xform_t die, die_inv;   /* the die frame */
+    xform_t fsnap[EMU_PART_MAX_SEG];   /* segment boxes at forming start */
+    int fsign[EMU_PART_MAX_SEG];
+    double frho[EMU_PART_MAX_SEG];     /* farthest corner from the die line */
     long phase, phase_prev;
     int held;
     /* per body, for the pair loop: active, generation, travel of the
@@ -548,6 +558,8 @@ emu_coll_t *emu_coll_create(const cell_t *k, const emu_coll_opts_t *o, diag_t *d
     w->base = vm_xf_from_pose(k->base.v);
     w->tool = vm_xf_from_pose(k->tool);
     w->press = vm_xf_from_pose(k->press_frame.v);
+    emu_die_frame(k, &w->die);
+    w->die_inv = vm_xf_inv(&w->die);
     double dmax = 0.0;
     for (int i = 0; i < k->nbends; i++) {
         double dd = emu_press_depth(k, k->bends[i].angle);
@@ -754,6 +766,35 @@ static void new_tick(emu_coll_t *w, emu_cell_t *c)
     int same = !fresh && pt->part_no == w->part_no && (int)pt->state != EMU_PART_NONE &&
                w->part_state != EMU_PART_NONE;
     long phase = phase_key(c);
+    /* forming during this tick (or ending in it): the flanges turn about the
+     * die line with the depth, exactly as emu_part_form moves them */
+    int free_part = !pt->attached || pt->clamped;   /* not carried by the TCP */
+    int forming_now = pt->forming && free_part;
+    w->form = same && (forming_now || (w->form_last && free_part && pt->form_x != w->fx_last));
+    if (w->form) {
+        w->fx0 = w->form_last ? w->fx_last : 0.0;
+        w->fx1 = pt->form_x;
+        for (int i = 0; i < w->npart && i < pt->nseg; i++) {
+            const emu_seg_t *g = &pt->seg[i];
+            xform_t ctr = trans((g->x0 + g->x1) / 2, 0, w->cell->thickness / 2);
+            w->fsnap[i] = vm_xf_mul(&pt->form_snap[i], &ctr);
+            w->fsign[i] = pt->form_sign[i];
+            xform_t m = vm_xf_mul(&w->die_inv, &w->fsnap[i]);
+            const body_t *b = &w->b[w->part0 + i];
+            double rho = 0.0;
+            for (int k = 0; k < 8; k++) {
+                vec3_t q = vm_xf_apply(&m, vm_v3(k & 1 ? b->h[0] : -b->h[0],
+                                                 k & 2 ? b->h[1] : -b->h[1],
+                                                 k & 4 ? b->h[2] : -b->h[2]));
+                double r = sqrt(q.y * q.y + q.z * q.z);
+                if (r > rho)
+                    rho = r;
+            }
+            w->frho[i] = rho;
+        }
+    }
+    w->form_last = forming_now;
+    w->fx_last = pt->form_x;
     if (same && phase == w->phase) {
         /* the same phase: only the segments moved (the stack, the pallet and
          * the grip stay as they were) */
@@ -845,6 +886,14 @@ static void place(emu_coll_t *w, const span_t *sp, int i, double u)
         vec3_t z = vm_v3(w->press.r.m[0][2], w->press.r.m[1][2], w->press.r.m[2][2]);
         b->cur = b->rel;
         b->cur.p = vm_add(b->rel.p, vm_scale(z, ram));
+    } else if (b->kind == K_PART && w->form) {
+        /* D * Trans(0,0,-x) * Rx(+-atan(2x/V)) * inv(D) * snap, x linear in time */
+        double x = w->fx0 + (w->fx1 - w->fx0) * s;
+        double phi = atan(2 * x / w->cell->die_v);
+        xform_t m = trans(0, 0, -x);
+        m.r = vm_rotx(w->fsign[b->index] > 0 ? phi : -phi);
+        xform_t dm = vm_xf_mul(&w->die, &m), wm = vm_xf_mul(&dm, &w->die_inv);
+        b->cur = vm_xf_mul(&wm, &w->fsnap[b->index]);
     } else if (b->kind == K_PART) {
         b->cur = xf_lerp(&b->x0, &b->x1, s);
     }
@@ -873,6 +922,12 @@ static double travel_from(const emu_coll_t *w, const span_t *sp, int i, int j0)
             return fabs(w->ram1 - w->ram0) * (sp->s1 - sp->s0);
         if (b->kind != K_PART || memcmp(&b->x0, &b->x1, sizeof b->x0) == 0)
             return 0.0;
+        if (w->form) {                          /* |dp| <= dx + dphi * rho */
+            double ds = sp->s1 - sp->s0, dx = fabs(w->fx1 - w->fx0) * ds;
+            double xa = w->fx0 + (w->fx1 - w->fx0) * sp->s0, xb = xa + (w->fx1 - w->fx0) * ds;
+            double dphi = fabs(atan(2 * xb / w->cell->die_v) - atan(2 * xa / w->cell->die_v));
+            return (dx + dphi * w->frho[b->index]) * 1.000001 + 1e-9;
+        }
         vec3_t d = vm_sub(b->x1.p, b->x0.p);
         double ang = vm_mat3_angle(&b->x0.r, &b->x1.r);
         double r = sqrt(b->h[0] * b->h[0] + b->h[1] * b->h[1] + b->h[2] * b->h[2]);

@@ -488,6 +488,53 @@ static int test_flange_into_gripper(void)
     return 0;
 }
 
+/* A gripper parked low over the robot-side flange, below where the flange
+ * ends: only the flange's sweep during forming meets it, also when the
+ * whole forming is advanced in one idle step. */
+static int test_flange_sweep(void)
+{
+    for (int bulk = 0; bulk < 2; bulk++) {
+        cell_t k;
+        const double base[6] = { 0, 1300, 1000, 0, 0, -90 };
+        mk_cell(&k, base);
+        xform_t tcp = vm_xf_identity(), d;
+        emu_die_frame(&k, &d);
+        tcp.r = vm_rotx(180 * VM_DEG);
+        tcp.p = vm_xf_apply(&d, vm_v3(0, 360, 60));
+        double q[6];
+        CHECK(joints_for(&k, &tcp, q) == 0);
+        emu_coll_t *w;
+        emu_cell_t *c = start(&k, q, &w);
+        CHECK(c != NULL);
+        part_on_die_fresh(c, w);
+        const cell_t *kk = c->cell;
+        emu_cell_out(c, kk->sig_beam_down.n, 1, 50);
+        for (long i = 0; i < 20000 && !emu_cell_alarmed(c) && c->press.state != EMU_PRESS_CP_HOLD; i++)
+            emu_cell_tick(c);
+        CHECK(!emu_cell_alarmed(c) && c->press.state == EMU_PRESS_CP_HOLD);
+        emu_cell_out(c, kk->sig_reset_cp.n, 1, 51);
+        emu_cell_activity(c, EMU_ACT_WAIT, kk->sig_end_bend.n, 52);
+        emu_cell_tick(c);                       /* forming starts */
+        CHECK(c->press.state == EMU_PRESS_FORMING);
+        if (bulk) {
+            double dt = emu_cell_next_event(c);
+            long n = (long)floor(dt / c->opt.period) - 1;
+            CHECK(n > 100);
+            emu_cell_advance_idle(c, n);        /* nearly the whole forming at once */
+        }
+        for (long i = 0; i < 20000 && !emu_cell_alarmed(c) && c->press.state == EMU_PRESS_FORMING; i++)
+            emu_cell_tick(c);
+        if (!emu_cell_alarmed(c))
+            fprintf(stderr, "bulk %d: no alarm, press %d\n", bulk, c->press.state);
+        CHECK(emu_cell_alarmed(c) && c->nalarms == 1);
+        CHECK(strstr(c->alarms[0].msg, "gripper and part 1 flange 2 ") != NULL);
+        CHECK(c->alarms[0].line == 52);
+        /* at the end of forming the flange is above the gripper: clear */
+        stop(c, w);
+    }
+    return 0;
+}
+
 /* The ram coming down on a gripper left under the punch (horizontal,
  * pointing across the die line) collides; the same gripper beside the
  * press tools does not, unless a guard moving with the ram hangs over it
@@ -549,6 +596,7 @@ int main(void)
     RUN(test_obstacle_in_path);
     RUN(test_clamp_ok);
     RUN(test_flange_into_gripper);
+    RUN(test_flange_sweep);
     RUN(test_ram_on_gripper);
     return TEST_END();
 }
