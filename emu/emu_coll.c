@@ -6,7 +6,8 @@
 #include "emu_coll.h"
 
 #include <math.h>     /* fabs, sqrt, INFINITY */
-#include <stdio.h>    /* snprintf */
+#include <stdarg.h>   /* va_list */
+#include <stdio.h>    /* snprintf, vfprintf */
 #include <stdlib.h>   /* calloc, free */
 #include <string.h>   /* memcpy, memset */
 
@@ -16,6 +17,27 @@
 #include "emu_geom.h"   /* emu_geom_* (separation bounds) */
 #include "emu_part.h"   /* emu_part_t, emu_part_boxes */
 #include "emu_press.h"  /* emu_press_t, emu_press_depth */
+
+/* ==== ODE ==== */
+
+/* ODE's error and debug reports (a misuse of the library, never expected):
+ * said in our words, then stop, as ODE itself would. */
+static void ode_fatal(int num, const char *msg, va_list ap)
+{
+    fprintf(stderr, "nx100emu: internal error: ODE %d: ", num);
+    vfprintf(stderr, msg, ap);
+    fputc('\n', stderr);
+    abort();
+}
+
+/* Start ODE for collision only (reference counted: pairs with dCloseODE). */
+static void ode_open(void)
+{
+    dInitODE2(0);
+    dAllocateODEDataForThread(dAllocateFlagCollisionData);
+    dSetErrorHandler(ode_fatal);
+    dSetDebugHandler(ode_fatal);
+}
 
 /* ==== bodies ==== */
 
@@ -546,8 +568,7 @@ emu_coll_t *emu_coll_create(const cell_t *k, const emu_coll_opts_t *o, diag_t *d
         diag_error(d, "nx100emu", 0, 0, "out of memory (collision world)");
         return NULL;                            /* [allocation] */
     }
-    dInitODE2(0);
-    dAllocateODEDataForThread(dAllocateFlagCollisionData);
+    ode_open();
     w->cell = k;
     if (o)
         w->opt = *o;
@@ -1393,8 +1414,7 @@ int emu_coll_scene(const emu_coll_geom_t *g, int n, int brute, int *out, int max
     body_t *b = calloc((size_t)n + 1, sizeof *b);
     if (!b)
         return -1;
-    dInitODE2(0);
-    dAllocateODEDataForThread(dAllocateFlagCollisionData);
+    ode_open();
     int bad = 0;
     for (int i = 0; i < n; i++) {
         b[i].shape = g[i].shape;
