@@ -530,7 +530,7 @@ static void run_check(emu_cell_t *c)
     double d = vm_norm(vm_sub(b.p, a.p));
     if (dq * VM_DEG * 1500.0 > d)
         d = dq * VM_DEG * 1500.0;
-    int n = (int)ceil(d / EMU_CHECK_STEP);
+    int n = c->check_step > 0.0 ? (int)ceil(d / c->check_step) : 1;
     if (n < 1)
         n = 1;
     double qa[ROBOT_NJ], qb[ROBOT_NJ];
@@ -675,6 +675,7 @@ emu_cell_t *emu_cell_create(const cell_t *cell, const emu_cell_opts_t *o, diag_t
     emu_press_init(&c->press, cell);
     fill_sigmap(c);
     c->path_step = EMU_PATH_STEP;
+    c->check_step = EMU_CHECK_STEP;
     c->act = EMU_ACT_NONE;
     update_inputs(c, 0.0, 0.0, 1);              /* inputs ON at start, logged at t = 0 */
     xform_t w;

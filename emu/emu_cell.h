@@ -90,8 +90,9 @@ typedef struct {
 /* Per-tick check (collisions): called at the end of every tick and of
  * every bulk idle advance, once the motion, the part and the press have
  * advanced, with the robot moved from q0 to q1 (sub-steps so that no point
- * moves more than about EMU_CHECK_STEP mm per call; q0 == q1 when the
- * robot stood still). c->check_frac[0..1] is the part of the tick (0..1)
+ * moves more than about c->check_step mm per call, EMU_CHECK_STEP unless
+ * the check set it to 0 for one call per tick; q0 == q1 when the robot
+ * stood still). c->check_frac[0..1] is the part of the tick (0..1)
  * the call covers, so that the ram and the part, which the models moved
  * over the whole tick, can be interpolated alongside. Returns 0, or -1
  * after raising an alarm with emu_cell_alarm. */
@@ -147,6 +148,9 @@ struct emu_cell {
     emu_cell_check_fn check;  /* NULL: no per-tick check */
     void *check_ctx;
     double check_frac[2];     /* part of the tick the running check covers */
+    double check_step;        /* mm of arm travel per check call (EMU_CHECK_STEP);
+                                 0: one call per tick (a check that bounds the
+                                 motion itself, as emu_coll does) */
     emu_cell_trace_fn trace;  /* NULL: no trace */
     void *trace_ctx;
     long ticks_skipped;       /* idle ticks advanced in bulk */

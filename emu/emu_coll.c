@@ -1358,6 +1358,7 @@ void emu_coll_install(emu_coll_t *w, emu_cell_t *c)
     name_part(w, c);
     w->phase_prev = -1;                         /* the first call checks everything */
     emu_cell_set_check(c, check, w);
+    c->check_step = 0.0;                        /* any step: advanced per pair */
 }
 
 /* After the run: "all" mode raises the first contact. */
