@@ -1094,6 +1094,34 @@ static void record(emu_coll_t *w, const emu_cell_t *c, int ia, int ib, double u,
     memcpy(k->b, w->b[ib].name, sizeof k->b);
     k->depth = k->depth_max = depth - w->pad;
     memcpy(k->point, p, sizeof k->point);
+    xform_t tw;
+    emu_cell_tcp(c, NULL, &tw);
+    k->tcp[0] = tw.p.x;
+    k->tcp[1] = tw.p.y;
+    k->tcp[2] = tw.p.z;
+}
+
+/* Raise A_COLLISION for contact k (its own line, time and TCP); extra:
+ * appended to the message. */
+static void raise_contact(emu_coll_t *w, emu_cell_t *c, const emu_coll_contact_t *k, const char *extra)
+{
+    if (k->depth >= 0)
+        emu_cell_alarm(c, k->line, "A_COLLISION", "%s and %s collide in %s: depth %.1f mm at "
+                       "(%.1f, %.1f, %.1f)%s", k->a, k->b, k->step, k->depth, k->point[0],
+                       k->point[1], k->point[2], extra);
+    else
+        emu_cell_alarm(c, k->line, "A_COLLISION", "%s and %s come within %.1f mm (padding "
+                       "%.1f mm) in %s at (%.1f, %.1f, %.1f)%s", k->a, k->b, -k->depth, w->pad,
+                       k->step, k->point[0], k->point[1], k->point[2], extra);
+    if (c->nalarms > 0 && c->nalarms <= EMU_MAX_ALARMS) {
+        emu_alarm_t *a = &c->alarms[c->nalarms - 1];
+        a->t = k->t;                            /* the contact's own time */
+        a->file = k->file;
+        memcpy(a->tcp, k->tcp, sizeof a->tcp);
+        if (c->nalarms == 1 && !c->ended)
+            c->t_end = k->t;
+    }
+    w->raised = 1;
 }
 
 /* Part names carry the part number. */
@@ -1330,21 +1358,7 @@ static int check(void *ctx, emu_cell_t *c, const double q0[ROBOT_NJ], const doub
         if (w->con[i].t < w->con[best].t ||
             (w->con[i].t == w->con[best].t && w->con[i].depth > w->con[best].depth))
             best = i;
-    const emu_coll_contact_t *k = &w->con[best];
-    if (k->depth >= 0)
-        emu_cell_alarm(c, k->line, "A_COLLISION", "%s and %s collide in %s: depth %.1f mm at "
-                       "(%.1f, %.1f, %.1f)", k->a, k->b, k->step, k->depth, k->point[0],
-                       k->point[1], k->point[2]);
-    else
-        emu_cell_alarm(c, k->line, "A_COLLISION", "%s and %s come within %.1f mm (padding "
-                       "%.1f mm) in %s at (%.1f, %.1f, %.1f)", k->a, k->b, -k->depth, w->pad,
-                       k->step, k->point[0], k->point[1], k->point[2]);
-    if (c->nalarms > 0 && c->nalarms <= EMU_MAX_ALARMS) {
-        c->alarms[c->nalarms - 1].t = k->t;     /* the contact's own time */
-        if (c->nalarms == 1)
-            c->t_end = k->t;
-    }
-    w->raised = 1;
+    raise_contact(w, c, &w->con[best], "");
     return -1;
 }
 
@@ -1365,18 +1379,9 @@ void emu_coll_install(emu_coll_t *w, emu_cell_t *c)
 int emu_coll_finish(emu_coll_t *w, emu_cell_t *c)
 {
     if (w->opt.all && w->ncon > 0 && !w->raised && !c->alarmed) {
-        const emu_coll_contact_t *k = &w->con[0];
-        emu_cell_alarm(c, k->line, "A_COLLISION", "%s and %s %s in %s: %s %.1f mm at "
-                       "(%.1f, %.1f, %.1f) (%d contacts in all)", k->a, k->b,
-                       k->depth >= 0 ? "collide" : "come too close", k->step,
-                       k->depth >= 0 ? "depth" : "gap", fabs(k->depth), k->point[0],
-                       k->point[1], k->point[2], w->ncon + w->dropped);
-        if (c->nalarms > 0 && c->nalarms <= EMU_MAX_ALARMS) {
-            c->alarms[c->nalarms - 1].t = k->t;
-            c->alarms[c->nalarms - 1].file = k->file;
-            c->t_end = c->ended ? c->t_end : k->t;
-        }
-        w->raised = 1;
+        char extra[48];
+        snprintf(extra, sizeof extra, " (%d contacts in all)", w->ncon + w->dropped);
+        raise_contact(w, c, &w->con[0], extra);
     }
     return w->ncon + w->dropped;
 }

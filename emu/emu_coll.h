@@ -76,6 +76,7 @@ typedef struct {
     double depth;                   /* penetration of the bodies, mm; < 0:
                                        only the padding is violated (gap = -depth) */
     double point[3];                /* contact point in A */
+    double tcp[3];                  /* TCP in A at the end of that tick */
     double depth_max;               /* deepest while the two stayed in contact
                                        ("all" mode; else = depth) */
 } emu_coll_contact_t;
