@@ -56,7 +56,8 @@ typedef enum { K_LINK = 0, K_PART, K_RAM, K_FIXED } kind_t;
 typedef enum { R_NONE = 0, R_PUNCH, R_DIE, R_SUPPORT } role_t;
 
 #define MAX_PRESS   (4 * CELL_MAX_STATIONS + 2)
-#define MAX_BODIES  (NLINK + EMU_PART_MAX_SEG + MAX_PRESS + CELL_MAX_OBSTACLES + 1 + EMU_PART_PALLET_MAX)
+#define MAX_BODIES  (NLINK + EMU_PART_MAX_SEG + MAX_PRESS + CELL_MAX_OBSTACLES + 1 + \
+                     EMU_PART_PALLET_MAX)
 
 typedef struct {
     char name[EMU_COLL_NAME_LEN];
@@ -132,7 +133,12 @@ struct emu_coll {
     int held;
     /* per body, for the pair loop: active, generation, travel of the
      * call from joint j on (mvj[i][0] = the body's whole travel) */
-    struct { int active, rider; unsigned gen; double tr; double mvj[ROBOT_NJ + 1]; } hot[MAX_BODIES];
+    struct {
+        int active, rider;
+        unsigned gen;
+        double tr;
+        double mvj[ROBOT_NJ + 1];
+    } hot[MAX_BODIES];
     /* chain cache */
     struct {
         double q[ROBOT_NJ];
@@ -349,7 +355,8 @@ static void chain(const emu_coll_t *w, const double q[ROBOT_NJ], chain_t *ch)
     double ux = lx + m->c2 * s[1], uz = lz + m->c2 * c[1];
     double ex = ux + m->a2 * c23, ez = uz - m->a2 * s23;
     double wx = ex + m->c3 * s23, wz = ez + m->c3 * c23;
-#define TURN(x, z) vm_xf_apply(&w->base, vm_v3((x) * c[0] - m->b * s[0], (x) * s[0] + m->b * c[0], (z)))
+#define TURN(x, z) \
+    vm_xf_apply(&w->base, vm_v3((x) * c[0] - m->b * s[0], (x) * s[0] + m->b * c[0], (z)))
     vec3_t L = TURN(lx, lz), U = TURN(ux, uz), E = TURN(ex, ez), W = TURN(wx, wz);
 #undef TURN
     /* R_0e = Rz(t1) Ry(t23) Rz(t4) Ry(t5) Rz(t6) */
@@ -535,7 +542,7 @@ static int make_pairs(emu_coll_t *w)
                     for (size_t i = 0; i < sizeof skip / sizeof skip[0]; i++)
                         sk |= skip[i][0] == a && skip[i][1] == b;
                     if (sk)
-                        continue;                   /* coupled by a joint: kept apart by its limits */
+                        continue;                   /* coupled by a joint: kept apart */
                 }
                 if (x->kind == K_LINK && x->index == L_BASE && y->kind == K_FIXED)
                     continue;                       /* two bodies that never move */
@@ -654,7 +661,8 @@ emu_coll_t *emu_coll_create(const cell_t *k, const emu_coll_opts_t *o, diag_t *d
     double hs[3] = { 1, 1, 1 };
     w->stack_body = add_body(w, "stack", EMU_COLL_BOX, hs, K_FIXED, R_SUPPORT, 0);
     w->pallet0 = w->nb;
-    for (int i = 0; i < EMU_PART_PALLET_MAX && i < k->pallet_rows * k->pallet_cols * k->pallet_layers; i++) {
+    int npal = k->pallet_rows * k->pallet_cols * k->pallet_layers;
+    for (int i = 0; i < EMU_PART_PALLET_MAX && i < npal; i++) {
         char n[EMU_COLL_NAME_LEN];
         snprintf(n, sizeof n, "pallet part %d", i + 1);
         int j = add_body(w, n, EMU_COLL_BOX, hs, K_FIXED, R_SUPPORT, i);
@@ -1103,7 +1111,8 @@ static void record(emu_coll_t *w, const emu_cell_t *c, int ia, int ib, double u,
 
 /* Raise A_COLLISION for contact k (its own line, time and TCP); extra:
  * appended to the message. */
-static void raise_contact(emu_coll_t *w, emu_cell_t *c, const emu_coll_contact_t *k, const char *extra)
+static void raise_contact(emu_coll_t *w, emu_cell_t *c, const emu_coll_contact_t *k,
+                          const char *extra)
 {
     if (k->depth >= 0)
         emu_cell_alarm(c, k->line, "A_COLLISION", "%s and %s collide in %s: depth %.1f mm at "

@@ -524,7 +524,8 @@ static int get_obstacles(ld_t *a, int v)
                 continue;
             }
             if (strcmp(mv, "ram") != 0 && strcmp(mv, "fixed") != 0) {
-                json_error(a->doc, a->d, vm, "%s: expected \"ram\" or \"fixed\", got \"%s\"", w, mv);
+                json_error(a->doc, a->d, vm, "%s: expected \"ram\" or \"fixed\", got \"%s\"", w,
+                           mv);
                 bad = -1;
                 continue;
             }

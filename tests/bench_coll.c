@@ -148,6 +148,7 @@ int main(int argc, char **argv)
     printf("bench: coll_us_per_tick %.2f us\n", extra[RUNS / 2]);
     printf("bench: coll_us_per_check %.2f us\n", per_check[RUNS / 2]);
     printf("bench: coll_us_per_tick_clean %.2f us\n", clean[RUNS / 2]);
-    printf("bench: coll_tests_per_check %.2f n\n", (double)a.tests / (double)(a.checks ? a.checks : 1));
+    printf("bench: coll_tests_per_check %.2f n\n",
+           (double)a.tests / (double)(a.checks ? a.checks : 1));
     return 0;
 }

@@ -509,7 +509,8 @@ static int test_flange_sweep(void)
         part_on_die_fresh(c, w);
         const cell_t *kk = c->cell;
         emu_cell_out(c, kk->sig_beam_down.n, 1, 50);
-        for (long i = 0; i < 20000 && !emu_cell_alarmed(c) && c->press.state != EMU_PRESS_CP_HOLD; i++)
+        for (long i = 0; i < 20000 && !emu_cell_alarmed(c) && c->press.state != EMU_PRESS_CP_HOLD;
+             i++)
             emu_cell_tick(c);
         CHECK(!emu_cell_alarmed(c) && c->press.state == EMU_PRESS_CP_HOLD);
         emu_cell_out(c, kk->sig_reset_cp.n, 1, 51);
@@ -522,7 +523,8 @@ static int test_flange_sweep(void)
             CHECK(n > 100);
             emu_cell_advance_idle(c, n);        /* nearly the whole forming at once */
         }
-        for (long i = 0; i < 20000 && !emu_cell_alarmed(c) && c->press.state == EMU_PRESS_FORMING; i++)
+        for (long i = 0; i < 20000 && !emu_cell_alarmed(c) && c->press.state == EMU_PRESS_FORMING;
+             i++)
             emu_cell_tick(c);
         if (!emu_cell_alarmed(c))
             fprintf(stderr, "bulk %d: no alarm, press %d\n", bulk, c->press.state);
