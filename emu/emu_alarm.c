@@ -22,6 +22,7 @@ static const emu_alarm_def_t defs[] = {
     { "A_BEND_LINE", "reset_cp", "the bend line is off the die line at forming" },
     { "A_PRESS_INTERNAL", NULL, "the press model did not settle (a model bug)" },
     /* motion */
+    { "A_COLLISION", NULL, "two bodies of the cell collide (ODE)" },
     { "A_UNREACHABLE", NULL, "no inverse kinematics solution" },
     { "A_JOINT_LIMIT", NULL, "a joint past its limit" },
     { "A_RCONF", NULL, "the target is not reachable with its RCONF" },

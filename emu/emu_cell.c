@@ -551,7 +551,7 @@ void emu_cell_set_check(emu_cell_t *c, emu_cell_check_fn fn, void *ctx)
 /* Call the per-tick check with sub-steps bounded by EMU_CHECK_STEP. */
 static void run_check(emu_cell_t *c)
 {
-    if (!c->check)
+    if (!c->check || c->alarmed)
         return;
     const double *q0 = c->mo.qprev, *q1 = c->mo.q;
     xform_t a, b;
@@ -565,7 +565,7 @@ static void run_check(emu_cell_t *c)
     double d = vm_norm(vm_sub(b.p, a.p));
     if (dq * VM_DEG * 1500.0 > d)
         d = dq * VM_DEG * 1500.0;
-    int n = (int)ceil(d / EMU_CHECK_STEP);
+    int n = c->check_step > 0.0 ? (int)ceil(d / c->check_step) : 1;
     if (n < 1)
         n = 1;
     double qa[ROBOT_NJ], qb[ROBOT_NJ];
@@ -573,6 +573,8 @@ static void run_check(emu_cell_t *c)
     for (int i = 1; i <= n; i++) {
         for (int j = 0; j < ROBOT_NJ; j++)
             qb[j] = q0[j] + (q1[j] - q0[j]) * i / n;
+        c->check_frac[0] = (double)(i - 1) / n;
+        c->check_frac[1] = (double)i / n;
         if (c->check(c->check_ctx, c, qa, qb) != 0)
             return;
         memcpy(qa, qb, sizeof qa);
@@ -618,9 +620,10 @@ void emu_cell_tick(emu_cell_t *c)
     int r = emu_motion_step(&c->mo, &e);
     if (r < 0)
         motion_alarm(c, c->mo_line, &e);
-    if (was_busy)
-        run_check(c);
+    if (!was_busy)
+        memcpy(c->mo.qprev, c->mo.q, sizeof c->mo.qprev);
     advance_models(c, 1);
+    run_check(c);                               /* everything moved: robot, part, ram */
     if (was_busy && r == 0) {
         xform_t w;
         emu_cell_tcp(c, NULL, &w);
@@ -636,6 +639,7 @@ void emu_cell_advance_idle(emu_cell_t *c, long n)
     memcpy(c->mo.qprev, c->mo.q, sizeof c->mo.qprev);
     c->ticks_skipped += n - 1;
     advance_models(c, n);
+    run_check(c);                               /* the ram and the part may move */
 }
 
 /* Time to the next press or gripper event, for idle skipping. */
@@ -707,6 +711,7 @@ emu_cell_t *emu_cell_create(const cell_t *cell, const emu_cell_opts_t *o, diag_t
         emu_press_init(&c->press, cell);
     fill_sigmap(c);
     c->path_step = EMU_PATH_STEP;
+    c->check_step = EMU_CHECK_STEP;
     c->act = EMU_ACT_NONE;
     update_inputs(c, 0.0, 0.0, 1);              /* inputs ON at start, logged at t = 0 */
     xform_t w;

@@ -3,6 +3,8 @@
  * messages are listed in doc/generator.md "Verification"). */
 #include "emu_verify.h"
 
+#include "emu_coll.h"   /* emu_coll_create, emu_coll_install, emu_coll_finish */
+
 #include <math.h>     /* fabs, hypot, atan2 */
 #include <stdio.h>    /* snprintf */
 #include <stdlib.h>   /* malloc, free, strtod */
@@ -17,6 +19,7 @@
 void emu_verify_opts_default(emu_verify_opts_t *o)
 {
     memset(o, 0, sizeof *o);
+    o->collisions = EMU_VERIFY_COLL_FIRST;
     emu_cell_opts_default(&o->cell);
     emu_vm_opts_default(&o->vm);
     emu_run_opts_default(&o->run);
@@ -52,8 +55,19 @@ int emu_verify_run(emu_verify_t *v, const cell_t *cell, const char *file, const 
      * (emu_coll.c) and nx100emu's trace are installed by this hook */
     if (opt->install && opt->install(opt->install_ctx, v->cell, d) != 0)
         return v->status = EMU_VERIFY_REJECTED;         /* [hook refused] */
+    if (opt->collisions != EMU_VERIFY_COLL_OFF) {
+        emu_coll_opts_t co;
+        emu_coll_opts_default(&co);
+        co.all = opt->collisions == EMU_VERIFY_COLL_ALL;
+        v->coll = emu_coll_create(v->cell->cell, &co, d);   /* the cell's own copy */
+        if (!v->coll)
+            return v->status = EMU_VERIFY_NOMEM;         /* [allocation] */
+        emu_coll_install(v->coll, v->cell);
+    }
     emu_vm_init(v->vm, v->prog, &opt->vm);
     int r = emu_run(v->cell, v->vm, &opt->run);
+    if (v->coll && emu_coll_finish(v->coll, v->cell) > 0 && v->cell->alarmed)
+        r = 1;                                      /* all: the run went on past them */
     return v->status = r == 0 ? EMU_VERIFY_OK : EMU_VERIFY_ALARM;
 }
 
@@ -63,6 +77,8 @@ void emu_verify_free(emu_verify_t *v)
     if (!v)
         return;
     free(v->vm);
+    emu_coll_destroy(v->coll);
+    v->coll = NULL;
     emu_cell_destroy(v->cell);
     emu_job_free(v->prog);
     v->vm = NULL;

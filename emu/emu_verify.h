@@ -50,7 +50,14 @@ typedef struct {
      * hook; NULL: none. The caller owns ctx and frees it after the run. */
     emu_verify_install_fn install;
     void *install_ctx;
+    int collisions;                 /* EMU_VERIFY_COLL_*: gross-motion collisions */
 } emu_verify_opts_t;
+
+enum {
+    EMU_VERIFY_COLL_OFF = 0,        /* no collision check */
+    EMU_VERIFY_COLL_FIRST,          /* the first contact is the alarm A_COLLISION (default) */
+    EMU_VERIFY_COLL_ALL             /* record every contact, raise the first at the end */
+};
 
 typedef struct {
     int status;                     /* EMU_VERIFY_* of the last run */
@@ -58,6 +65,7 @@ typedef struct {
     emu_cell_t *cell;               /* the cell after the run (owned): alarms,
                                        steps, part and press as they stopped */
     emu_vm_t *vm;                   /* the interpreter after the run (owned) */
+    struct emu_coll *coll;          /* the collision world (owned), NULL: off */
     const char *file;               /* job name in messages (not owned) */
     const char *text;               /* job text (not owned) */
     size_t len;

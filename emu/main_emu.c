@@ -17,6 +17,7 @@
 #include "emu_job.h"      /* EMU_WAIT_TIMEOUT_CONTINUE */
 #include "emu_report.h"   /* emu_report_* */
 #include "emu_run.h"      /* emu_run_opts_t */
+#include "emu_coll.h"     /* emu_coll_contact, emu_coll_ncontacts */
 #include "emu_verify.h"   /* emu_verify_run: the run path cadolp shares */
 #include "fileio.h"       /* fileio_read */
 #include "cell_src.h"     /* cell_load_files */
@@ -37,6 +38,10 @@ static const char usage[] =
     "  --wait-continue     a WAIT T= that expires goes on with the next line\n"
     "                      (controller behaviour) instead of alarm A_WAIT_TIMEOUT\n"
     "  --no-skip           tick every period even while only waiting\n"
+    "  --collisions        check gross-motion collisions (ODE): the first is the alarm\n"
+    "  --no-collisions     do not (the default)\n"
+    "  --all-collisions    record every contact and run on (--json lists them);\n"
+    "                      the first is the alarm\n"
     "  --json              print one JSON object instead of the report\n"
     "  --trace FILE.csv    one row per tick: time, line, joints, TCP, IO\n"
     "  --svg FILE.svg      path simulation and IO timeline\n"
@@ -203,7 +208,7 @@ int main(int argc, char **argv)
     const char *frames_path = NULL;
     double unit = 0.0;
     const char *prof_name = "NX100";
-    int json = 0, quiet = 0, wait_continue = 0;
+    int json = 0, quiet = 0, wait_continue = 0, coll_on = -1, coll_all = 0;
     emu_cell_opts_t co;
     emu_run_opts_t ro;
     emu_cell_opts_default(&co);
@@ -222,6 +227,12 @@ int main(int argc, char **argv)
             quiet = 1;
         } else if (!strcmp(a, "--wait-continue")) {
             wait_continue = 1;
+        } else if (!strcmp(a, "--no-collisions")) {
+            coll_on = 0;
+        } else if (!strcmp(a, "--collisions")) {
+            coll_on = 1;
+        } else if (!strcmp(a, "--all-collisions")) {
+            coll_all = 1;
         } else if (!strcmp(a, "--no-skip")) {
             ro.skip_idle = 0;
         } else if (a[0] == '-' && a[1] && !v) {
@@ -302,7 +313,13 @@ int main(int argc, char **argv)
         return 2;
     }
 
-    emu_report_info_t info = { job_path, NULL, cell_path, NULL, 0 };
+    if (coll_all && coll_on < 0)
+        coll_on = 1;
+    if (coll_all && !coll_on) {
+        fprintf(stderr, "nx100emu: error: --all-collisions and --no-collisions exclude each other\n");
+        return 2;
+    }
+    emu_report_info_t info = { job_path, NULL, cell_path, NULL, 0, NULL, -1 };
     char cell_used[4096] = "";
     diag_t *d = malloc(sizeof *d);
     cell_t *cell = malloc(sizeof *cell);
@@ -364,6 +381,8 @@ int main(int argc, char **argv)
         vo.vm.wait_mode = EMU_WAIT_TIMEOUT_CONTINUE;
     vo.install = install_trace;
     vo.install_ctx = &tr;
+    vo.collisions = coll_on <= 0 ? EMU_VERIFY_COLL_OFF : coll_all ? EMU_VERIFY_COLL_ALL
+                                                              : EMU_VERIFY_COLL_FIRST;
     int r = emu_verify_run(&v, cell, job_path, src, len, &vo, d);
     if (r == EMU_VERIFY_NOMEM || tr.failed) {
         diag_print(d, stderr);
@@ -377,6 +396,10 @@ int main(int argc, char **argv)
     c = v.cell;
     info.job_name = v.prog->jobs[0]->name;
     rc = r == EMU_VERIFY_OK ? 0 : 1;
+    if (v.coll) {
+        info.contacts = emu_coll_contact(v.coll, 0);
+        info.ncontacts = emu_coll_ncontacts(v.coll);
+    }
 
     if (json)
         emu_report_json(stdout, c, &info);

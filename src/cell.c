@@ -63,6 +63,22 @@ static const ckey_t keys[] = {
     KF("press.return_speed", K_NUM, 0, return_speed),
     KF("press.decompress_time", K_NUM, 0, decompress_time),
     KF("press.gauge_time", K_NUM, 0, gauge_time),
+    KO("press.punch"),
+    KF("press.punch.height", K_NUM, 0, punch.height),
+    KF("press.punch.width", K_NUM, 0, punch.width),
+    KO("press.holder"),
+    KF("press.holder.height", K_NUM, 0, holder.height),
+    KF("press.holder.width", K_NUM, 0, holder.width),
+    KO("press.die"),
+    KF("press.die.height", K_NUM, 0, die_body.height),
+    KF("press.die.width", K_NUM, 0, die_body.width),
+    KO("press.lower_tool"),
+    KF("press.lower_tool.height", K_NUM, 0, lower_tool.height),
+    KF("press.lower_tool.width", K_NUM, 0, lower_tool.width),
+    KO("press.beam"),
+    KF("press.beam.length", K_NUM, 0, beam[0]),
+    KF("press.beam.depth", K_NUM, 0, beam[1]),
+    KF("press.beam.height", K_NUM, 0, beam[2]),
     KO("io"),
     KF("io.gripper", K_SIG, CELL_SIG_OT, sig_gripper),
     KF("io.beam_down", K_SIG, CELL_SIG_OT, sig_beam_down),
@@ -80,6 +96,11 @@ static const ckey_t keys[] = {
     KF("gripper.grip_time", K_NUM, 0, grip_time),
     KF("gripper.release_time", K_NUM, 0, release_time),
     KF("gripper.reach", K_NUM, 0, grip_reach),
+    KO("gripper.body"),
+    KF("gripper.body.box", K_VEC, 3, grip_box),
+    KF("gripper.body.cylinder", K_VEC, 2, grip_cyl),
+    KO("collision"),
+    KF("collision.padding", K_NUM, 0, coll_padding),
     KO("part"),
     KF("part.thickness", K_NUM, 0, thickness),
     KF("part.blank", K_VEC, 2, blank),
@@ -212,6 +233,18 @@ void cell_defaults(cell_t *c)
     c->return_speed = 150.0;
     c->decompress_time = 0.3;
     c->gauge_time = 1.0;
+    /* tool and beam bodies for collisions: plain boxes */
+    c->punch.height = 100.0;
+    c->punch.width = 30.0;
+    c->holder.height = 60.0;
+    c->holder.width = 60.0;
+    c->die_body.height = 60.0;
+    c->die_body.width = 60.0;
+    c->lower_tool.height = 60.0;
+    c->lower_tool.width = 100.0;
+    c->beam[1] = 120.0;
+    c->beam[2] = 500.0;
+    c->coll_padding = 2.0;
 
     for (int i = 0; i < CELL_NSIG; i++) {
         cell_sig_t *sg = (cell_sig_t *)(void *)((char *)c + cell_sigdefs[i].off);
@@ -460,11 +493,15 @@ static int get_bends(ld_t *a, int v)
     return bad;
 }
 
-/* obstacles -> [ {"name": s, "box": {"size": [3], "pose": [6]}} ... ] */
+/* obstacles -> [ {"name": s, "box": {"size": [3], "pose": [6]}
+ *                 | "cylinder" | "capsule": {"radius": r, "length": l, "pose": [6]},
+ *                 ["moves": "ram" | "fixed"]} ... ] */
 static int get_obstacles(ld_t *a, int v)
 {
-    static const char *const known[] = {"name", "box", NULL};
+    static const char *const known[] = {"name", "box", "cylinder", "capsule", "moves", NULL};
     static const char *const kbox[] = {"size", "pose", NULL};
+    static const char *const kcyl[] = {"radius", "length", "pose", NULL};
+    static const char *const shapes[3] = {"box", "cylinder", "capsule"};
     int n = list_head(a, v, "obstacles", CELL_MAX_OBSTACLES), bad = 0;
     if (n < 0)
         return -1;
@@ -478,28 +515,71 @@ static int get_obstacles(ld_t *a, int v)
             bad = -1;
             continue;
         }
-        int vn = need(a, e, "name", w), vb = need(a, e, "box", w);
-        if (vn < 0 || vb < 0) {
+        int vn = need(a, e, "name", w), vb = -1, ns = 0;
+        memset(&o, 0, sizeof o);
+        for (int sh = 0; sh < 3; sh++) {
+            int t = json_find(a->doc, e, shapes[sh], NULL);
+            if (t >= 0) {
+                vb = t;
+                o.shape = sh;
+                ns++;
+            }
+        }
+        if (ns != 1) {
+            json_error(a->doc, a->d, e, "%s: give one of \"box\", \"cylinder\", \"capsule\"%s", w,
+                       ns ? " (not several)" : "");
             bad = -1;
             continue;
+        }
+        if (vn < 0) {
+            bad = -1;
+            continue;
+        }
+        int vm = json_find(a->doc, e, "moves", NULL);
+        if (vm >= 0) {
+            char mv[16];
+            snprintf(w, sizeof w, "obstacles[%d].moves", k);
+            if (json_get_str(a->doc, vm, w, mv, sizeof mv, a->d)) {
+                bad = -1;
+                continue;
+            }
+            if (strcmp(mv, "ram") != 0 && strcmp(mv, "fixed") != 0) {
+                json_error(a->doc, a->d, vm, "%s: expected \"ram\" or \"fixed\", got \"%s\"", w,
+                           mv);
+                bad = -1;
+                continue;
+            }
+            o.moves_ram = strcmp(mv, "ram") == 0;
         }
         snprintf(w, sizeof w, "obstacles[%d].name", k);
         int r = json_get_str(a->doc, vn, w, o.name, sizeof o.name, a->d);
         if (r == 0 && !o.name[0])
             r = json_error(a->doc, a->d, vn, "%s: empty name", w);
-        snprintf(w, sizeof w, "obstacles[%d].box", k);
-        if (elem_obj(a, vb, w, kbox)) {
+        snprintf(w, sizeof w, "obstacles[%d].%s", k, shapes[o.shape]);
+        if (elem_obj(a, vb, w, o.shape == CELL_OBST_BOX ? kbox : kcyl)) {
             bad = -1;
             continue;
         }
-        int vs = need(a, vb, "size", w), vp = need(a, vb, "pose", w);
-        if (vs < 0 || vp < 0) {
+        int vs = need(a, vb, o.shape == CELL_OBST_BOX ? "size" : "radius", w);
+        int vl = o.shape == CELL_OBST_BOX ? 0 : need(a, vb, "length", w);
+        int vp = need(a, vb, "pose", w);
+        if (vs < 0 || vp < 0 || vl < 0) {
             bad = -1;
             continue;
         }
-        snprintf(w, sizeof w, "obstacles[%d].box.size", k);
-        r |= json_get_nums(a->doc, vs, w, o.size, 3, a->d);
-        snprintf(w, sizeof w, "obstacles[%d].box.pose", k);
+        if (o.shape == CELL_OBST_BOX) {
+            snprintf(w, sizeof w, "obstacles[%d].box.size", k);
+            r |= json_get_nums(a->doc, vs, w, o.size, 3, a->d);
+        } else {
+            double rad = 0, len = 0;
+            snprintf(w, sizeof w, "obstacles[%d].%s.radius", k, shapes[o.shape]);
+            r |= json_get_num(a->doc, vs, w, &rad, a->d);
+            snprintf(w, sizeof w, "obstacles[%d].%s.length", k, shapes[o.shape]);
+            r |= json_get_num(a->doc, vl, w, &len, a->d);
+            o.size[0] = o.size[1] = 2 * rad;
+            o.size[2] = len;
+        }
+        snprintf(w, sizeof w, "obstacles[%d].%s.pose", k, shapes[o.shape]);
         r |= json_get_nums(a->doc, vp, w, o.pose, 6, a->d);
         if (r) {
             bad = -1;
@@ -982,14 +1062,22 @@ static void check_obstacles(val_t *v, const cell_t *c)
         const lc_t *lk = key_loc(v, "obstacles");
         for (int k = 0; k < 3; k++)
             if (!(o->size[k] > 0.0)) {
-                verr_at(v, lc && el(v, &lc[2]) ? &lc[2] : lk,
-                        "obstacles[%d].box.size: edge %g must be > 0", i, o->size[k]);
+                if (o->shape == CELL_OBST_BOX)
+                    verr_at(v, lc && el(v, &lc[2]) ? &lc[2] : lk,
+                            "obstacles[%d].box.size: edge %g must be > 0", i, o->size[k]);
+                else
+                    verr_at(v, lc && el(v, &lc[2]) ? &lc[2] : lk,
+                            "obstacles[%d].%s: %s %g must be > 0", i,
+                            o->shape == CELL_OBST_CYLINDER ? "cylinder" : "capsule",
+                            k < 2 ? "radius" : "length", k < 2 ? o->size[k] / 2 : o->size[k]);
                 break;
             }
         for (int k = 0; k < 3; k++)
             if (fabs(o->pose[k]) > FRAMES_LEN_MAX || fabs(o->size[k]) > FRAMES_LEN_MAX) {
                 verr_at(v, lc && el(v, &lc[3]) ? &lc[3] : lk,
-                        "obstacles[%d].box: a length is out of range (|v| <= 1e7 mm)", i);
+                        "obstacles[%d].%s: a length is out of range (|v| <= 1e7 mm)", i,
+                        o->shape == CELL_OBST_BOX ? "box" : o->shape == CELL_OBST_CYLINDER ? "cylinder"
+                                                                                      : "capsule");
                 break;
             }
         for (int k = 0; k < i; k++)
@@ -999,6 +1087,46 @@ static void check_obstacles(val_t *v, const cell_t *c)
                 break;
             }
     }
+}
+
+/* Collision bodies: tool and beam sizes, padding, the gripper body. */
+static void check_bodies(val_t *v, const cell_t *c)
+{
+    static const char *const tn[4][2] = {
+        {"press.punch.height", "press.punch.width"}, {"press.holder.height", "press.holder.width"},
+        {"press.die.height", "press.die.width"},
+        {"press.lower_tool.height", "press.lower_tool.width"},
+    };
+    const cell_tool_body_t *tb[4] = {&c->punch, &c->holder, &c->die_body, &c->lower_tool};
+    for (int i = 0; i < 4; i++) {
+        positive(v, tn[i][0], tb[i]->height);
+        positive(v, tn[i][1], tb[i]->width);
+        if (tb[i]->height > FRAMES_LEN_MAX || tb[i]->width > FRAMES_LEN_MAX)
+            verr(v, tn[i][0], "a size is out of range (<= 1e7 mm)");
+    }
+    nonneg(v, "press.beam.length", c->beam[0]);
+    positive(v, "press.beam.depth", c->beam[1]);
+    positive(v, "press.beam.height", c->beam[2]);
+    if (!(c->coll_padding >= 0.0 && c->coll_padding <= 100.0))
+        verr(v, "collision.padding", "%g is outside [0, 100] mm", c->coll_padding);
+    const lc_t *lb = key_loc(v, "gripper.body.box"), *lcy = key_loc(v, "gripper.body.cylinder");
+    int box = c->grip_box[2] != 0.0 || (lb && lb == &c->loc[key_index("gripper.body.box")]);
+    int cyl = c->grip_cyl[1] != 0.0 ||
+              (lcy && lcy == &c->loc[key_index("gripper.body.cylinder")]);
+    for (int k = 0; box && k < 3; k++)
+        if (!(c->grip_box[k] > 0.0 && c->grip_box[k] <= FRAMES_LEN_MAX)) {
+            verr(v, "gripper.body.box", "size %d must be in (0, 1e7] mm (got %g)", k + 1,
+                 c->grip_box[k]);
+            break;
+        }
+    for (int k = 0; cyl && k < 2; k++)
+        if (!(c->grip_cyl[k] > 0.0 && c->grip_cyl[k] <= FRAMES_LEN_MAX)) {
+            verr(v, "gripper.body.cylinder", "%s must be in (0, 1e7] mm (got %g)",
+                 k ? "length" : "radius", c->grip_cyl[k]);
+            break;
+        }
+    if (box && cyl)
+        verr(v, "gripper.body", "give either \"box\" or \"cylinder\", not both");
 }
 
 /* The rules of doc/cell-file.md: single-key rules always, the rules
@@ -1012,6 +1140,7 @@ static int validate(const cell_t *c, int cross, const char *file, diag_t *d)
     check_part(&v, c);
     check_process(&v, c);
     check_obstacles(&v, c);
+    check_bodies(&v, c);
     return v.errs ? -1 : 0;
 }
 
@@ -1119,9 +1248,14 @@ static int cw_value(cw_t *w, const cell_t *c, const ckey_t *k, int depth)
         return 0;
     case K_VEC: {
         const double *v = (const double *)(const void *)field;
-        for (int i = 0; i < k->n; i++)
+        int zero = 1;
+        for (int i = 0; i < k->n; i++) {
             if (isnan(v[i]))
                 return 1;
+            zero &= v[i] == 0.0;
+        }
+        if (zero && !strncmp(k->path, "gripper.body.", 13))
+            return 1;               /* a gripper body shape not given */
         cw_nums(w, v, k->n);
         return 0;
     }
@@ -1175,12 +1309,21 @@ static int cw_value(cw_t *w, const cell_t *c, const ckey_t *k, int depth)
         cw(w, "[");
         for (int i = 0; i < c->nobstacles; i++) {
             cw(w, "%s\n%*s{\"name\": ", i ? "," : "", (depth + 1) * 2, "");
-            cw_str(w, c->obstacles[i].name);
-            cw(w, ", \"box\": {\"size\": ");
-            cw_nums(w, c->obstacles[i].size, 3);
+            const cell_obstacle_t *o = &c->obstacles[i];
+            static const char *const shapes[3] = {"box", "cylinder", "capsule"};
+            cw_str(w, o->name);
+            if (o->shape == CELL_OBST_BOX) {
+                cw(w, ", \"box\": {\"size\": ");
+                cw_nums(w, o->size, 3);
+            } else {
+                cw(w, ", \"%s\": {\"radius\": ", shapes[o->shape % 3]);
+                cw_num(w, o->size[0] / 2.0);
+                cw(w, ", \"length\": ");
+                cw_num(w, o->size[2]);
+            }
             cw(w, ", \"pose\": ");
-            cw_nums(w, c->obstacles[i].pose, 6);
-            cw(w, "}}");
+            cw_nums(w, o->pose, 6);
+            cw(w, "}%s}", o->moves_ram ? ", \"moves\": \"ram\"" : "");
         }
         cw(w, "]");
         return 0;

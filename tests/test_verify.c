@@ -117,6 +117,7 @@ static int verify_edited(const fx_t *x, diag_t *d, const char *from, const char 
     }
     emu_verify_opts_t vo;
     emu_verify_opts_default(&vo);
+    vo.collisions = EMU_VERIFY_COLL_OFF;        /* the cell has no press bodies to speak of */
     emu_verify_t v;
     int r = emu_verify_run(&v, &cell, "VERIFY.JBI", job, len, &vo, d);
     emu_verify_src_t src = { "t.json", map.pvar, JBI_MAX_POS, map.step, GEN_MAX_STEPS + 1 };
