@@ -134,6 +134,26 @@ def children(obj):
     return subs
 
 
+def top_level(doc):
+    """The objects at the top of the tree (in no group, part or body), in
+    document order. A hidden one that links point to is a model kept for
+    its links (a tool model at the origin): only its links are
+    occurrences."""
+    out = []
+    for o in doc.Objects:
+        try:
+            if o.getParentGroup() is not None or o.getParentGeoFeatureGroup() is not None:
+                continue
+        except Exception:
+            continue
+        if o.TypeId == "App::Origin" or any(p.TypeId == "App::Origin" for p in o.InList):
+            continue
+        if not o.Visibility and any(p.isDerivedFrom("App::Link") for p in o.InList):
+            continue
+        out.append(o)
+    return out
+
+
 def occurrences(doc):
     """Every object reachable from the document's roots, once per path:
     (object, path of labels, subname, root, global matrix as 16 floats)."""
@@ -154,7 +174,7 @@ def occurrences(doc):
             out.append((ch, lab, s2, root, list(m.A)))
             visit(root, s2, ch, lab, depth + 1)
 
-    for root in doc.RootObjects:
+    for root in top_level(doc):
         r = root.getSubObject("", retType=1, matrix=App.Matrix())
         m = list(r[1].A) if r else [1.0, 0, 0, 0, 0, 1.0, 0, 0, 0, 0, 1.0, 0, 0, 0, 0, 1.0]
         out.append((root, [root.Label], "", root, m))

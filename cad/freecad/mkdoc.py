@@ -1,7 +1,7 @@
 # mkdoc.py - build a FreeCAD document of a cell from its cadolp-frames/1
 # export (doc/cad.md), the way a designer would draw it:
 #
-#   cell (App::Part)
+#   bending_cell (App::Part)
 #     robot (App::Part at robot_base)  robot_base (LCS), a column for the robot
 #     press (App::Part at press_brake) press_brake (LCS)
 #     ladder (App::Part)               the real and the virtual bending lines,
@@ -14,6 +14,7 @@
 #                                      the export gives a work point, else an
 #                                      LCS with a link to gripper_tip (origin
 #                                      at the tip) bound to it by expression
+#   cell.json (text object)            the export's cell (doc/cell-file.md)
 #
 # Run through cad/freecad/mkdoc FRAMES.json OUT.FCStd [OUT.svg]; freecadcmd
 # passes no arguments, so they come in CADOLP_FRAMES, CADOLP_OUT, CADOLP_SVG.
@@ -103,7 +104,7 @@ def build(frames_path, out):
     tip = tool_model(doc, "gripper_tip", -tool_len, tool_len)
     del wpt
 
-    cell = add(doc, None, "App::Part", "Cell", "cell")
+    cell = add(doc, None, "App::Part", "Cell", "bending_cell")
     roles = {}
     if cellj:
         for sect, key in (("robot", "base"), ("press", "frame"), ("stack", "pose"),
@@ -140,6 +141,8 @@ def build(frames_path, out):
             add(doc, supports, "PartDesign::CoordinateSystem", "Frame", n, pl)
 
     if cellj:
+        txt = add(doc, None, "App::TextDocument", "CellText", "cell.json")
+        txt.Text = json.dumps(cellj, indent=2) + "\n"
         draw_ladder(doc, cell, cellj, pose)
         obst = add(doc, cell, "App::Part", "Obstacles", "obstacles")
         for ob in cellj.get("obstacles", []):
@@ -153,6 +156,8 @@ def build(frames_path, out):
                     centre.multiply(App.Placement(V(-sx / 2, -sy / 2, -sz / 2), App.Rotation())))
             b.Length, b.Width, b.Height = sx, sy, sz
     doc.recompute()
+    if os.path.exists(out):
+        os.remove(out)           # else FreeCAD keeps the old one as OUT.FCStd1
     doc.saveAs(out)
     return doc
 
