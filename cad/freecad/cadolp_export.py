@@ -232,7 +232,7 @@ def renamed_duplicate(label, wanted):
     a second 'step_1' 'step_002', a second 'robot_base' 'robot_base001'.
     Why the label looks like such a rename, or None."""
     n = norm(label)
-    m = re.match(r"^(step_\d+[a-z])\d{3}$", n)
+    m = re.match(r"^(step_\d+[a-z])\d{3}$", label, re.I)
     if m:
         return "FreeCAD's rename of a second '%s' (labels are unique in a document): " \
                "duplicated step name" % m.group(1)
@@ -240,8 +240,8 @@ def renamed_duplicate(label, wanted):
         return "a step number with a leading zero, FreeCAD's rename of a copied step " \
                "(a second 'step_1' becomes 'step_002'): duplicated step name, or " \
                "write the number without the zero"
-    m = re.match(r"^(.+?)\d{3}$", n)
-    if m and m.group(1) in wanted:
+    m = re.match(r"^(.+?)\d{3}$", label)
+    if m and norm(m.group(1)) in wanted:
         return "FreeCAD's rename of a second '%s' (labels are unique in a document): " \
                "duplicated frame name" % m.group(1)
     return None
