@@ -89,6 +89,38 @@ EOF
 ok "the macro writes cell.frames.json beside the document, the export of the command" \
     cmp "$T/alone/cell.frames.json" "$T/paper.json"
 
+# moving and turning the whole assembly in FreeCAD: every pose is relative
+# to robot_base, so the job is the golden one but for the 'CELL fingerprint
+mkdir -p "$T/moved"
+cp samples/paper/cell.FCStd "$T/moved/"
+cat > "$T/move.py" <<EOF
+import FreeCAD
+d = FreeCAD.openDocument("$T/moved/cell.FCStd")
+c = [o for o in d.Objects if o.Label == "bending_cell"][0]
+c.Placement = FreeCAD.Placement(FreeCAD.Vector(500, -200, 40), FreeCAD.Rotation(30, 0, 0))
+d.recompute()
+d.save()
+EOF
+"$FC" "$T/move.py" > /dev/null 2>&1
+"$X" "$T/moved/cell.FCStd" > "$T/moved.json" 2>/dev/null
+t_check "moved assembly: robot_base moved with it" \
+    "$(! grep -q '"name": "robot_base:1", "matrix": \[0, 1, 0, 0, -1, 0, 0, 1150,' "$T/moved.json"; echo $?)"
+"$GEN" --date "$DATE" "$T/moved.json" 2>/dev/null | grep -v "^'CELL " > "$T/moved.jbi"
+grep -v "^'CELL " tests/expected/paper.jbi > "$T/golden.jbi"
+ok "moved assembly: the golden job but for 'CELL" cmp "$T/moved.jbi" "$T/golden.jbi"
+ok "moved assembly: a job was written" grep -q '^//NAME PAPERJOB' "$T/moved.jbi"
+
+# the minimal sample as a document: the same path to its golden job
+mkdir -p "$T/min"
+cad/freecad/mkdoc samples/minimal/frames.json "$T/min/cell.FCStd" 2>/dev/null
+"$X" "$T/min/cell.FCStd" > "$T/min.json" 2>/dev/null
+python3 tests/cad_compare.py "$T/min.json" samples/minimal/frames.json \
+    ladder_model,gripper_model > "$T/min.cmp"
+ok "minimal document: all 9 frames = samples/minimal/frames.json" \
+    grep -qx "compared 9 frames, 0 differences" "$T/min.cmp"
+"$GEN" --date "$DATE" "$T/min.json" > "$T/min.jbi" 2>/dev/null
+ok "minimal document: cadolp gives tests/expected/minimal.jbi" cmp "$T/min.jbi" tests/expected/minimal.jbi
+
 # ------------------------------------------- nested containers, links, suffixes
 
 mkcad nested "$T/n"
