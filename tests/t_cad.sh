@@ -155,6 +155,19 @@ has "step_1 drawn twice: message" \
 has "a step placed by two links: message" \
     "dup.FCStd: error: step_3A:2 (bend_3_copy2/step_3A): duplicate step, already defined by step_3A:1 (bend_3_copy1/step_3A)"
 
+# a placement bound to an object that is gone: no stale placement written
+mkdir -p "$T/b"
+cat > "$T/break.py" <<EOF
+import FreeCAD
+d = FreeCAD.openDocument("$(pwd)/samples/paper/cell.FCStd")
+[o for o in d.Objects if o.Label == "step_2B"][0].setExpression("Placement", "nosuch.Placement")
+d.saveAs("$T/b/broken.FCStd")
+EOF
+"$FC" "$T/break.py" > /dev/null 2>&1
+refused "a placement that does not recompute" "$T/b/broken.FCStd"
+has "does not recompute: message" \
+    "broken.FCStd: error: bending_cell/targets/step_2B: 'step_2B' does not recompute (Touched, Invalid): its placement may be stale"
+
 refused "no such document" "$T/none.FCStd"
 has "no such document: message" "$T/none.FCStd: error: no such document"
 printf 'not a zip\n' > "$T/junk.FCStd"

@@ -156,11 +156,12 @@ def top_level(doc):
 
 def occurrences(doc):
     """Every object reachable from the document's roots, once per path:
-    (object, path of labels, subname, root, global matrix as 16 floats)."""
+    (object, path of labels, subname, root, global matrix as 16 floats,
+    the objects along the path)."""
     import FreeCAD as App
     out = []
 
-    def visit(root, sub, obj, labels, depth):
+    def visit(root, sub, obj, labels, objs, depth):
         if depth > DEPTH_MAX:
             raise ExportError(["%s: error: %s: containers nested deeper than %d levels"
                                % (doc_name(doc), "/".join(labels), DEPTH_MAX)])
@@ -171,14 +172,15 @@ def occurrences(doc):
                 continue
             ch, m = r
             lab = labels + [ch.Label]
-            out.append((ch, lab, s2, root, list(m.A)))
-            visit(root, s2, ch, lab, depth + 1)
+            path = objs + [ch]
+            out.append((ch, lab, s2, root, list(m.A), path))
+            visit(root, s2, ch, lab, path, depth + 1)
 
     for root in top_level(doc):
         r = root.getSubObject("", retType=1, matrix=App.Matrix())
         m = list(r[1].A) if r else [1.0, 0, 0, 0, 0, 1.0, 0, 0, 0, 0, 1.0, 0, 0, 0, 0, 1.0]
-        out.append((root, [root.Label], "", root, m))
-        visit(root, "", root, [root.Label], 1)
+        out.append((root, [root.Label], "", root, m, [root]))
+        visit(root, "", root, [root.Label], [root], 1)
     return out
 
 
@@ -270,7 +272,7 @@ def export_document(doc, cell_path=None):
     errs = []
     frames = []
     count = {}
-    for obj, labels, sub, root, m in occ:
+    for obj, labels, sub, root, m, objs in occ:
         label = obj.Label
         n = norm(label)
         where = "/".join(labels)
@@ -282,9 +284,10 @@ def export_document(doc, cell_path=None):
             continue
         count[n] = count.get(n, 0) + 1
         name = "%s:%d" % (label, count[n])
-        if "Invalid" in obj.State or "Error" in obj.State:
-            errs.append("%s: error: %s: the object does not recompute (%s)"
-                        % (dn, where, ", ".join(obj.State)))
+        broken = [o for o in objs if "Invalid" in o.State or "Error" in o.State]
+        if broken:
+            errs.append("%s: error: %s: '%s' does not recompute (%s): its placement "
+                        "may be stale" % (dn, where, broken[0].Label, ", ".join(broken[0].State)))
             continue
         if len(name.encode("utf-8")) > NAME_MAX:
             errs.append("%s: error: %s: name '%s' is too long (at most %d bytes)"

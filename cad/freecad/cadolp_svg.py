@@ -25,7 +25,7 @@ def category(labels):
 def shapes(doc):
     """(category, label, shape in A) of every shape, once per occurrence."""
     out = []
-    for obj, labels, sub, root, m in ce.occurrences(doc):
+    for obj, labels, sub, root, m, _ in ce.occurrences(doc):
         if not sub or obj.TypeId in ce.LCS_TYPES or not obj.isDerivedFrom("Part::Feature"):
             continue
         try:
