@@ -265,7 +265,7 @@ def fmt_num(v):
 def export_document(doc, cell_path=None):
     """The export's text for a loaded document; raises ExportError."""
     dn = doc_name(doc)
-    cell, cell_src = find_cell(doc, cell_path)
+    cell = find_cell(doc, cell_path)[0]
     wanted = wanted_names(cell)
     doc.recompute()
     occ = occurrences(doc)
@@ -283,7 +283,8 @@ def export_document(doc, cell_path=None):
         if not (n in wanted or n.startswith("step_")):
             continue
         count[n] = count.get(n, 0) + 1
-        name = "%s:%d" % (label, count[n])
+        # Inventor-style occurrence suffix, unless the label has one
+        name = label if re.search(r":\d+$", label) else "%s:%d" % (label, count[n])
         broken = [o for o in objs if "Invalid" in o.State or "Error" in o.State]
         if broken:
             errs.append("%s: error: %s: '%s' does not recompute (%s): its placement "
