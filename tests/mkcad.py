@@ -6,6 +6,7 @@
 #           App::Link to a tool model with a work point, a PartDesign::Body,
 #           a folder, a placement bound by expression (Assembly4 style), a
 #           hidden fixture model linked twice (occurrence suffixes :1, :2),
+#           a link array of two elements,
 #           asymmetric rotations. The expected global placements are
 #           composed here from the placements set, independently of
 #           FreeCAD's own path resolution.
@@ -125,11 +126,25 @@ def nested(doc):
         fl = add(doc, None, "App::Link", "fixture_%d" % k, m)
         fl.LinkedObject = fix
         exp["table_mark:%d" % k] = (mul(m, mark), None)
+    # a rack placed twice by one link array (its elements are not at the top)
+    rack = add(doc, None, "App::Part", "rack", pose(0, 0, -700))
+    rack.Visibility = False
+    pm = pose(0, 0, 640, 0, 0, 180)
+    add(doc, rack, "PartDesign::CoordinateSystem", "pallet_mark", pm)
+    arr = add(doc, None, "App::Link", "racks")
+    arr.LinkedObject = rack
+    arr.ElementCount = 2
+    doc.recompute()
+    for k, e in enumerate(arr.ElementList):
+        m = pose(1200, 300 + 500 * k, 0, 90 * k, 0, 0)
+        e.Placement = fc(m)
+        exp["pallet_mark:%d" % (k + 1)] = (mul(m, pm), None)
     return exp
 
 
 NESTED_CELL = {"robot": {"base": "robot_base"}, "press": {"frame": "press_brake"},
-               "stack": {"pose": "table_mark", "count": 5}}
+               "stack": {"pose": "table_mark", "count": 5},
+               "pallet": {"pose": "pallet_mark"}}
 
 
 def mirror(doc):

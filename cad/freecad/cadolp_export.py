@@ -139,12 +139,23 @@ def top_level(doc):
     document order. A hidden one that links point to is a model kept for
     its links (a tool model at the origin): only its links are
     occurrences."""
+    claimed = set()         # shown under another object (link array elements too)
+    for p in doc.Objects:
+        for c in children(p):
+            try:
+                r = p.getSubObject(c, retType=1)
+            except Exception:
+                r = None
+            if r is not None and r.Name != p.Name:
+                claimed.add(r.Name)
     out = []
     for o in doc.Objects:
         try:
             if o.getParentGroup() is not None or o.getParentGeoFeatureGroup() is not None:
                 continue
         except Exception:
+            continue
+        if o.Name in claimed:
             continue
         if o.TypeId == "App::Origin" or any(p.TypeId == "App::Origin" for p in o.InList):
             continue
