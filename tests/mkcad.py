@@ -6,7 +6,7 @@
 #           App::Link to a tool model with a work point, a PartDesign::Body,
 #           a folder, a placement bound by expression (Assembly4 style), a
 #           hidden fixture model linked twice (occurrence suffixes :1, :2),
-#           a link array of two elements,
+#           a link array of two elements, an LCS attached to another,
 #           asymmetric rotations. The expected global placements are
 #           composed here from the placements set, independently of
 #           FreeCAD's own path resolution.
@@ -99,6 +99,13 @@ def nested(doc):
     g = mul(mul(line_m, st_m), anchor_m)
     wp = mul(g, pose(0, 0, 150))
     exp["step_2B:1"] = (g, [wp[0][3], wp[1][3], wp[2][3]])
+    # Assembly4 style too: an LCS attached to another one with an offset
+    off = pose(25, -35, 60, 40, -30, 20)
+    att = add(doc, st, "PartDesign::CoordinateSystem", "regrasp_mark")
+    att.Support = [(anchor, "")]
+    att.MapMode = "ObjectXY"
+    att.AttachmentOffset = fc(off)
+    exp["regrasp_mark:1"] = (mul(g, off), None)
     # a body in the first container, an LCS in it
     body_m = pose(0, 500, 0, -90, 0, 0)
     body = add(doc, line, "PartDesign::Body", "robot_body", body_m)
@@ -144,7 +151,7 @@ def nested(doc):
 
 NESTED_CELL = {"robot": {"base": "robot_base"}, "press": {"frame": "press_brake"},
                "stack": {"pose": "table_mark", "count": 5},
-               "pallet": {"pose": "pallet_mark"}}
+               "pallet": {"pose": "pallet_mark"}, "regrasp": {"pose": "regrasp_mark"}}
 
 
 def mirror(doc):

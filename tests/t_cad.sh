@@ -129,7 +129,7 @@ t_check "nested: exit 0 (got $rc)" "$rc"
 [ "$rc" -ne 0 ] && head -3 "$T/n/err" >&2
 python3 tests/cad_compare.py "$T/n/out.json" "$T/n/nested.expect.json" > "$T/n/cmp"; rc=$?
 t_check "nested: every global placement as composed along its path (exit $rc)" "$rc"
-ok "nested: 10 frames compared" grep -qx "compared 10 frames, 0 differences" "$T/n/cmp"
+ok "nested: 11 frames compared" grep -qx "compared 11 frames, 0 differences" "$T/n/cmp"
 [ "$rc" -ne 0 ] && head -5 "$T/n/cmp" >&2
 ok "nested: the fixture placed twice gives table_mark:1 and table_mark:2" \
     grep -q '"name": "table_mark:2"' "$T/n/out.json"
