@@ -89,15 +89,17 @@ EOF
 ok "the macro writes cell.frames.json beside the document, the export of the command" \
     cmp "$T/alone/cell.frames.json" "$T/paper.json"
 
-# moving and turning the whole assembly in FreeCAD: every pose is relative
-# to robot_base, so the job is the golden one but for the 'CELL fingerprint
+# moving and turning the whole assembly in FreeCAD about z: every pose is
+# relative to robot_base, so the job is the golden one but for the 'CELL
+# fingerprint (a move in z would need the cell's pbh, the assembly z of the
+# die top, moved with it)
 mkdir -p "$T/moved"
 cp samples/paper/cell.FCStd "$T/moved/"
 cat > "$T/move.py" <<EOF
 import FreeCAD
 d = FreeCAD.openDocument("$T/moved/cell.FCStd")
 c = [o for o in d.Objects if o.Label == "bending_cell"][0]
-c.Placement = FreeCAD.Placement(FreeCAD.Vector(500, -200, 40), FreeCAD.Rotation(30, 0, 0))
+c.Placement = FreeCAD.Placement(FreeCAD.Vector(500, -200, 0), FreeCAD.Rotation(30, 0, 0))
 d.recompute()
 d.save()
 EOF
