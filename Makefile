@@ -68,6 +68,18 @@ $(BUILD)/nx100emu: $(BUILD)/emu/main_emu.o $(LIBEMU) $(LIBCAD)
 	$(Q)$(CC) $(LDFLAGS) -o $@ $^ $(LDLIBS)
 $(BUILD)/pressbrake: $(BUILD)/emu/main_press.o $(LIBEMU) $(LIBCAD)
 	$(Q)$(CC) $(LDFLAGS) -o $@ $^ $(LDLIBS)
+# nx100emu --html: the page template and three.js (Debian libjs-three, r111)
+# as C byte arrays.
+THREE_DIR     ?= /usr/share/javascript/three
+THREE_JS      := $(THREE_DIR)/three.min.js $(THREE_DIR)/examples/js/controls/OrbitControls.js
+THREE_LICENSE ?= /usr/share/doc/libjs-three/copyright
+$(BUILD)/gen/replay_page.h: emu/replay.html.in scripts/cbytes.sh $(THREE_JS) $(THREE_LICENSE)
+	@mkdir -p $(dir $@)
+	$(Q)sh scripts/cbytes.sh $@ emu/replay.html.in $(THREE_LICENSE) $(THREE_JS)
+$(BUILD)/emu/emu_html.o: $(BUILD)/gen/replay_page.h
+$(THREE_JS) $(THREE_LICENSE):
+	@echo "missing $@: install libjs-three (sh scripts/deps.sh)"; exit 1
+
 # A fuzz target linked with the replay driver instead of libFuzzer.
 $(BUILD)/tests/replay_%: $(BUILD)/tests/fuzz_%.o $(BUILD)/tests/fuzz_replay.o $(LIBEMU) $(LIBCAD)
 	$(Q)$(CC) $(LDFLAGS) -o $@ $^ $(LDLIBS)
@@ -107,10 +119,10 @@ lint:
 	  $(CC) $(filter-out -MMD -MP,$(CPPFLAGS)) $(CFLAGS) -fsyntax-only $(BUILD)/lint/h.c || { echo "lint: $$h"; exit 1; }; \
 	done; echo "lint: headers ok"
 
-fuzz:
+fuzz: $(BUILD)/gen/replay_page.h
 	@mkdir -p $(BUILD)/fuzz
 	$(Q)for f in $(filter-out tests/fuzz_replay.c,$(FUZZ_SRC)); do n=$$(basename $$f .c); \
-	  clang -std=c11 -g -O1 -fsanitize=fuzzer,address,undefined -D_POSIX_C_SOURCE=200809L -Iinclude -Iemu \
+	  clang -std=c11 -g -O1 -fsanitize=fuzzer,address,undefined -D_POSIX_C_SOURCE=200809L -Iinclude -Iemu -I$(BUILD)/gen \
 	    $$f $(LIB_SRC) $(EMU_SRC) -lm -o $(BUILD)/fuzz/$$n || exit 1; done
 
 clean:

@@ -574,6 +574,74 @@ static void run_check(emu_cell_t *c)
     }
 }
 
+/* The station over which bend k (0-based) of the part lies, or -1. */
+static int bend_station(const emu_cell_t *c, int k)
+{
+    const cell_t *cl = c->cell;
+    xform_t die, inv;
+    emu_die_frame(cl, &die);
+    inv = vm_xf_inv(&die);
+    vec3_t p = vm_xf_apply(&inv, emu_part_point(&c->part, vm_v3(c->part.bend_x[k], 0.0, 0.0)));
+    for (int s = 0; s < cl->nstations; s++)
+        if (p.x >= cl->stations[s].x[0] && p.x <= cl->stations[s].x[1])
+            return s;
+    return -1;
+}
+
+/* What the models did in the tick that began at t0 (part state ps0, press
+ * state pr0, forming flag forming0 before it), for the step names and the
+ * press strokes of the report. */
+static void note_step(emu_cell_t *c, emu_part_state_t ps0, emu_press_state_t pr0, int forming0,
+                      double t0)
+{
+    if (c->nsteps == 0)
+        return;
+    emu_step_t *s = &c->steps[c->nsteps - 1];
+    if (c->has_part) {
+        emu_part_state_t ps = c->part.state;
+        if (ps0 == EMU_PART_STACK && ps == EMU_PART_GRIPPER)
+            s->picks++;
+        if (ps0 != EMU_PART_REGRASP && ps == EMU_PART_REGRASP)
+            s->regrasps++;
+        if (ps0 != EMU_PART_PALLET && ps == EMU_PART_PALLET)
+            s->places++;
+        if (!forming0 && c->part.forming) {
+            int k = c->part.form_bend, st = bend_station(c, k);
+            if (s->nbends < EMU_STEP_BENDS) {
+                s->bend[s->nbends] = k + 1;
+                s->station[s->nbends] = st;
+                s->nbends++;
+            }
+            if (c->stroke_open) {
+                c->strokes[c->nstrokes - 1].bend = k + 1;
+                c->strokes[c->nstrokes - 1].station = st;
+            }
+        }
+    }
+    if (!c->has_press)
+        return;
+    if (pr0 == EMU_PRESS_UDP && c->press.state != EMU_PRESS_UDP) {
+        if (c->nstrokes >= EMU_MAX_STROKES) {
+            c->strokes_dropped++;               /* [capacity]: counted, not kept */
+        } else {
+            emu_stroke_t *k = &c->strokes[c->nstrokes++];
+            k->part = c->part_no;
+            k->step = c->nsteps - 1;
+            k->bend = 0;
+            k->station = -1;
+            k->t_down = t0;
+            k->t_up = -1.0;
+            k->idle_before = c->press_idle;
+            k->robot_wait = 0.0;
+            c->stroke_open = 1;
+        }
+        c->press_idle = 0.0;
+    } else if (pr0 != EMU_PRESS_UDP && c->press.state == EMU_PRESS_UDP && c->stroke_open) {
+        c->strokes[c->nstrokes - 1].t_up = c->t;
+        c->stroke_open = 0;
+    }
+}
+
 /* Advance the gripper/part and press models over [t0, t0 + dt] and the
  * clock by n ticks; shared by the single and the bulk tick. */
 static void advance_models(emu_cell_t *c, long n)
@@ -586,8 +654,18 @@ static void advance_models(emu_cell_t *c, long n)
     /* breakdown: the tick is charged to what the robot is doing now */
     if (c->nsteps == 0)
         open_step(c, "start", 0);
-    if (c->nsteps > 0 && !c->ended && !c->alarmed)   /* not after END or an alarm */
-        c->steps[c->nsteps - 1].tb[category(c)] += dt;
+    int cat = category(c), counting = c->nsteps > 0 && !c->ended && !c->alarmed;
+    if (counting)                               /* not after END or an alarm */
+        c->steps[c->nsteps - 1].tb[cat] += dt;
+    emu_part_state_t ps0 = c->part.state;
+    emu_press_state_t pr0 = c->press.state;
+    int forming0 = c->part.forming;
+    if (counting && c->has_press && pr0 == EMU_PRESS_UDP && t0 >= c->press.t_gauge_done) {
+        c->press_idle += dt;
+        c->steps[c->nsteps - 1].press_idle += dt;
+    }
+    if (counting && c->stroke_open && (cat == EMU_TB_WAIT_PRESS || cat == EMU_TB_PRESS))
+        c->strokes[c->nstrokes - 1].robot_wait += dt;
 
     c->tick += n;                               /* faults of this tick carry its end time */
     c->t = (double)c->tick * c->opt.period;
@@ -600,6 +678,7 @@ static void advance_models(emu_cell_t *c, long n)
     if (c->has_press && emu_press_tick(&c->press, &cmd, c->has_part ? &c->part : NULL, t0, dt, &f) != 0)
         model_fault(c, &f);
     update_inputs(c, t0, c->t, 1);
+    note_step(c, ps0, pr0, forming0, t0);
     record_path(c, &w, 0);
     if (c->trace)
         c->trace(c->trace_ctx, c);

@@ -37,6 +37,9 @@
 #define EMU_CHECK_STEP   5.0      /* mm: the per-tick check hook sees the
                                      robot move at most this far per call */
 #define EMU_NSIG         12       /* signals of the IO map */
+#define EMU_MAX_STROKES  4096     /* press strokes kept for the report (later ones
+                                     are counted in emu_cell.strokes_dropped) */
+#define EMU_STEP_BENDS   4        /* bends named per report step */
 
 /* ---------- records ---------- */
 
@@ -75,7 +78,25 @@ typedef struct {
     int line;             /* banner line */
     double start, end;
     double tb[EMU_TB_N];
+    /* what the step did, for its name in the report */
+    int picks;            /* the part left the stack in the gripper */
+    int places;           /* a part came to rest on the pallet */
+    int regrasps;         /* the part was put down on the re-grasp station */
+    int nbends;           /* bends formed (begun) in the step */
+    int bend[EMU_STEP_BENDS];      /* their numbers, 1-based (bending order) */
+    int station[EMU_STEP_BENDS];   /* their station index, -1 when on none */
+    double press_idle;    /* press at UDP with the gauge in position, s */
 } emu_step_t;
+
+/* A press stroke: from the ram leaving UDP to its return there. */
+typedef struct {
+    int part, step;       /* part number, index of the report step it began in */
+    int bend, station;    /* bend formed (1-based, 0: none), station index or -1 */
+    double t_down, t_up;  /* left UDP, back at UDP (t_up < 0: still open) */
+    double idle_before;   /* the press idle (UDP, gauge in position) since the
+                             previous stroke ended (or since the start), s */
+    double robot_wait;    /* the robot waiting on the press during the stroke, s */
+} emu_stroke_t;
 
 typedef struct {
     double x, y, z;       /* TCP in A */
@@ -143,6 +164,11 @@ struct emu_cell {
     int msg_line;
     int ended;                /* the job reached END */
     double t_end;             /* time of END (or of the first alarm) */
+
+    emu_stroke_t strokes[EMU_MAX_STROKES];
+    int nstrokes, strokes_dropped;
+    int stroke_open;          /* strokes[nstrokes - 1] has not ended */
+    double press_idle;        /* press idle since the last stroke ended, s */
 
     emu_sigmap_t sig[EMU_NSIG];
     emu_cell_check_fn check;  /* NULL: no per-tick check */

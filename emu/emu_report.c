@@ -67,6 +67,42 @@ void emu_report_src_line(const char *src, size_t len, int n, char *out, size_t c
     out[k] = 0;
 }
 
+/* Append text to out (cap bytes), after ", " when out is not empty. */
+static void add_what(char *out, size_t cap, const char *text)
+{
+    size_t n = strlen(out);
+    if (n + 1 < cap)
+        snprintf(out + n, cap - n, "%s%s", n ? ", " : "", text);
+}
+
+/* What step i did. */
+void emu_report_step_what(const emu_cell_t *c, int i, char *out, size_t cap)
+{
+    if (cap == 0)
+        return;
+    out[0] = 0;
+    if (i < 0 || i >= c->nsteps)
+        return;
+    const emu_step_t *s = &c->steps[i];
+    char b[64];
+    if (s->picks)
+        add_what(out, cap, "pick");
+    for (int k = 0; k < s->nbends; k++) {
+        int st = s->station[k];
+        if (st >= 0 && st < c->cell->nstations)
+            snprintf(b, sizeof b, "bend %d on %s", s->bend[k], c->cell->stations[st].name);
+        else
+            snprintf(b, sizeof b, "bend %d (off the stations)", s->bend[k]);
+        add_what(out, cap, b);
+    }
+    if (s->regrasps)
+        add_what(out, cap, "re-grasp");
+    if (s->places)
+        add_what(out, cap, "place");
+    if (!out[0])
+        snprintf(out, cap, "%s", strcmp(s->name, "start") == 0 ? "start" : "free move");
+}
+
 /* "IN#(3)" / "OT#(2)". */
 static void sig_text(char *buf, size_t cap, int kind, int n)
 {

@@ -36,6 +36,11 @@ int emu_report_part(const emu_cell_t *c, int k, emu_part_sum_t *s);
 /* Number of parts started (STEP 1 banners). */
 int emu_report_nparts(const emu_cell_t *c);
 
+/* What report step i did, for a planner: "pick", "bend 2 on T1",
+ * "re-grasp", "place", joined with ", " when a step did more than one;
+ * "free move" when it did none of them ("start" before the first banner). */
+void emu_report_step_what(const emu_cell_t *c, int i, char *out, size_t cap);
+
 /* The human-readable report (stdout). */
 void emu_report_text(FILE *f, const emu_cell_t *c, const emu_report_info_t *in);
 /* The --json object of a run. */

@@ -15,6 +15,7 @@
 #include "diag.h"         /* diag_t */
 #include "emu_cell.h"     /* emu_cell_t */
 #include "emu_job.h"      /* emu_job_load_buf, emu_vm_* */
+#include "emu_html.h"     /* emu_html_* */
 #include "emu_report.h"   /* emu_report_* */
 #include "emu_run.h"      /* emu_run */
 #include "fileio.h"       /* fileio_read */
@@ -39,6 +40,7 @@ static const char usage[] =
     "  --json              print one JSON object instead of the report\n"
     "  --trace FILE.csv    one row per tick: time, line, joints, TCP, IO\n"
     "  --svg FILE.svg      path simulation and IO timeline\n"
+    "  --html FILE.html    3-D replay page (one file, opens from disk)\n"
     "  -q                  no report (exit status only)\n";
 
 /* Parse a number; 0 ok. */
@@ -164,10 +166,27 @@ static int job_cell(cell_t *cell, const char *job_path, const char *src, size_t 
     return 0;
 }
 
+/* What sees every tick: the --trace file and the --html recorder. */
+typedef struct {
+    FILE *trace;
+    emu_html_t *html;
+} tick_out_t;
+
+/* Trace function of the cell: a trace row and/or a replay sample. */
+static void tick_out(void *ctx, const emu_cell_t *c)
+{
+    tick_out_t *o = ctx;
+    if (o->trace)
+        emu_trace_row(o->trace, c);
+    if (o->html)
+        emu_html_record(o->html, c);
+}
+
 /* Parse the options, load cell and job, run, report; exit 0/1/2/3. */
 int main(int argc, char **argv)
 {
     const char *cell_path = NULL, *job_path = NULL, *trace_path = NULL, *svg_path = NULL;
+    const char *html_path = NULL;
     const char *frames_path = NULL;
     double unit = 0.0;
     const char *prof_name = "NX100";
@@ -222,6 +241,8 @@ int main(int argc, char **argv)
             trace_path = argv[++i];
         } else if (!strcmp(a, "--svg")) {
             svg_path = argv[++i];
+        } else if (!strcmp(a, "--html")) {
+            html_path = argv[++i];
         } else if (!strcmp(a, "--period")) {
             if (num(v, &x) != 0 || !(x >= 0.1 && x <= 100.0)) {
                 fprintf(stderr, "nx100emu: error: --period: expected ms in 0.1..100, got '%s'\n", v);
@@ -286,6 +307,7 @@ int main(int argc, char **argv)
     emu_cell_t *c = NULL;
     emu_vm_t *vm = NULL;
     FILE *trace = NULL;
+    tick_out_t outs = { NULL, NULL };
 
     size_t len = 0;
     int err;
@@ -349,8 +371,20 @@ int main(int argc, char **argv)
         }
         emu_trace_header(trace, c);
         emu_trace_row(trace, c);
-        c->trace = emu_trace_row;
-        c->trace_ctx = trace;
+        outs.trace = trace;
+    }
+    if (html_path) {
+        outs.html = emu_html_create(c);
+        if (!outs.html) {
+            fprintf(stderr, "nx100emu: error: out of memory\n");
+            rc = 3;
+            goto out;
+        }
+        emu_html_record(outs.html, c);
+    }
+    if (outs.trace || outs.html) {
+        c->trace = tick_out;
+        c->trace_ctx = &outs;
     }
     vm = malloc(sizeof *vm);
     if (!vm) {
@@ -396,7 +430,18 @@ int main(int argc, char **argv)
             rc = 3;
         }
     }
+    if (html_path) {
+        FILE *f = fopen(html_path, "w");
+        int bad = !f || emu_html_write(f, outs.html, c, &info) != 0;
+        if (f && fclose(f) != 0)
+            bad = 1;
+        if (bad) {
+            fprintf(stderr, "%s: error: cannot write the replay page\n", html_path);
+            rc = 3;
+        }
+    }
 out:
+    emu_html_destroy(outs.html);
     if (trace)
         fclose(trace);
     free(vm);

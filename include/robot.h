@@ -32,6 +32,13 @@ int robot_model_get(const char *name, robot_model_t *out);
 
 /* Flange pose for joints q. */
 void robot_fk(const robot_model_t *m, const double q[ROBOT_NJ], xform_t *flange);
+/* The arm's joint points for drawing it (ROBOT frame, mm), from the same
+ * opw products as robot_fk: p[0] the origin on the S axis, p[1] the L axis,
+ * p[2] the U axis (elbow), p[3] the forearm's corner (elbow + a2 along the
+ * arm), p[4] the wrist centre, p[5] the flange centre. The flange pose is
+ * robot_fk's. */
+#define ROBOT_NPTS 6
+void robot_fk_points(const robot_model_t *m, const double q[ROBOT_NJ], vec3_t p[ROBOT_NPTS]);
 /* TCP pose = flange * tool. */
 void robot_fk_tcp(const robot_model_t *m, const double q[ROBOT_NJ],
                   const xform_t *tool, xform_t *tcp);

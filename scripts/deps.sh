@@ -1,8 +1,10 @@
 #!/bin/sh
 # Install the Debian packages cadolp needs, only those that are missing.
-# Idempotent and quiet when everything is already there.
+# Idempotent and quiet when everything is already there. libjs-three
+# (three.js r111) is inlined into nx100emu --html pages at build time;
+# chromium (headless) runs the replay page in the tests.
 set -eu
-PKGS="build-essential pkg-config liblcm-dev liblcm-bin libglib2.0-dev libode-dev libjsmn-dev librsvg2-bin python3"
+PKGS="build-essential pkg-config liblcm-dev liblcm-bin libglib2.0-dev libode-dev libjsmn-dev librsvg2-bin python3 libjs-three chromium"
 missing=""
 for p in $PKGS; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

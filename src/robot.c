@@ -233,6 +233,29 @@ void robot_fk(const robot_model_t *m, const double q[ROBOT_NJ], xform_t *f)
     f->p.z = z1 + m->c1 + m->c4 * r[2][2];
 }
 
+/* Joint points of the arm: the wrist-centre sums of robot_fk, term by term. */
+void robot_fk_points(const robot_model_t *m, const double q[ROBOT_NJ], vec3_t p[ROBOT_NPTS])
+{
+    double t[ROBOT_NJ];
+    for (int j = 0; j < ROBOT_NJ; j++)
+        t[j] = (m->sign[j] * q[j] - m->offset[j]) * VM_DEG;
+    double s0 = sin(t[0]), c0 = cos(t[0]), s1 = sin(t[1]), c1 = cos(t[1]);
+    double s23 = sin(t[1] + t[2]), c23 = cos(t[1] + t[2]);
+    /* (x, z) in the S frame of each point, y = b */
+    double x[5], z[5];
+    x[0] = 0.0;                      z[0] = m->c1;
+    x[1] = m->a1;                    z[1] = m->c1;
+    x[2] = x[1] + m->c2 * s1;        z[2] = z[1] + m->c2 * c1;
+    x[3] = x[2] + m->a2 * c23;       z[3] = z[2] - m->a2 * s23;
+    x[4] = x[3] + m->c3 * s23;       z[4] = z[3] + m->c3 * c23;
+    for (int i = 0; i < 5; i++)
+        p[i] = vm_v3(x[i] * c0 - m->b * s0, x[i] * s0 + m->b * c0, z[i]);
+    p[0] = vm_v3(0.0, 0.0, m->c1);
+    xform_t f;
+    robot_fk(m, q, &f);
+    p[5] = f.p;
+}
+
 /* TCP pose = flange * tool. */
 void robot_fk_tcp(const robot_model_t *m, const double q[ROBOT_NJ],
                   const xform_t *tool, xform_t *tcp)
