@@ -589,10 +589,13 @@ static int bend_station(const emu_cell_t *c, int k)
 }
 
 /* What the models did in the tick that began at t0 (part state ps0, press
- * state pr0, forming flag forming0 before it), for the step names and the
- * press strokes of the report. */
+ * state pr0, forming flag forming0 before it; cat the robot's breakdown
+ * category in it, -1 after END or an alarm), for the step names, the press
+ * strokes and the press's idle time in the report. A stroke begins at t0
+ * (beam down is set between ticks); the back gauge may come into position
+ * inside the tick. */
 static void note_step(emu_cell_t *c, emu_part_state_t ps0, emu_press_state_t pr0, int forming0,
-                      double t0)
+                      double t0, int cat)
 {
     if (c->nsteps == 0)
         return;
@@ -620,6 +623,22 @@ static void note_step(emu_cell_t *c, emu_part_state_t ps0, emu_press_state_t pr0
     }
     if (!c->has_press)
         return;
+    int was_open = c->stroke_open;
+    if (cat >= 0 && pr0 == EMU_PRESS_UDP && c->press.state == EMU_PRESS_UDP) {
+        double from = t0 > c->press.t_gauge_done ? t0 : c->press.t_gauge_done;
+        if (c->t > from) {
+            c->press_idle += c->t - from;
+            s->press_idle += c->t - from;
+        }
+    }
+    emu_press_state_t pr = c->press.state;
+    if (cat >= 0 && (pr == EMU_PRESS_CP_HOLD || pr == EMU_PRESS_EOB_HOLD) && c->stroke_open) {
+        double from = t0 > c->press.t_state ? t0 : c->press.t_state;
+        if (c->t > from) {
+            c->strokes[c->nstrokes - 1].hold += c->t - from;
+            s->press_hold += c->t - from;
+        }
+    }
     if (pr0 == EMU_PRESS_UDP && c->press.state != EMU_PRESS_UDP) {
         if (c->nstrokes >= EMU_MAX_STROKES) {
             c->strokes_dropped++;               /* [capacity]: counted, not kept */
@@ -633,6 +652,7 @@ static void note_step(emu_cell_t *c, emu_part_state_t ps0, emu_press_state_t pr0
             k->t_up = -1.0;
             k->idle_before = c->press_idle;
             k->robot_wait = 0.0;
+            k->hold = 0.0;
             c->stroke_open = 1;
         }
         c->press_idle = 0.0;
@@ -640,6 +660,9 @@ static void note_step(emu_cell_t *c, emu_part_state_t ps0, emu_press_state_t pr0
         c->strokes[c->nstrokes - 1].t_up = c->t;
         c->stroke_open = 0;
     }
+    if ((was_open || c->stroke_open) && c->nstrokes > 0 &&
+        (cat == EMU_TB_WAIT_PRESS || cat == EMU_TB_PRESS))
+        c->strokes[c->nstrokes - 1].robot_wait += c->t - t0;
 }
 
 /* Advance the gripper/part and press models over [t0, t0 + dt] and the
@@ -660,12 +683,6 @@ static void advance_models(emu_cell_t *c, long n)
     emu_part_state_t ps0 = c->part.state;
     emu_press_state_t pr0 = c->press.state;
     int forming0 = c->part.forming;
-    if (counting && c->has_press && pr0 == EMU_PRESS_UDP && t0 >= c->press.t_gauge_done) {
-        c->press_idle += dt;
-        c->steps[c->nsteps - 1].press_idle += dt;
-    }
-    if (counting && c->stroke_open && (cat == EMU_TB_WAIT_PRESS || cat == EMU_TB_PRESS))
-        c->strokes[c->nstrokes - 1].robot_wait += dt;
 
     c->tick += n;                               /* faults of this tick carry its end time */
     c->t = (double)c->tick * c->opt.period;
@@ -678,7 +695,7 @@ static void advance_models(emu_cell_t *c, long n)
     if (c->has_press && emu_press_tick(&c->press, &cmd, c->has_part ? &c->part : NULL, t0, dt, &f) != 0)
         model_fault(c, &f);
     update_inputs(c, t0, c->t, 1);
-    note_step(c, ps0, pr0, forming0, t0);
+    note_step(c, ps0, pr0, forming0, t0, counting ? cat : -1);
     record_path(c, &w, 0);
     if (c->trace)
         c->trace(c->trace_ctx, c);

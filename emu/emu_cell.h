@@ -86,6 +86,7 @@ typedef struct {
     int bend[EMU_STEP_BENDS];      /* their numbers, 1-based (bending order) */
     int station[EMU_STEP_BENDS];   /* their station index, -1 when on none */
     double press_idle;    /* press at UDP with the gauge in position, s */
+    double press_hold;    /* ram held at CP or EOB for the robot's reset, s */
 } emu_step_t;
 
 /* A press stroke: from the ram leaving UDP to its return there. */
@@ -95,6 +96,8 @@ typedef struct {
     double t_down, t_up;  /* left UDP, back at UDP (t_up < 0: still open) */
     double idle_before;   /* the press idle (UDP, gauge in position) since the
                              previous stroke ended (or since the start), s */
+    double hold;          /* the ram held at the clamping point or the end of bend
+                             until the robot resets it (waiting for the robot), s */
     double robot_wait;    /* the robot waiting on the press during the stroke, s */
 } emu_stroke_t;
 

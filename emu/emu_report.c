@@ -109,6 +109,82 @@ static void sig_text(char *buf, size_t cap, int kind, int n)
     snprintf(buf, cap, "%s#(%d)", kind == CELL_SIG_OT ? "OT" : "IN", n);
 }
 
+/* ==== press utilisation ==== */
+
+/* The press and the robot over part k (0: the whole run): the press idle
+ * (at UDP, gauge in position) or held at CP/EOB for the robot's reset (both
+ * waiting for the robot), else working; the robot waiting on the press,
+ * else busy. Each side adds up to the time span. 0, -1 when part k has no
+ * steps. */
+int emu_report_util(const emu_cell_t *c, int k, emu_util_t *u)
+{
+    memset(u, 0, sizeof *u);
+    int any = 0;
+    for (int i = 0; i < c->nsteps; i++) {
+        const emu_step_t *s = &c->steps[i];
+        if (k > 0 && s->part != k)
+            continue;
+        if (!any)
+            u->start = s->start;
+        u->end = s->end;
+        u->press_idle += s->press_idle;
+        u->press_hold += s->press_hold;
+        u->robot_wait += s->tb[EMU_TB_WAIT_PRESS] + s->tb[EMU_TB_PRESS];
+        any = 1;
+    }
+    for (int i = 0; i < c->nstrokes; i++)
+        if (k == 0 || c->strokes[i].part == k)
+            u->strokes++;
+    double span = u->end - u->start;
+    u->press_work = span - u->press_idle - u->press_hold;
+    u->robot_busy = span - u->robot_wait;
+    return any ? 0 : -1;
+}
+
+/* Parts done (put on the pallet) and parts per hour over the run; the
+ * rate of the last part's cycle in *last (0 when no part is done). */
+double emu_report_pph(const emu_cell_t *c, int *done, double *last)
+{
+    int n = 0;
+    double lastc = 0.0;
+    for (int i = 0; i < c->nsteps; i++)
+        if (c->steps[i].places > 0) {
+            n++;
+            emu_part_sum_t ps;
+            if (emu_report_part(c, c->steps[i].part, &ps) == 0 && ps.end > ps.start)
+                lastc = ps.end - ps.start;
+        }
+    *done = n;
+    *last = lastc > 0.0 ? 3600.0 / lastc : 0.0;
+    double t = emu_report_cycle_time(c);
+    return t > 0.0 ? 3600.0 * n / t : 0.0;
+}
+
+/* Which figures rest on estimated robot data: the accelerations of the
+ * built-in model, unless the cell gives others. NULL when none. */
+const char *emu_report_caveat(const emu_cell_t *c)
+{
+    robot_model_t m;
+    if (robot_model_get(c->cell->model.model, &m) != 0)
+        return NULL;
+    if (memcmp(m.amax, c->cell->model.amax, sizeof m.amax) != 0)
+        return NULL;                            /* the cell gives its own */
+    return "the robot's joint accelerations are estimates of the built-in model (not the "
+           "maker's data; give robot.limits.amax in the cell): the motion times, the cycle "
+           "time, parts per hour and the press's waits rest on them";
+}
+
+/* The stroke's bend as text: "2 on T1", "-" when it formed none. */
+static void stroke_bend(const emu_cell_t *c, const emu_stroke_t *k, char *b, size_t cap)
+{
+    if (k->bend <= 0)
+        snprintf(b, cap, "-");
+    else if (k->station >= 0 && k->station < c->cell->nstations)
+        snprintf(b, cap, "%d on %s", k->bend, c->cell->stations[k->station].name);
+    else
+        snprintf(b, cap, "%d", k->bend);
+}
+
 /* ==== human-readable report ==== */
 
 /* One line of a breakdown table. */
@@ -166,15 +242,62 @@ void emu_report_text(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
         tb_row(f, s.tb);
     }
 
-    fprintf(f, "\nsteps: %d\n%-10s %4s %5s %10s %10s %10s", c->nsteps, "step", "part", "line",
-            "start", "end", "time");
+    fprintf(f, "\nsteps: %d\n%-10s %4s %5s  %-22s %10s %10s %10s", c->nsteps, "step", "part",
+            "line", "what", "start", "end", "time");
     tb_head(f);
     for (int i = 0; i < c->nsteps; i++) {
         const emu_step_t *s = &c->steps[i];
-        fprintf(f, "%-10s %4d %5d %10.3f %10.3f %10.3f", s->name, s->part, s->line, s->start,
-                s->end, s->end - s->start);
+        char what[96];
+        emu_report_step_what(c, i, what, sizeof what);
+        fprintf(f, "%-10s %4d %5d  %-22s %10.3f %10.3f %10.3f", s->name, s->part, s->line, what,
+                s->start, s->end, s->end - s->start);
         tb_row(f, s->tb);
     }
+
+    if (c->has_press) {
+        fprintf(f, "\npress strokes: %d (idle_before: the press at UDP with the gauge in "
+                "position since the last stroke; holds: the ram held at CP and EOB until the "
+                "robot resets it; both are the press waiting for the robot)\n"
+                "%6s %4s %-8s %-10s %10s %10s %10s %12s %10s %12s\n",
+                c->nstrokes + c->strokes_dropped, "stroke", "part", "step", "bend", "down",
+                "up", "stroke", "idle_before", "holds", "robot_waits");
+        for (int i = 0; i < c->nstrokes; i++) {
+            const emu_stroke_t *k = &c->strokes[i];
+            char b[64];
+            stroke_bend(c, k, b, sizeof b);
+            double up = k->t_up >= 0.0 ? k->t_up : c->t;
+            fprintf(f, "%6d %4d %-8s %-10s %10.3f %10.3f %10.3f %12.3f %10.3f %12.3f\n", i + 1,
+                    k->part, k->step >= 0 && k->step < c->nsteps ? c->steps[k->step].name : "-",
+                    b, k->t_down, up, up - k->t_down, k->idle_before, k->hold, k->robot_wait);
+        }
+        if (c->strokes_dropped)
+            fprintf(f, "  (%d more strokes)\n", c->strokes_dropped);
+        fprintf(f, "\npress utilisation (s; press work + idle + holds = robot busy + waits = "
+                "cycle)\n%-6s %10s %8s %12s %12s %12s %12s %12s %8s\n", "part", "cycle",
+                "strokes", "press_work", "press_idle", "press_holds", "robot_busy",
+                "robot_waits", "press %");
+        for (int k = 0; k <= np; k++) {
+            emu_util_t u;
+            if ((k > 0 || np > 1) && emu_report_util(c, k, &u) == 0) {
+                double span = u.end - u.start;
+                char nm[16];
+                snprintf(nm, sizeof nm, k ? "%d" : "all", k);
+                fprintf(f, "%-6s %10.3f %8d %12.3f %12.3f %12.3f %12.3f %12.3f %8.1f\n", nm,
+                        span, u.strokes, u.press_work, u.press_idle, u.press_hold, u.robot_busy,
+                        u.robot_wait, span > 0.0 ? 100.0 * u.press_work / span : 0.0);
+            }
+        }
+    }
+    int done;
+    double last, pph = emu_report_pph(c, &done, &last);
+    fprintf(f, "\nparts done: %d in %.3f s: %.1f parts per hour", done, emu_report_cycle_time(c),
+            pph);
+    if (last > 0.0)
+        fprintf(f, " (%.1f at the last part's cycle)", last);
+    fputc('\n', f);
+    const char *cav = emu_report_caveat(c);
+    if (cav)
+        fprintf(f, "caveat: %s\n", cav);
 
     fprintf(f, "\nhandshake timeline: %d edges\n%10s %5s  %-8s %-12s %s\n", c->nev, "t [s]",
             "line", "signal", "name", "value");
@@ -255,14 +378,58 @@ void emu_report_json(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
     fputs("],\n \"steps\": [", f);
     for (int i = 0; i < c->nsteps; i++) {
         const emu_step_t *s = &c->steps[i];
+        char what[96];
+        emu_report_step_what(c, i, what, sizeof what);
         fprintf(f, "%s\n  {\"name\": ", i ? "," : "");
         jstr(f, s->name);
+        fputs(", \"what\": ", f);
+        jstr(f, what);
+        fprintf(f, ", \"press_idle_s\": %.4f, \"press_holds_s\": %.4f", s->press_idle,
+                s->press_hold);
         fprintf(f, ", \"part\": %d, \"line\": %d, \"start_s\": %.4f, \"end_s\": %.4f, "
                 "\"time_s\": %.4f", s->part, s->line, s->start, s->end, s->end - s->start);
         jtb(f, s->tb);
         fputc('}', f);
     }
-    fputs("],\n \"alarms\": [", f);
+    fputs("],\n \"strokes\": [", f);
+    for (int i = 0; i < c->nstrokes; i++) {
+        const emu_stroke_t *k = &c->strokes[i];
+        double up = k->t_up >= 0.0 ? k->t_up : c->t;
+        fprintf(f, "%s\n  {\"part\": %d, \"step\": ", i ? "," : "", k->part);
+        jstr(f, k->step >= 0 && k->step < c->nsteps ? c->steps[k->step].name : "");
+        fprintf(f, ", \"bend\": %d, \"station\": ", k->bend);
+        jstr(f, k->station >= 0 && k->station < c->cell->nstations ? c->cell->stations[k->station].name : "");
+        fprintf(f, ", \"down_s\": %.4f, \"up_s\": %.4f, \"stroke_s\": %.4f, "
+                "\"press_idle_before_s\": %.4f, \"press_holds_s\": %.4f, \"robot_waits_s\": %.4f}",
+                k->t_down, up, up - k->t_down, k->idle_before, k->hold, k->robot_wait);
+    }
+    fputs("],\n \"utilisation\": [", f);
+    for (int k = 0, lead = 1; k <= np; k++) {
+        emu_util_t u;
+        if (emu_report_util(c, k, &u) != 0)
+            continue;
+        fprintf(f, "%s\n  {\"part\": %d, \"start_s\": %.4f, \"end_s\": %.4f, \"strokes\": %d, "
+                "\"press_work_s\": %.4f, \"press_idle_s\": %.4f, \"press_holds_s\": %.4f, "
+                "\"robot_busy_s\": %.4f, \"robot_waits_s\": %.4f}", lead ? "" : ",", k, u.start,
+                u.end, u.strokes, u.press_work, u.press_idle, u.press_hold, u.robot_busy,
+                u.robot_wait);
+        lead = 0;
+    }
+    int done;
+    double last, pph = emu_report_pph(c, &done, &last);
+    fprintf(f, "],\n \"parts_done\": %d, \"parts_per_hour\": %.3f, "
+            "\"parts_per_hour_last_cycle\": %.3f, \"caveat\": ", done, pph, last);
+    const char *cav = emu_report_caveat(c);
+    if (cav)
+        jstr(f, cav);
+    else
+        fputs("null", f);
+    fputs(", \"estimated\": [", f);
+    if (cav)
+        fputs("\"cycle_time_s\", \"motion\", \"parts_per_hour\", \"press_idle_s\", "
+              "\"press_holds_s\"", f);
+    fputs("]", f);
+    fputs(",\n \"alarms\": [", f);
     for (int i = 0; i < c->nalarms; i++) {
         const emu_alarm_t *a = &c->alarms[i];
         /* the source text is the main job's; a called job's line has none */

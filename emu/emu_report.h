@@ -27,6 +27,28 @@ typedef struct {
     double tb[EMU_TB_N];
 } emu_part_sum_t;
 
+/* The press and the robot over a part (or the run), s. press_work +
+ * press_idle + press_hold = robot_busy + robot_wait = end - start. */
+typedef struct {
+    double start, end;
+    double press_idle;    /* at UDP with the gauge in position: waits for the robot */
+    double press_hold;    /* ram held at CP or EOB until the robot resets it: waits too */
+    double press_work;    /* the ram and the back gauge moving */
+    double robot_wait;    /* waiting on the press (breakdown wait_press + press) */
+    double robot_busy;    /* moving, gripper, timers, other waits */
+    int strokes;
+} emu_util_t;
+
+/* Utilisation over part k (1-based; 0: the whole run); 0, -1 when it has
+ * no steps. */
+int emu_report_util(const emu_cell_t *c, int k, emu_util_t *u);
+/* Parts per hour over the run (parts put on the pallet, *done); the rate
+ * at the last done part's own cycle in *last (0 if none). */
+double emu_report_pph(const emu_cell_t *c, int *done, double *last);
+/* The caveat on figures that rest on estimated robot data (the built-in
+ * model's accelerations), or NULL when the cell gives its own. */
+const char *emu_report_caveat(const emu_cell_t *c);
+
 /* "ok", "alarm". */
 const char *emu_report_result(const emu_cell_t *c);
 /* Cycle time: start to END, or to the first alarm. */
