@@ -58,7 +58,7 @@ def check_data(page, trace, runjson, libs):
     rows = list(csv.DictReader(open(trace)))
     if len(rows) < n:
         fail("fewer trace rows (%d) than samples (%d)" % (len(rows), n))
-    tol = run["tol"]["q_deg"] + 6e-5          # the trace prints 4 decimals
+    tol = run["tol"]["q_deg"] + 1.1e-4        # samples and trace print 4 decimals
     times = [float(r["t"]) for r in rows]
     names = ["S", "L", "U", "R", "B", "T"]
     # every sample is a tick of the run, with its joints and TCP
@@ -116,6 +116,8 @@ def check_state(dom, t):
     s = json.loads(m.group(1).replace("&quot;", '"').replace("&amp;", "&"))
     if s.get("errors"):
         fail("page errors: %s" % s["errors"])
+    if s.get("resources"):
+        fail("the page loaded other files: %s" % s["resources"])
     if s.get("ready") != 1:
         fail("the scene did not build")
     if t is not None and abs(s["t"] - float(t)) > 1e-6:
