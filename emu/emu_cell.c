@@ -172,6 +172,10 @@ void emu_cell_out(emu_cell_t *c, int n, int on, int line)
     c->out_line[n] = line;
     log_event(c, c->t, CELL_SIG_OT, n, on, line);
     c->grip_changed = (c->cell->sig_gripper.kind == CELL_SIG_OT && n == c->cell->sig_gripper.n);
+    if (c->grip_changed && c->nsteps > 0 && !c->steps[c->nsteps - 1].has_key) {
+        memcpy(c->steps[c->nsteps - 1].key_q, c->mo.q, sizeof c->mo.q);   /* the key pose */
+        c->steps[c->nsteps - 1].has_key = 1;
+    }
     /* DESIGN 6.2 step 3: release only once the punch pins the sheet; a
      * sheet let go on the die before the clamping point loses its place
      * against the back gauge (and its robot side hangs over the die) */
@@ -243,11 +247,23 @@ static void update_inputs(emu_cell_t *c, double t0, double t1, int log)
 
 /* ==== steps and parts ==== */
 
+/* End the open step now; a step without a gripper change gets its end
+ * pose as its key pose. */
+static void close_step(emu_cell_t *c)
+{
+    emu_step_t *s = &c->steps[c->nsteps - 1];
+    s->end = c->t;
+    if (!s->has_key) {
+        memcpy(s->key_q, c->mo.q, sizeof c->mo.q);
+        s->has_key = 1;
+    }
+}
+
 /* Open a new report step at the current time. */
 static void open_step(emu_cell_t *c, const char *name, int line)
 {
     if (c->nsteps > 0)
-        c->steps[c->nsteps - 1].end = c->t;
+        close_step(c);
     if (c->nsteps >= EMU_MAX_STEPS) {
         if (!c->alarmed)
             emu_cell_alarm(c, line, "A_LOG_FULL", "more than %d report steps",
@@ -315,8 +331,14 @@ void emu_cell_msg(emu_cell_t *c, const char *text, int line)
 /* Close the last report step at END, the first alarm or now. */
 void emu_cell_finish(emu_cell_t *c)
 {
-    if (c->nsteps > 0)
-        c->steps[c->nsteps - 1].end = c->ended || c->alarmed ? c->t_end : c->t;
+    if (c->nsteps > 0) {
+        emu_step_t *s = &c->steps[c->nsteps - 1];
+        s->end = c->ended || c->alarmed ? c->t_end : c->t;
+        if (!s->has_key) {
+            memcpy(s->key_q, c->mo.q, sizeof c->mo.q);
+            s->has_key = 1;
+        }
+    }
 }
 
 /* ==== motion commands ==== */

@@ -87,6 +87,9 @@ typedef struct {
     int station[EMU_STEP_BENDS];   /* their station index, -1 when on none */
     double press_idle;    /* press at UDP with the gauge in position, s */
     double press_hold;    /* ram held at CP or EOB for the robot's reset, s */
+    int has_key;          /* key_q holds the step's key pose */
+    double key_q[ROBOT_NJ];   /* joints at the step's first gripper change (the grip
+                                 or release the step is for), else at its end */
 } emu_step_t;
 
 /* A press stroke: from the ram leaving UDP to its return there. */

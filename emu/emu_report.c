@@ -2,7 +2,8 @@
  * run (formats in doc/emulator.md). */
 #include "emu_report.h"
 
-#include <math.h>     /* fabs, floor, log10, pow */
+#include <math.h>     /* fabs, floor, log10, pow, cos, sin */
+#include <stdlib.h>   /* malloc, free */
 #include <string.h>   /* strlen, strstr */
 
 /* ==== summaries ==== */
@@ -627,20 +628,141 @@ static void seg3(FILE *f, const bounds_t *b, vec3_t p, vec3_t q, const char *sty
     }
 }
 
-/* A label at p in the views of mask (bit k: view k). */
-static void label3(FILE *f, const bounds_t *b, vec3_t p, const char *text, const char *color,
-                   int mask)
+/* ---- labels: collected, then placed so that none overlaps another ---- */
+
+#define LAB_MAX 512
+#define LAB_FS 10.0           /* font size, px */
+#define LAB_CW 0.62           /* character width / font size (DejaVu Sans is narrower) */
+
+typedef struct {
+    double x, y;              /* anchor, px */
+    char text[64];
+    const char *color;
+    int pri;                  /* placed in order of pri (0 first), then of queueing */
+} lab_t;
+
+typedef struct {
+    lab_t l[LAB_MAX];
+    int n, dropped;
+    double box[LAB_MAX + 16][4];   /* placed boxes and reserved areas: x0, y0, x1, y1 */
+    int nbox;
+} labs_t;
+
+/* Queue a label at p in the views of mask (bit k: view k). */
+static void label3(labs_t *L, const bounds_t *b, vec3_t p, const char *text, const char *color,
+                   int mask, int pri)
 {
     for (int k = 0; k < 3; k++) {
         if (!(mask & (1 << k)))
             continue;
-        double x, y;
-        proj(b, k, p, &x, &y);
-        fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"10\" fill=\"%s\">", x + 3, y - 3,
-                color);
-        xtext(f, text);
+        if (L->n >= LAB_MAX) {
+            L->dropped++;                       /* [capacity]: counted in a comment */
+            continue;
+        }
+        lab_t *l = &L->l[L->n++];
+        proj(b, k, p, &l->x, &l->y);
+        snprintf(l->text, sizeof l->text, "%s", text);
+        l->color = color;
+        l->pri = pri;
+    }
+}
+
+/* Keep the area x0..x1, y0..y1 free of labels (titles, scale bars). */
+static void reserve(labs_t *L, double x0, double y0, double x1, double y1)
+{
+    if (L->nbox >= LAB_MAX + 16)
+        return;
+    double *bx = L->box[L->nbox++];
+    bx[0] = x0;
+    bx[1] = y0;
+    bx[2] = x1;
+    bx[3] = y1;
+}
+
+/* Does the box overlap a placed one? */
+static int lab_hits(const labs_t *L, const double b[4])
+{
+    for (int i = 0; i < L->nbox; i++) {
+        const double *o = L->box[i];
+        if (b[0] < o[2] && o[0] < b[2] && b[1] < o[3] && o[1] < b[3])
+            return 1;
+    }
+    return 0;
+}
+
+/* Place and write every queued label: the first free spot on rings of
+ * growing distance around its anchor (a leader line when off the anchor);
+ * a label with no free spot within reach is left out and counted. */
+static void labels_write(FILE *f, labs_t *L, double W, double H)
+{
+    for (int i = 1; i < L->n; i++)              /* stable insertion sort by pri */
+        for (int j = i; j > 0 && L->l[j - 1].pri > L->l[j].pri; j--) {
+            lab_t t = L->l[j];
+            L->l[j] = L->l[j - 1];
+            L->l[j - 1] = t;
+        }
+    for (int i = 0; i < L->n; i++) {
+        const lab_t *l = &L->l[i];
+        double w = LAB_CW * LAB_FS * (double)strlen(l->text) + 2.0, h = LAB_FS + 2.0;
+        int placed = 0;
+        double bx[4] = { 0, 0, 0, 0 };
+        for (int r = 0; r <= 24 && !placed; r++) {
+            int ndir = r == 0 ? 4 : 16;
+            for (int d = 0; d < ndir && !placed; d++) {
+                double ox, oy;
+                if (r == 0) {                   /* the four corners at the anchor */
+                    ox = d & 1 ? -w - 3 : 3;
+                    oy = d & 2 ? 3 : -h - 3;
+                } else {
+                    double a = 2.0 * VM_PI * d / ndir, dist = 12.0 * r;
+                    ox = dist * cos(a) - w / 2;
+                    oy = -dist * sin(a) - h / 2;
+                }
+                bx[0] = l->x + ox;
+                bx[1] = l->y + oy;
+                bx[2] = bx[0] + w;
+                bx[3] = bx[1] + h;
+                if (bx[0] < 0 || bx[1] < 0 || bx[2] > W || bx[3] > H || lab_hits(L, bx))
+                    continue;
+                placed = 1;
+                if (r > 0) {
+                    double cx = bx[0] < l->x ? (bx[2] < l->x ? bx[2] : l->x) : bx[0];
+                    double cy = bx[1] < l->y ? (bx[3] < l->y ? bx[3] : l->y) : bx[1];
+                    fprintf(f, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" "
+                            "style=\"stroke:%s;stroke-width:0.6;stroke-opacity:0.7\"/>\n", l->x, l->y,
+                            cx, cy, l->color);
+                }
+            }
+        }
+        if (!placed) {
+            L->dropped++;
+            continue;
+        }
+        reserve(L, bx[0], bx[1], bx[2], bx[3]);
+        fprintf(f, "<text class=\"lbl\" x=\"%.1f\" y=\"%.1f\" font-size=\"%.0f\" fill=\"%s\">",
+                bx[0] + 1, bx[3] - 3, LAB_FS, l->color);
+        xtext(f, l->text);
         fputs("</text>\n", f);
     }
+    if (L->dropped)
+        fprintf(f, "<!-- %d labels left out: no free place near them -->\n", L->dropped);
+}
+
+/* A scale bar of a round length in the lower left of view k. */
+static void scale_bar(FILE *f, labs_t *L, const bounds_t *b, int k, double h)
+{
+    double want = 100.0 / b->s, len = 1.0;     /* about 100 px */
+    while (len * 10.0 <= want)
+        len *= 10.0;
+    if (len * 5.0 <= want)
+        len *= 5.0;
+    else if (len * 2.0 <= want)
+        len *= 2.0;
+    double x0 = PAD + k * (VIEW + 2 * PAD) + 8, y0 = PAD + 20.0 + h - 10, px = len * b->s;
+    fprintf(f, "<path d=\"M%.1f,%.1f v-5 m0,5 h%.1f m0,0 v-5\" style=\"fill:none;stroke:#222;"
+            "stroke-width:1.5\"/>\n<text x=\"%.1f\" y=\"%.1f\" font-size=\"10\">%g mm</text>\n",
+            x0, y0, px, x0 + px + 4, y0, len);
+    reserve(L, x0 - 2, y0 - 12, x0 + px + 4 + 7.0 * 8, y0 + 3);
 }
 
 /* Corners of the rectangle [-L/2, L/2] x [-W/2, W/2] of a support pose. */
@@ -693,6 +815,23 @@ static double nice_step(double span)
 
 static const char station_colors[4][8] = { "#e07b39", "#3a9e5a", "#8a5cc7", "#c7a12a" };
 
+/* The arm's joint points and the TCP (pts[ROBOT_NPTS]) in A at step i's
+ * key pose; 0 when the step has none. */
+static int key_arm(const emu_cell_t *c, int i, vec3_t pts[ROBOT_NPTS + 1])
+{
+    const emu_step_t *s = &c->steps[i];
+    if (!s->has_key)
+        return 0;
+    vec3_t p[ROBOT_NPTS];
+    robot_fk_points(c->mo.m, s->key_q, p);
+    for (int j = 0; j < ROBOT_NPTS; j++)
+        pts[j] = vm_xf_apply(&c->base, p[j]);
+    xform_t tcp;
+    robot_fk_tcp(c->mo.m, s->key_q, &c->mo.tool, &tcp);
+    pts[ROBOT_NPTS] = vm_xf_apply(&c->base, tcp.p);
+    return 1;
+}
+
 /* The path simulation and the IO timeline as plain SVG. */
 int emu_report_svg(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
 {
@@ -731,6 +870,15 @@ int emu_report_svg(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
             grow(&b, r[i]);
     }
     grow(&b, c->base.p);
+    /* the arm at each step's key pose (the first part's steps: later parts
+     * repeat them) */
+    int kp_part = emu_report_nparts(c) > 0 ? 1 : 0;
+    for (int i = 0; i < c->nsteps; i++) {
+        vec3_t pts[ROBOT_NPTS + 1];
+        if (c->steps[i].part == kp_part && key_arm(c, i, pts))
+            for (int j = 0; j <= ROBOT_NPTS; j++)
+                grow(&b, pts[j]);
+    }
     double span = 1.0;
     for (int i = 0; i < 3; i++) {
         b.lo[i] -= 50;
@@ -742,6 +890,10 @@ int emu_report_svg(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
 
     double W = 3 * (VIEW + 2 * PAD), tl_top = VIEW + 2 * PAD + 40;
     double row = 18.0, tl_h = EMU_NSIG * row + 60, H = tl_top + tl_h;
+    labs_t *L = malloc(sizeof *L);
+    if (!L)
+        return -1;                              // [out of memory]
+    L->n = L->dropped = L->nbox = 0;
     fprintf(f, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
             "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" "
             "viewBox=\"0 0 %.0f %.0f\" font-family=\"sans-serif\">\n", W, H, W, H);
@@ -758,6 +910,26 @@ int emu_report_svg(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
                 "style=\"fill:#f7f7f7;stroke:#999\"/>\n", x0, y0, w, h);
         fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"12\">%s</text>\n", x0, y0 - 6,
                 view_names[v]);
+        reserve(L, x0, y0 - 18, x0 + 90, y0 - 2);
+        scale_bar(f, L, &b, v, h);
+    }
+    reserve(L, 0, 0, W, 40);                    /* the title and the steps' legend */
+    {
+        char what[96];
+        double x = PAD;
+        fprintf(f, "<text x=\"%.0f\" y=\"34\" font-size=\"10\" fill=\"#1d4fa8\">steps (arm at "
+                "the key pose: the grip or release, else the end):", x);
+        for (int i = 0; i < c->nsteps; i++) {
+            if (c->steps[i].part != kp_part || strcmp(c->steps[i].name, "start") == 0)
+                continue;
+            emu_report_step_what(c, i, what, sizeof what);
+            fputs("  ", f);
+            xtext(f, c->steps[i].name);
+            fputs(" ", f);
+            xtext(f, what);
+            fputs(";", f);
+        }
+        fputs("</text>\n", f);
     }
 
     /* press: real (solid) and virtual (dashed) bending lines, stations */
@@ -776,13 +948,13 @@ int emu_report_svg(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
                      station_colors[s % 4], n == 0 ? 6 : 3);
             seg3(f, &b, a, e, st);
             if (n == 0)
-                label3(f, &b, a, k->stations[s].name, station_colors[s % 4], 3);
+                label3(L, &b, a, k->stations[s].name, station_colors[s % 4], 3, 2);
         }
     }
     if (c->has_press) {
         vec3_t p, q;
         line_ends(k, 0, &p, &q);
-        label3(f, &b, q, "press (real line)", "#222", 3);
+        label3(L, &b, q, "press (real line)", "#222", 3, 2);
     }
     static const char sup_names[3][10] = { "stack", "re-grasp", "pallet" };
     for (int s = 0; s < 3; s++) {
@@ -791,7 +963,7 @@ int emu_report_svg(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
             continue;
         support_rect(k, sup[s], r);
         poly3(f, &b, r, 4, "fill:#dde8f5;fill-opacity:0.6;stroke:#3366aa");
-        label3(f, &b, r[3], sup_names[s], "#3366aa", 1);
+        label3(L, &b, r[3], sup_names[s], "#3366aa", 1, 3);
     }
     static const int edges[12][2] = { { 0, 1 }, { 2, 3 }, { 4, 5 }, { 6, 7 }, { 0, 2 }, { 1, 3 },
                                       { 4, 6 }, { 5, 7 }, { 0, 4 }, { 1, 5 }, { 2, 6 }, { 3, 7 } };
@@ -800,7 +972,7 @@ int emu_report_svg(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
         box_corners(&k->obstacles[o], r);
         for (int e = 0; e < 12; e++)
             seg3(f, &b, r[edges[e][0]], r[edges[e][1]], "stroke:#b08040;stroke-width:1");
-        label3(f, &b, r[7], k->obstacles[o].name, "#b08040", 1);
+        label3(L, &b, r[7], k->obstacles[o].name, "#b08040", 1, 4);
     }
     /* the part(s) where they are at the end: current part, stack, pallet */
     emu_box_t boxes[64];
@@ -818,12 +990,37 @@ int emu_report_svg(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
                  boxes[i].kind == EMU_BOX_STACK ? "stroke:#6a8;stroke-width:1"
                                                 : "stroke:#2a7a3a;stroke-width:1.5");
     }
-    label3(f, &b, c->base.p, "robot", "#555", 7);
+    label3(L, &b, c->base.p, "robot", "#555", 7, 4);
     for (int v = 0; v < 3; v++) {
         double x, y;
         proj(&b, v, c->base.p, &x, &y);
         fprintf(f, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"6\" style=\"fill:none;stroke:#555\"/>\n",
                 x, y);
+    }
+
+    /* the arm and the gripper at each step's key pose; the step's label there */
+    for (int i = 0; i < c->nsteps; i++) {
+        vec3_t pts[ROBOT_NPTS + 1];
+        if (c->steps[i].part != kp_part || !key_arm(c, i, pts))
+            continue;
+        for (int v = 0; v < 3; v++) {
+            fputs("<polyline style=\"fill:none;stroke:#2f6fdf;stroke-width:3;stroke-opacity:0.35;"
+                  "stroke-linejoin:round\" points=\"", f);
+            for (int j = 0; j < ROBOT_NPTS; j++) {
+                double x, y;
+                proj(&b, v, pts[j], &x, &y);
+                fprintf(f, "%.1f,%.1f ", x, y);
+            }
+            fputs("\"/>\n", f);
+        }
+        seg3(f, &b, pts[ROBOT_NPTS - 1], pts[ROBOT_NPTS], "stroke:#404448;stroke-width:2.5");
+        for (int v = 0; v < 3; v++) {
+            double x, y;
+            proj(&b, v, pts[ROBOT_NPTS], &x, &y);
+            fprintf(f, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"3\" style=\"fill:#404448\"/>\n", x, y);
+        }
+        if (strcmp(c->steps[i].name, "start") != 0)
+            label3(L, &b, pts[ROBOT_NPTS], c->steps[i].name, "#1d4fa8", 7, 1);
     }
 
     /* the TCP path */
@@ -848,7 +1045,7 @@ int emu_report_svg(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
         }
         char lab[64];
         snprintf(lab, sizeof lab, "%s line %d", a->code, a->line);
-        label3(f, &b, p, lab, "#d01010", 7);
+        label3(L, &b, p, lab, "#d01010", 7, 0);
     }
 
     /* IO timeline: one row per signal of the map */
@@ -889,6 +1086,8 @@ int emu_report_svg(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
                 "style=\"stroke:#d01010;stroke-width:2\"/>\n", x, tl_top, x,
                 tl_top + EMU_NSIG * row);
     }
+    labels_write(f, L, W, tl_top - 12);
+    free(L);
     fputs("</svg>\n", f);
     return ferror(f) ? -1 : 0;
 }

@@ -150,6 +150,37 @@ assert len(a[0]["tcp"]) == 3 and abs(run["cycle_time_s"] - a[0]["t"]) < 1e-6
 EOF
 t_check "alarm: A_SINGULARITY line 19 in the page" $?
 
+# ---- the SVG: labels apart, a scale bar per view, the arm at each step ----
+svg_check() {
+    python3 - "$1" "$2" <<'EOF'
+import re, sys
+svg, nsteps = open(sys.argv[1]).read(), int(sys.argv[2])
+labs = re.findall(r'<text class="lbl" x="([-0-9.]+)" y="([-0-9.]+)" font-size="([0-9.]+)"[^>]*>([^<]*)</text>', svg)
+assert len(labs) >= 3 * nsteps, len(labs)
+boxes = []
+for x, y, fs, t in labs:
+    x, y, fs = float(x), float(y), float(fs)
+    t = t.replace("&lt;", "<").replace("&gt;", ">").replace("&amp;", "&")
+    boxes.append((x, y - 0.8 * fs, x + 0.6 * fs * len(t), y + 0.22 * fs, t))   # glyph extents
+for i, a in enumerate(boxes):
+    for b in boxes[i + 1:]:
+        assert not (a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]), ("overlap", a, b)
+assert len(re.findall(r'>[0-9]+ mm</text>', svg)) == 3, "a scale bar per view"
+assert "<!--" not in svg or "labels left out" not in svg, "labels left out"
+arms = svg.count('stroke:#2f6fdf;stroke-width:3')
+assert arms == 3 * nsteps, (arms, nsteps)
+EOF
+}
+"$E" -q --svg "$T/paper.svg" "$T/PAPERJOB.JBI" 2> /dev/null; t_check "svg: paper written" $?
+svg_check "$T/paper.svg" 8; t_check "svg: paper labels apart, scale bars, arm at 8 key poses" $?
+for n in "STEP 1" "STEP 4" "STEP 8" "upper_beam" "lower_beam" "T1" "pick" "re-grasp"; do
+    grep -q ">$n[<;]\|>$n \|; $n \| $n;" "$T/paper.svg"; t_check "svg: paper shows '$n'" $?
+done
+rsvg-convert -f png -w 900 -o "$T/paper.png" "$T/paper.svg"; t_check "svg: paper renders" $?
+"$E" -q --cell tests/fixtures/emu/wrist_tool.json --svg "$T/alarm.svg" tests/fixtures/emu/wrist.jbi 2> /dev/null
+grep -q 'class="lbl"[^>]*>A_SINGULARITY line 19<' "$T/alarm.svg"; t_check "svg: alarm labelled" $?
+svg_check "$T/alarm.svg" 1; t_check "svg: alarm labels apart, the arm at its one step" $?
+
 # ---- a real browser (once: the plain build) ----
 case "$B" in
 *san*) ;;
