@@ -179,6 +179,40 @@ static int test_fk_dh(void)
     return 0;
 }
 
+/* The arm's joint points (for drawing) are the origins of the DH chain's
+ * frames: L axis, elbow, the forearm's corner, the wrist centre and the
+ * flange, on random joints; p[0] lies on the S axis. */
+static int test_fk_points(void)
+{
+    static const double off[6] = { 0, -90, 0, 0, 0, 0 }, d[6] = { 0, 0, 0, -635, 0, -95 };
+    static const double a[6] = { 150, 570, 155, 0, 0, 0 }, al[6] = { -90, 180, -90, 90, -90, 180 };
+    static const int pt_of_frame[6] = { 1, 2, 3, 4, 4, 5 };
+    robot_model_t m = hp6();
+    unsigned long long seed = 99;
+    int n = 0;
+    for (int t = 0; t < 2000; t++) {
+        double q[6];
+        vec3_t p[ROBOT_NPTS];
+        for (int j = 0; j < 6; j++)
+            q[j] = 340.0 * rnd(&seed) - 170.0;
+        robot_fk_points(&m, q, p);
+        CHECK_NEAR(p[0].x, 0.0, 1e-12);
+        CHECK_NEAR(p[0].y, 0.0, 1e-12);
+        xform_t ref = vm_xf_identity(), f;
+        for (int j = 0; j < 6; j++) {
+            xform_t l = dh_link((q[j] + off[j]) * VM_DEG, d[j], a[j], al[j] * VM_DEG);
+            ref = vm_xf_mul(&ref, &l);
+            vec3_t e = vm_sub(ref.p, p[pt_of_frame[j]]);
+            CHECK(vm_norm(e) < 1e-9);
+            n++;
+        }
+        robot_fk(&m, q, &f);
+        CHECK(vm_norm(vm_sub(f.p, p[5])) == 0.0);
+    }
+    CHECK(n == 12000);
+    return 0;
+}
+
 /* All 200 rows of vectors_fk.csv: position, rotation matrix, flags. */
 static int test_fk_vectors(void)
 {
@@ -922,6 +956,7 @@ static int test_limit_decimals(void)
 int main(void)
 {
     RUN(test_model_table);
+    RUN(test_fk_points);
     RUN(test_fk_canonical);
     RUN(test_fk_dh);
     RUN(test_fk_vectors);
