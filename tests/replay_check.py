@@ -166,16 +166,16 @@ def png_rgb(path):
     return w, h, bpp, out
 
 
-def robot_pixels(img):
+def robot_mask(img):
     """Pixels of the robot's blue (0x2f6fdf, shaded): blue well above red and green."""
     w, h, bpp, rows = img
-    n = 0
-    for row in rows:
+    m = set()
+    for y, row in enumerate(rows):
         for x in range(0, w * bpp, bpp * 2):
             r, g, b = row[x], row[x + 1], row[x + 2]
             if b > 120 and b - r > 90 and b - g > 50:
-                n += 1
-    return n
+                m.add((x, y))
+    return m
 
 
 def check_png(a, b):
@@ -188,9 +188,13 @@ def check_png(a, b):
             colours.add(row[x:x + 3])
     if len(colours) < 50:
         fail("%s: %d colours, the picture is blank" % (a, len(colours)))
-    na, nb = robot_pixels(ia), robot_pixels(ib)
+    ma, mb = robot_mask(ia), robot_mask(ib)
+    na, nb = len(ma), len(mb)
     if na < 200 or nb < 200:
         fail("the robot's colour is missing (%d, %d pixels)" % (na, nb))
+    moved = len(ma ^ mb)
+    if moved < 300:
+        fail("the robot's pixels hardly moved (%d)" % moved)
     diff = 0
     for ra, rb in zip(ia[3], ib[3]):
         for x in range(0, len(ra), ia[2] * 2):
@@ -198,7 +202,7 @@ def check_png(a, b):
                 diff += 1
     if diff < 500:
         fail("the screenshots hardly differ (%d pixels)" % diff)
-    print("colours %d, robot pixels %d / %d, differing %d" % (len(colours), na, nb, diff))
+    print("colours %d, robot pixels %d / %d (%d moved), differing %d" % (len(colours), na, nb, moved, diff))
 
 
 if __name__ == "__main__":
