@@ -914,11 +914,13 @@ int emu_report_svg(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
         scale_bar(f, L, &b, v, h);
     }
     reserve(L, 0, 0, W, 40);                    /* the title and the steps' legend */
-    {
+    int nlegend = 0;
+    for (int i = 0; i < c->nsteps; i++)
+        nlegend += c->steps[i].part == kp_part && strcmp(c->steps[i].name, "start") != 0;
+    if (nlegend > 0) {
         char what[96];
-        double x = PAD;
         fprintf(f, "<text x=\"%.0f\" y=\"34\" font-size=\"10\" fill=\"#1d4fa8\">steps (arm at "
-                "the key pose: the grip or release, else the end):", x);
+                "the key pose: the grip or release, else the end):", PAD);
         for (int i = 0; i < c->nsteps; i++) {
             if (c->steps[i].part != kp_part || strcmp(c->steps[i].name, "start") == 0)
                 continue;
