@@ -183,7 +183,7 @@ void emu_html_record(void *ctx, const emu_cell_t *c)
     }
     ch[CH_STACK] = stacked;
     ch[CH_PSTATE] = state;
-    ch[CH_LINE] = c->line;
+    ch[CH_LINE] = c->job_file ? -c->line : c->line;   /* negative: a called job's line */
     for (int s = 0; s < h->nseg; s++)
         seg_channels(h, s, &c->part.seg[s].pose, ch + CH_SEG + SEG_CH * s);
     if (c->has_part && c->part.on_pallet > h->last_on_pallet) {
