@@ -574,6 +574,16 @@ static void grow(bounds_t *b, vec3_t p)
     }
 }
 
+/* Is p within the bounds b? */
+static int inside(const bounds_t *b, vec3_t p)
+{
+    const double v[3] = { p.x, p.y, p.z };
+    for (int i = 0; i < 3; i++)
+        if (v[i] < b->lo[i] || v[i] > b->hi[i])
+            return 0;
+    return 1;
+}
+
 /* View k (0 top x-y, 1 front x-z, 2 side y-z): world axes and origin. */
 static const int view_axes[3][2] = { { 0, 1 }, { 0, 2 }, { 1, 2 } };
 static const char view_names[3][12] = { "top (x-y)", "front (x-z)", "side (y-z)" };
@@ -703,7 +713,7 @@ static void labels_write(FILE *f, labs_t *L, double W, double H)
         }
     for (int i = 0; i < L->n; i++) {
         const lab_t *l = &L->l[i];
-        double w = LAB_CW * LAB_FS * (double)strlen(l->text) + 2.0, h = LAB_FS + 2.0;
+        double w = LAB_CW * LAB_FS * (double)strlen(l->text) + 6.0, h = LAB_FS + 3.0;   /* margins */
         int placed = 0;
         double bx[4] = { 0, 0, 0, 0 };
         for (int r = 0; r <= 24 && !placed; r++) {
@@ -841,10 +851,12 @@ int emu_report_svg(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
         b.lo[i] = 1e300;
         b.hi[i] = -1e300;
     }
-    /* extents: path, press lines, supports, obstacles, robot base */
+    /* extents: path, the real bending line, supports, obstacles, robot base
+     * (the ladder's virtual lines high above would shrink the picture: those
+     * outside these extents are left out) */
     for (int i = 0; i < c->npath; i++)
         grow(&b, vm_v3(c->path[i].x, c->path[i].y, c->path[i].z));
-    for (int n = 0; c->has_press && n <= k->nl; n++) {
+    for (int n = 0; c->has_press && n <= 0; n++) {
         vec3_t p, q;
         line_ends(k, n, &p, &q);
         grow(&b, p);
@@ -940,6 +952,8 @@ int emu_report_svg(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
     for (int n = 0; c->has_press && n <= k->nl; n++) {
         vec3_t p, q;
         line_ends(k, n, &p, &q);
+        if (n > 0 && !(inside(&b, p) && inside(&b, q)))
+            continue;
         seg3(f, &b, p, q, n == 0 ? "stroke:#222;stroke-width:2"
                                  : "stroke:#888;stroke-width:1;stroke-dasharray:6,4");
         for (int s = 0; s < k->nstations; s++) {
