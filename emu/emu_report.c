@@ -2,7 +2,8 @@
  * run (formats in doc/emulator.md). */
 #include "emu_report.h"
 
-#include <math.h>     /* fabs, floor, log10, pow */
+#include <math.h>     /* fabs, floor, log10, pow, cos, sin */
+#include <stdlib.h>   /* malloc, free */
 #include <string.h>   /* strlen, strstr */
 
 /* ==== summaries ==== */
@@ -67,10 +68,122 @@ void emu_report_src_line(const char *src, size_t len, int n, char *out, size_t c
     out[k] = 0;
 }
 
+/* Append text to out (cap bytes), after ", " when out is not empty. */
+static void add_what(char *out, size_t cap, const char *text)
+{
+    size_t n = strlen(out);
+    if (n + 1 < cap)
+        snprintf(out + n, cap - n, "%s%s", n ? ", " : "", text);
+}
+
+/* What step i did. */
+void emu_report_step_what(const emu_cell_t *c, int i, char *out, size_t cap)
+{
+    if (cap == 0)
+        return;
+    out[0] = 0;
+    if (i < 0 || i >= c->nsteps)
+        return;
+    const emu_step_t *s = &c->steps[i];
+    char b[64];
+    if (s->picks)
+        add_what(out, cap, "pick");
+    for (int k = 0; k < s->nbends; k++) {
+        int st = s->station[k];
+        if (st >= 0 && st < c->cell->nstations)
+            snprintf(b, sizeof b, "bend %d on %s", s->bend[k], c->cell->stations[st].name);
+        else
+            snprintf(b, sizeof b, "bend %d (off the stations)", s->bend[k]);
+        add_what(out, cap, b);
+    }
+    if (s->regrasps)
+        add_what(out, cap, "re-grasp");
+    if (s->places)
+        add_what(out, cap, "place");
+    if (!out[0])
+        snprintf(out, cap, "%s", strcmp(s->name, "start") == 0 ? "start" : "free move");
+}
+
 /* "IN#(3)" / "OT#(2)". */
 static void sig_text(char *buf, size_t cap, int kind, int n)
 {
     snprintf(buf, cap, "%s#(%d)", kind == CELL_SIG_OT ? "OT" : "IN", n);
+}
+
+/* ==== press utilisation ==== */
+
+/* The press and the robot over part k (0: the whole run): the press idle
+ * (at UDP, gauge in position) or held at CP/EOB for the robot's reset (both
+ * waiting for the robot), else working; the robot waiting on the press,
+ * else busy. Each side adds up to the time span. 0, -1 when part k has no
+ * steps. */
+int emu_report_util(const emu_cell_t *c, int k, emu_util_t *u)
+{
+    memset(u, 0, sizeof *u);
+    int any = 0;
+    for (int i = 0; i < c->nsteps; i++) {
+        const emu_step_t *s = &c->steps[i];
+        if (k > 0 && s->part != k)
+            continue;
+        if (!any)
+            u->start = s->start;
+        u->end = s->end;
+        u->press_idle += s->press_idle;
+        u->press_hold += s->press_hold;
+        u->robot_wait += s->tb[EMU_TB_WAIT_PRESS] + s->tb[EMU_TB_PRESS];
+        any = 1;
+    }
+    for (int i = 0; i < c->nstrokes; i++)
+        if (k == 0 || c->strokes[i].part == k)
+            u->strokes++;
+    double span = u->end - u->start;
+    u->press_work = span - u->press_idle - u->press_hold;
+    u->robot_busy = span - u->robot_wait;
+    return any ? 0 : -1;
+}
+
+/* Parts done (put on the pallet) and parts per hour over the run; the
+ * rate of the last part's cycle in *last (0 when no part is done). */
+double emu_report_pph(const emu_cell_t *c, int *done, double *last)
+{
+    int n = 0;
+    double lastc = 0.0;
+    for (int i = 0; i < c->nsteps; i++)
+        if (c->steps[i].places > 0) {
+            n++;
+            emu_part_sum_t ps;
+            if (emu_report_part(c, c->steps[i].part, &ps) == 0 && ps.end > ps.start)
+                lastc = ps.end - ps.start;
+        }
+    *done = n;
+    *last = lastc > 0.0 ? 3600.0 / lastc : 0.0;
+    double t = emu_report_cycle_time(c);
+    return t > 0.0 ? 3600.0 * n / t : 0.0;
+}
+
+/* Which figures rest on estimated robot data: the accelerations of the
+ * built-in model, unless the cell gives others. NULL when none. */
+const char *emu_report_caveat(const emu_cell_t *c)
+{
+    robot_model_t m;
+    if (robot_model_get(c->cell->model.model, &m) != 0)
+        return NULL;
+    if (memcmp(m.amax, c->cell->model.amax, sizeof m.amax) != 0)
+        return NULL;                            /* the cell gives its own */
+    return "the robot's joint accelerations are estimates of the built-in model (not the "
+           "maker's data; give robot.limits.amax in the cell): the motion times, the cycle "
+           "time, parts per hour and the press's waits rest on them";
+}
+
+/* The stroke's bend as text: "2 on T1", "-" when it formed none. */
+static void stroke_bend(const emu_cell_t *c, const emu_stroke_t *k, char *b, size_t cap)
+{
+    if (k->bend <= 0)
+        snprintf(b, cap, "-");
+    else if (k->station >= 0 && k->station < c->cell->nstations)
+        snprintf(b, cap, "%d on %s", k->bend, c->cell->stations[k->station].name);
+    else
+        snprintf(b, cap, "%d", k->bend);
 }
 
 /* ==== human-readable report ==== */
@@ -130,15 +243,62 @@ void emu_report_text(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
         tb_row(f, s.tb);
     }
 
-    fprintf(f, "\nsteps: %d\n%-10s %4s %5s %10s %10s %10s", c->nsteps, "step", "part", "line",
-            "start", "end", "time");
+    fprintf(f, "\nsteps: %d\n%-10s %4s %5s  %-22s %10s %10s %10s", c->nsteps, "step", "part",
+            "line", "what", "start", "end", "time");
     tb_head(f);
     for (int i = 0; i < c->nsteps; i++) {
         const emu_step_t *s = &c->steps[i];
-        fprintf(f, "%-10s %4d %5d %10.3f %10.3f %10.3f", s->name, s->part, s->line, s->start,
-                s->end, s->end - s->start);
+        char what[96];
+        emu_report_step_what(c, i, what, sizeof what);
+        fprintf(f, "%-10s %4d %5d  %-22s %10.3f %10.3f %10.3f", s->name, s->part, s->line, what,
+                s->start, s->end, s->end - s->start);
         tb_row(f, s->tb);
     }
+
+    if (c->has_press) {
+        fprintf(f, "\npress strokes: %d (idle_before: the press at UDP with the gauge in "
+                "position since the last stroke; holds: the ram held at CP and EOB until the "
+                "robot resets it; both are the press waiting for the robot)\n"
+                "%6s %4s %-8s %-10s %10s %10s %10s %12s %10s %12s\n",
+                c->nstrokes + c->strokes_dropped, "stroke", "part", "step", "bend", "down",
+                "up", "stroke", "idle_before", "holds", "robot_waits");
+        for (int i = 0; i < c->nstrokes; i++) {
+            const emu_stroke_t *k = &c->strokes[i];
+            char b[64];
+            stroke_bend(c, k, b, sizeof b);
+            double up = k->t_up >= 0.0 ? k->t_up : c->t;
+            fprintf(f, "%6d %4d %-8s %-10s %10.3f %10.3f %10.3f %12.3f %10.3f %12.3f\n", i + 1,
+                    k->part, k->step >= 0 && k->step < c->nsteps ? c->steps[k->step].name : "-",
+                    b, k->t_down, up, up - k->t_down, k->idle_before, k->hold, k->robot_wait);
+        }
+        if (c->strokes_dropped)
+            fprintf(f, "  (%d more strokes)\n", c->strokes_dropped);
+        fprintf(f, "\npress utilisation (s; press work + idle + holds = robot busy + waits = "
+                "cycle)\n%-6s %10s %8s %12s %12s %12s %12s %12s %8s\n", "part", "cycle",
+                "strokes", "press_work", "press_idle", "press_holds", "robot_busy",
+                "robot_waits", "press %");
+        for (int k = 0; k <= np; k++) {
+            emu_util_t u;
+            if ((k > 0 || np > 1) && emu_report_util(c, k, &u) == 0) {
+                double span = u.end - u.start;
+                char nm[16];
+                snprintf(nm, sizeof nm, k ? "%d" : "all", k);
+                fprintf(f, "%-6s %10.3f %8d %12.3f %12.3f %12.3f %12.3f %12.3f %8.1f\n", nm,
+                        span, u.strokes, u.press_work, u.press_idle, u.press_hold, u.robot_busy,
+                        u.robot_wait, span > 0.0 ? 100.0 * u.press_work / span : 0.0);
+            }
+        }
+    }
+    int done;
+    double last, pph = emu_report_pph(c, &done, &last);
+    fprintf(f, "\nparts done: %d in %.3f s: %.1f parts per hour", done, emu_report_cycle_time(c),
+            pph);
+    if (last > 0.0)
+        fprintf(f, " (%.1f at the last part's cycle)", last);
+    fputc('\n', f);
+    const char *cav = emu_report_caveat(c);
+    if (cav)
+        fprintf(f, "caveat: %s\n", cav);
 
     fprintf(f, "\nhandshake timeline: %d edges\n%10s %5s  %-8s %-12s %s\n", c->nev, "t [s]",
             "line", "signal", "name", "value");
@@ -219,14 +379,58 @@ void emu_report_json(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
     fputs("],\n \"steps\": [", f);
     for (int i = 0; i < c->nsteps; i++) {
         const emu_step_t *s = &c->steps[i];
+        char what[96];
+        emu_report_step_what(c, i, what, sizeof what);
         fprintf(f, "%s\n  {\"name\": ", i ? "," : "");
         jstr(f, s->name);
+        fputs(", \"what\": ", f);
+        jstr(f, what);
+        fprintf(f, ", \"press_idle_s\": %.4f, \"press_holds_s\": %.4f", s->press_idle,
+                s->press_hold);
         fprintf(f, ", \"part\": %d, \"line\": %d, \"start_s\": %.4f, \"end_s\": %.4f, "
                 "\"time_s\": %.4f", s->part, s->line, s->start, s->end, s->end - s->start);
         jtb(f, s->tb);
         fputc('}', f);
     }
-    fputs("],\n \"alarms\": [", f);
+    fputs("],\n \"strokes\": [", f);
+    for (int i = 0; i < c->nstrokes; i++) {
+        const emu_stroke_t *k = &c->strokes[i];
+        double up = k->t_up >= 0.0 ? k->t_up : c->t;
+        fprintf(f, "%s\n  {\"part\": %d, \"step\": ", i ? "," : "", k->part);
+        jstr(f, k->step >= 0 && k->step < c->nsteps ? c->steps[k->step].name : "");
+        fprintf(f, ", \"bend\": %d, \"station\": ", k->bend);
+        jstr(f, k->station >= 0 && k->station < c->cell->nstations ? c->cell->stations[k->station].name : "");
+        fprintf(f, ", \"down_s\": %.4f, \"up_s\": %.4f, \"stroke_s\": %.4f, "
+                "\"press_idle_before_s\": %.4f, \"press_holds_s\": %.4f, \"robot_waits_s\": %.4f}",
+                k->t_down, up, up - k->t_down, k->idle_before, k->hold, k->robot_wait);
+    }
+    fputs("],\n \"utilisation\": [", f);
+    for (int k = 0, lead = 1; k <= np; k++) {
+        emu_util_t u;
+        if (emu_report_util(c, k, &u) != 0)
+            continue;
+        fprintf(f, "%s\n  {\"part\": %d, \"start_s\": %.4f, \"end_s\": %.4f, \"strokes\": %d, "
+                "\"press_work_s\": %.4f, \"press_idle_s\": %.4f, \"press_holds_s\": %.4f, "
+                "\"robot_busy_s\": %.4f, \"robot_waits_s\": %.4f}", lead ? "" : ",", k, u.start,
+                u.end, u.strokes, u.press_work, u.press_idle, u.press_hold, u.robot_busy,
+                u.robot_wait);
+        lead = 0;
+    }
+    int done;
+    double last, pph = emu_report_pph(c, &done, &last);
+    fprintf(f, "],\n \"parts_done\": %d, \"parts_per_hour\": %.3f, "
+            "\"parts_per_hour_last_cycle\": %.3f, \"caveat\": ", done, pph, last);
+    const char *cav = emu_report_caveat(c);
+    if (cav)
+        jstr(f, cav);
+    else
+        fputs("null", f);
+    fputs(", \"estimated\": [", f);
+    if (cav)
+        fputs("\"cycle_time_s\", \"motion\", \"parts_per_hour\", \"press_idle_s\", "
+              "\"press_holds_s\"", f);
+    fputs("]", f);
+    fputs(",\n \"alarms\": [", f);
     for (int i = 0; i < c->nalarms; i++) {
         const emu_alarm_t *a = &c->alarms[i];
         /* the source text is the main job's; a called job's line has none */
@@ -390,6 +594,16 @@ static void grow(bounds_t *b, vec3_t p)
     }
 }
 
+/* Is p within the bounds b? */
+static int inside(const bounds_t *b, vec3_t p)
+{
+    const double v[3] = { p.x, p.y, p.z };
+    for (int i = 0; i < 3; i++)
+        if (v[i] < b->lo[i] || v[i] > b->hi[i])
+            return 0;
+    return 1;
+}
+
 /* View k (0 top x-y, 1 front x-z, 2 side y-z): world axes and origin. */
 static const int view_axes[3][2] = { { 0, 1 }, { 0, 2 }, { 1, 2 } };
 static const char view_names[3][12] = { "top (x-y)", "front (x-z)", "side (y-z)" };
@@ -444,20 +658,141 @@ static void seg3(FILE *f, const bounds_t *b, vec3_t p, vec3_t q, const char *sty
     }
 }
 
-/* A label at p in the views of mask (bit k: view k). */
-static void label3(FILE *f, const bounds_t *b, vec3_t p, const char *text, const char *color,
-                   int mask)
+/* ---- labels: collected, then placed so that none overlaps another ---- */
+
+#define LAB_MAX 512
+#define LAB_FS 10.0           /* font size, px */
+#define LAB_CW 0.62           /* character width / font size (DejaVu Sans is narrower) */
+
+typedef struct {
+    double x, y;              /* anchor, px */
+    char text[64];
+    const char *color;
+    int pri;                  /* placed in order of pri (0 first), then of queueing */
+} lab_t;
+
+typedef struct {
+    lab_t l[LAB_MAX];
+    int n, dropped;
+    double box[LAB_MAX + 16][4];   /* placed boxes and reserved areas: x0, y0, x1, y1 */
+    int nbox;
+} labs_t;
+
+/* Queue a label at p in the views of mask (bit k: view k). */
+static void label3(labs_t *L, const bounds_t *b, vec3_t p, const char *text, const char *color,
+                   int mask, int pri)
 {
     for (int k = 0; k < 3; k++) {
         if (!(mask & (1 << k)))
             continue;
-        double x, y;
-        proj(b, k, p, &x, &y);
-        fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"10\" fill=\"%s\">", x + 3, y - 3,
-                color);
-        xtext(f, text);
+        if (L->n >= LAB_MAX) {
+            L->dropped++;                       /* [capacity]: counted in a comment */
+            continue;
+        }
+        lab_t *l = &L->l[L->n++];
+        proj(b, k, p, &l->x, &l->y);
+        snprintf(l->text, sizeof l->text, "%s", text);
+        l->color = color;
+        l->pri = pri;
+    }
+}
+
+/* Keep the area x0..x1, y0..y1 free of labels (titles, scale bars). */
+static void reserve(labs_t *L, double x0, double y0, double x1, double y1)
+{
+    if (L->nbox >= LAB_MAX + 16)
+        return;
+    double *bx = L->box[L->nbox++];
+    bx[0] = x0;
+    bx[1] = y0;
+    bx[2] = x1;
+    bx[3] = y1;
+}
+
+/* Does the box overlap a placed one? */
+static int lab_hits(const labs_t *L, const double b[4])
+{
+    for (int i = 0; i < L->nbox; i++) {
+        const double *o = L->box[i];
+        if (b[0] < o[2] && o[0] < b[2] && b[1] < o[3] && o[1] < b[3])
+            return 1;
+    }
+    return 0;
+}
+
+/* Place and write every queued label: the first free spot on rings of
+ * growing distance around its anchor (a leader line when off the anchor);
+ * a label with no free spot within reach is left out and counted. */
+static void labels_write(FILE *f, labs_t *L, double W, double H)
+{
+    for (int i = 1; i < L->n; i++)              /* stable insertion sort by pri */
+        for (int j = i; j > 0 && L->l[j - 1].pri > L->l[j].pri; j--) {
+            lab_t t = L->l[j];
+            L->l[j] = L->l[j - 1];
+            L->l[j - 1] = t;
+        }
+    for (int i = 0; i < L->n; i++) {
+        const lab_t *l = &L->l[i];
+        double w = LAB_CW * LAB_FS * (double)strlen(l->text) + 6.0, h = LAB_FS + 3.0;   /* margins */
+        int placed = 0;
+        double bx[4] = { 0, 0, 0, 0 };
+        for (int r = 0; r <= 24 && !placed; r++) {
+            int ndir = r == 0 ? 4 : 16;
+            for (int d = 0; d < ndir && !placed; d++) {
+                double ox, oy;
+                if (r == 0) {                   /* the four corners at the anchor */
+                    ox = d & 1 ? -w - 3 : 3;
+                    oy = d & 2 ? 3 : -h - 3;
+                } else {
+                    double a = 2.0 * VM_PI * d / ndir, dist = 12.0 * r;
+                    ox = dist * cos(a) - w / 2;
+                    oy = -dist * sin(a) - h / 2;
+                }
+                bx[0] = l->x + ox;
+                bx[1] = l->y + oy;
+                bx[2] = bx[0] + w;
+                bx[3] = bx[1] + h;
+                if (bx[0] < 0 || bx[1] < 0 || bx[2] > W || bx[3] > H || lab_hits(L, bx))
+                    continue;
+                placed = 1;
+                if (r > 0) {
+                    double cx = bx[0] < l->x ? (bx[2] < l->x ? bx[2] : l->x) : bx[0];
+                    double cy = bx[1] < l->y ? (bx[3] < l->y ? bx[3] : l->y) : bx[1];
+                    fprintf(f, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" "
+                            "style=\"stroke:%s;stroke-width:0.6;stroke-opacity:0.7\"/>\n", l->x, l->y,
+                            cx, cy, l->color);
+                }
+            }
+        }
+        if (!placed) {
+            L->dropped++;
+            continue;
+        }
+        reserve(L, bx[0], bx[1], bx[2], bx[3]);
+        fprintf(f, "<text class=\"lbl\" x=\"%.1f\" y=\"%.1f\" font-size=\"%.0f\" fill=\"%s\">",
+                bx[0] + 1, bx[3] - 3, LAB_FS, l->color);
+        xtext(f, l->text);
         fputs("</text>\n", f);
     }
+    if (L->dropped)
+        fprintf(f, "<!-- %d labels left out: no free place near them -->\n", L->dropped);
+}
+
+/* A scale bar of a round length in the lower left of view k. */
+static void scale_bar(FILE *f, labs_t *L, const bounds_t *b, int k, double h)
+{
+    double want = 100.0 / b->s, len = 1.0;     /* about 100 px */
+    while (len * 10.0 <= want)
+        len *= 10.0;
+    if (len * 5.0 <= want)
+        len *= 5.0;
+    else if (len * 2.0 <= want)
+        len *= 2.0;
+    double x0 = PAD + k * (VIEW + 2 * PAD) + 8, y0 = PAD + 20.0 + h - 10, px = len * b->s;
+    fprintf(f, "<path d=\"M%.1f,%.1f v-5 m0,5 h%.1f m0,0 v-5\" style=\"fill:none;stroke:#222;"
+            "stroke-width:1.5\"/>\n<text x=\"%.1f\" y=\"%.1f\" font-size=\"10\">%g mm</text>\n",
+            x0, y0, px, x0 + px + 4, y0, len);
+    reserve(L, x0 - 2, y0 - 12, x0 + px + 4 + 7.0 * 8, y0 + 3);
 }
 
 /* Corners of the rectangle [-L/2, L/2] x [-W/2, W/2] of a support pose. */
@@ -510,6 +845,23 @@ static double nice_step(double span)
 
 static const char station_colors[4][8] = { "#e07b39", "#3a9e5a", "#8a5cc7", "#c7a12a" };
 
+/* The arm's joint points and the TCP (pts[ROBOT_NPTS]) in A at step i's
+ * key pose; 0 when the step has none. */
+static int key_arm(const emu_cell_t *c, int i, vec3_t pts[ROBOT_NPTS + 1])
+{
+    const emu_step_t *s = &c->steps[i];
+    if (!s->has_key)
+        return 0;
+    vec3_t p[ROBOT_NPTS];
+    robot_fk_points(c->mo.m, s->key_q, p);
+    for (int j = 0; j < ROBOT_NPTS; j++)
+        pts[j] = vm_xf_apply(&c->base, p[j]);
+    xform_t tcp;
+    robot_fk_tcp(c->mo.m, s->key_q, &c->mo.tool, &tcp);
+    pts[ROBOT_NPTS] = vm_xf_apply(&c->base, tcp.p);
+    return 1;
+}
+
 /* The path simulation and the IO timeline as plain SVG. */
 int emu_report_svg(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
 {
@@ -519,10 +871,12 @@ int emu_report_svg(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
         b.lo[i] = 1e300;
         b.hi[i] = -1e300;
     }
-    /* extents: path, press lines, supports, obstacles, robot base */
+    /* extents: path, the real bending line, supports, obstacles, robot base
+     * (the ladder's virtual lines high above would shrink the picture: those
+     * outside these extents are left out) */
     for (int i = 0; i < c->npath; i++)
         grow(&b, vm_v3(c->path[i].x, c->path[i].y, c->path[i].z));
-    for (int n = 0; c->has_press && n <= k->nl; n++) {
+    for (int n = 0; c->has_press && n <= 0; n++) {
         vec3_t p, q;
         line_ends(k, n, &p, &q);
         grow(&b, p);
@@ -548,6 +902,15 @@ int emu_report_svg(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
             grow(&b, r[i]);
     }
     grow(&b, c->base.p);
+    /* the arm at each step's key pose (the first part's steps: later parts
+     * repeat them) */
+    int kp_part = emu_report_nparts(c) > 0 ? 1 : 0;
+    for (int i = 0; i < c->nsteps; i++) {
+        vec3_t pts[ROBOT_NPTS + 1];
+        if (c->steps[i].part == kp_part && key_arm(c, i, pts))
+            for (int j = 0; j <= ROBOT_NPTS; j++)
+                grow(&b, pts[j]);
+    }
     double span = 1.0;
     for (int i = 0; i < 3; i++) {
         b.lo[i] -= 50;
@@ -559,6 +922,10 @@ int emu_report_svg(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
 
     double W = 3 * (VIEW + 2 * PAD), tl_top = VIEW + 2 * PAD + 40;
     double row = 18.0, tl_h = EMU_NSIG * row + 60, H = tl_top + tl_h;
+    labs_t *L = malloc(sizeof *L);
+    if (!L)
+        return -1;                              // [out of memory]
+    L->n = L->dropped = L->nbox = 0;
     fprintf(f, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
             "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" "
             "viewBox=\"0 0 %.0f %.0f\" font-family=\"sans-serif\">\n", W, H, W, H);
@@ -575,6 +942,28 @@ int emu_report_svg(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
                 "style=\"fill:#f7f7f7;stroke:#999\"/>\n", x0, y0, w, h);
         fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"12\">%s</text>\n", x0, y0 - 6,
                 view_names[v]);
+        reserve(L, x0, y0 - 18, x0 + 90, y0 - 2);
+        scale_bar(f, L, &b, v, h);
+    }
+    reserve(L, 0, 0, W, 40);                    /* the title and the steps' legend */
+    int nlegend = 0;
+    for (int i = 0; i < c->nsteps; i++)
+        nlegend += c->steps[i].part == kp_part && strcmp(c->steps[i].name, "start") != 0;
+    if (nlegend > 0) {
+        char what[96];
+        fprintf(f, "<text x=\"%.0f\" y=\"34\" font-size=\"10\" fill=\"#1d4fa8\">steps (arm at "
+                "the key pose: the grip or release, else the end):", PAD);
+        for (int i = 0; i < c->nsteps; i++) {
+            if (c->steps[i].part != kp_part || strcmp(c->steps[i].name, "start") == 0)
+                continue;
+            emu_report_step_what(c, i, what, sizeof what);
+            fputs("  ", f);
+            xtext(f, c->steps[i].name);
+            fputs(" ", f);
+            xtext(f, what);
+            fputs(";", f);
+        }
+        fputs("</text>\n", f);
     }
 
     /* press: real (solid) and virtual (dashed) bending lines, stations */
@@ -583,6 +972,8 @@ int emu_report_svg(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
     for (int n = 0; c->has_press && n <= k->nl; n++) {
         vec3_t p, q;
         line_ends(k, n, &p, &q);
+        if (n > 0 && !(inside(&b, p) && inside(&b, q)))
+            continue;
         seg3(f, &b, p, q, n == 0 ? "stroke:#222;stroke-width:2"
                                  : "stroke:#888;stroke-width:1;stroke-dasharray:6,4");
         for (int s = 0; s < k->nstations; s++) {
@@ -593,13 +984,13 @@ int emu_report_svg(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
                      station_colors[s % 4], n == 0 ? 6 : 3);
             seg3(f, &b, a, e, st);
             if (n == 0)
-                label3(f, &b, a, k->stations[s].name, station_colors[s % 4], 3);
+                label3(L, &b, a, k->stations[s].name, station_colors[s % 4], 3, 2);
         }
     }
     if (c->has_press) {
         vec3_t p, q;
         line_ends(k, 0, &p, &q);
-        label3(f, &b, q, "press (real line)", "#222", 3);
+        label3(L, &b, q, "press (real line)", "#222", 3, 2);
     }
     static const char sup_names[3][10] = { "stack", "re-grasp", "pallet" };
     for (int s = 0; s < 3; s++) {
@@ -608,7 +999,7 @@ int emu_report_svg(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
             continue;
         support_rect(k, sup[s], r);
         poly3(f, &b, r, 4, "fill:#dde8f5;fill-opacity:0.6;stroke:#3366aa");
-        label3(f, &b, r[3], sup_names[s], "#3366aa", 1);
+        label3(L, &b, r[3], sup_names[s], "#3366aa", 1, 3);
     }
     static const int edges[12][2] = { { 0, 1 }, { 2, 3 }, { 4, 5 }, { 6, 7 }, { 0, 2 }, { 1, 3 },
                                       { 4, 6 }, { 5, 7 }, { 0, 4 }, { 1, 5 }, { 2, 6 }, { 3, 7 } };
@@ -617,7 +1008,7 @@ int emu_report_svg(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
         box_corners(&k->obstacles[o], r);
         for (int e = 0; e < 12; e++)
             seg3(f, &b, r[edges[e][0]], r[edges[e][1]], "stroke:#b08040;stroke-width:1");
-        label3(f, &b, r[7], k->obstacles[o].name, "#b08040", 1);
+        label3(L, &b, r[7], k->obstacles[o].name, "#b08040", 1, 4);
     }
     /* the part(s) where they are at the end: current part, stack, pallet */
     emu_box_t boxes[64];
@@ -635,12 +1026,37 @@ int emu_report_svg(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
                  boxes[i].kind == EMU_BOX_STACK ? "stroke:#6a8;stroke-width:1"
                                                 : "stroke:#2a7a3a;stroke-width:1.5");
     }
-    label3(f, &b, c->base.p, "robot", "#555", 7);
+    label3(L, &b, c->base.p, "robot", "#555", 7, 4);
     for (int v = 0; v < 3; v++) {
         double x, y;
         proj(&b, v, c->base.p, &x, &y);
         fprintf(f, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"6\" style=\"fill:none;stroke:#555\"/>\n",
                 x, y);
+    }
+
+    /* the arm and the gripper at each step's key pose; the step's label there */
+    for (int i = 0; i < c->nsteps; i++) {
+        vec3_t pts[ROBOT_NPTS + 1];
+        if (c->steps[i].part != kp_part || !key_arm(c, i, pts))
+            continue;
+        for (int v = 0; v < 3; v++) {
+            fputs("<polyline style=\"fill:none;stroke:#2f6fdf;stroke-width:3;stroke-opacity:0.35;"
+                  "stroke-linejoin:round\" points=\"", f);
+            for (int j = 0; j < ROBOT_NPTS; j++) {
+                double x, y;
+                proj(&b, v, pts[j], &x, &y);
+                fprintf(f, "%.1f,%.1f ", x, y);
+            }
+            fputs("\"/>\n", f);
+        }
+        seg3(f, &b, pts[ROBOT_NPTS - 1], pts[ROBOT_NPTS], "stroke:#404448;stroke-width:2.5");
+        for (int v = 0; v < 3; v++) {
+            double x, y;
+            proj(&b, v, pts[ROBOT_NPTS], &x, &y);
+            fprintf(f, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"3\" style=\"fill:#404448\"/>\n", x, y);
+        }
+        if (strcmp(c->steps[i].name, "start") != 0)
+            label3(L, &b, pts[ROBOT_NPTS], c->steps[i].name, "#1d4fa8", 7, 1);
     }
 
     /* the TCP path */
@@ -665,7 +1081,7 @@ int emu_report_svg(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
         }
         char lab[64];
         snprintf(lab, sizeof lab, "%s line %d", a->code, a->line);
-        label3(f, &b, p, lab, "#d01010", 7);
+        label3(L, &b, p, lab, "#d01010", 7, 0);
     }
 
     /* IO timeline: one row per signal of the map */
@@ -706,6 +1122,8 @@ int emu_report_svg(FILE *f, const emu_cell_t *c, const emu_report_info_t *in)
                 "style=\"stroke:#d01010;stroke-width:2\"/>\n", x, tl_top, x,
                 tl_top + EMU_NSIG * row);
     }
+    labels_write(f, L, W, tl_top - 12);
+    free(L);
     fputs("</svg>\n", f);
     return ferror(f) ? -1 : 0;
 }

@@ -18,6 +18,7 @@
 #include "emu_report.h"   /* emu_report_* */
 #include "emu_run.h"      /* emu_run_opts_t */
 #include "emu_coll.h"     /* emu_coll_contact, emu_coll_ncontacts */
+#include "emu_html.h"     /* emu_html_* */
 #include "emu_verify.h"   /* emu_verify_run: the run path cadolp shares */
 #include "fileio.h"       /* fileio_read */
 #include "cell_src.h"     /* cell_load_files */
@@ -45,6 +46,7 @@ static const char usage[] =
     "  --json              print one JSON object instead of the report\n"
     "  --trace FILE.csv    one row per tick: time, line, joints, TCP, IO\n"
     "  --svg FILE.svg      path simulation and IO timeline\n"
+    "  --html FILE.html    3-D replay page (one file, opens from disk)\n"
     "  -q                  no report (exit status only)\n";
 
 /* Parse a number; 0 ok. */
@@ -79,31 +81,55 @@ static int six(const char *s, double v[6])
     return 0;
 }
 
-/* --trace: the file, opened by the install hook once the cell exists. */
+/* What sees every tick: the --trace file and the --html recorder, set up
+ * by the install hook once the cell exists. */
 typedef struct {
-    const char *path;
+    const char *path;         /* --trace FILE, or NULL */
     FILE *f;
-    int failed;               /* the file could not be opened: exit 3 */
+    int failed;               /* the trace could not be opened, or no memory: exit 3 */
+    int html;                 /* --html given: record the run */
+    emu_html_t *rec;
 } trace_t;
 
-/* Install hook of the run: open the trace, write its header and the row
- * at t = 0, and hook the writer to every tick. */
+/* Trace function of the cell: a trace row and/or a replay sample. */
+static void tick_out(void *ctx, const emu_cell_t *c)
+{
+    trace_t *t = ctx;
+    if (t->f)
+        emu_trace_row(t->f, c);
+    if (t->rec)
+        emu_html_record(t->rec, c);
+}
+
+/* Install hook of the run: open the trace (header and the row at t = 0),
+ * start the replay recorder, and hook both to every tick. */
 static int install_trace(void *ctx, emu_cell_t *c, diag_t *d)
 {
     trace_t *t = ctx;
     (void)d;
-    if (!t->path)
-        return 0;
-    t->f = fopen(t->path, "w");
-    if (!t->f) {
-        fprintf(stderr, "%s: error: cannot write: %s\n", t->path, strerror(errno));
-        t->failed = 1;
-        return -1;                               /* [trace file] */
+    if (t->path) {
+        t->f = fopen(t->path, "w");
+        if (!t->f) {
+            fprintf(stderr, "%s: error: cannot write: %s\n", t->path, strerror(errno));
+            t->failed = 1;
+            return -1;                           /* [trace file] */
+        }
+        emu_trace_header(t->f, c);
+        emu_trace_row(t->f, c);
     }
-    emu_trace_header(t->f, c);
-    emu_trace_row(t->f, c);
-    c->trace = emu_trace_row;
-    c->trace_ctx = t->f;
+    if (t->html) {
+        t->rec = emu_html_create(c);
+        if (!t->rec) {
+            fprintf(stderr, "nx100emu: error: out of memory\n");
+            t->failed = 1;
+            return -1;                           /* [allocation] */
+        }
+        emu_html_record(t->rec, c);
+    }
+    if (t->f || t->rec) {
+        c->trace = tick_out;
+        c->trace_ctx = t;
+    }
     return 0;
 }
 
@@ -205,7 +231,7 @@ static int job_cell(cell_t *cell, const char *job_path, const char *src, size_t 
 int main(int argc, char **argv)
 {
     const char *cell_path = NULL, *job_path = NULL, *trace_path = NULL, *svg_path = NULL;
-    const char *frames_path = NULL;
+    const char *frames_path = NULL, *html_path = NULL;
     double unit = 0.0;
     const char *prof_name = "NX100";
     int json = 0, quiet = 0, wait_continue = 0, coll_on = -1, coll_all = 0;
@@ -265,6 +291,8 @@ int main(int argc, char **argv)
             trace_path = argv[++i];
         } else if (!strcmp(a, "--svg")) {
             svg_path = argv[++i];
+        } else if (!strcmp(a, "--html")) {
+            html_path = argv[++i];
         } else if (!strcmp(a, "--period")) {
             if (num(v, &x) != 0 || !(x >= 0.1 && x <= 100.0)) {
                 fprintf(stderr, "nx100emu: error: --period: expected ms in 0.1..100, got '%s'\n", v);
@@ -335,7 +363,7 @@ int main(int argc, char **argv)
     emu_verify_t v;
     memset(&v, 0, sizeof v);
     emu_cell_t *c = NULL;
-    trace_t tr = { trace_path, NULL, 0 };
+    trace_t tr = { trace_path, NULL, 0, 0, NULL };
 
     size_t len = 0;
     int err;
@@ -379,6 +407,7 @@ int main(int argc, char **argv)
     vo.run = ro;
     if (wait_continue)
         vo.vm.wait_mode = EMU_WAIT_TIMEOUT_CONTINUE;
+    tr.html = html_path != NULL;
     vo.install = install_trace;
     vo.install_ctx = &tr;
     vo.collisions = coll_on <= 0 ? EMU_VERIFY_COLL_OFF : coll_all ? EMU_VERIFY_COLL_ALL
@@ -431,7 +460,18 @@ int main(int argc, char **argv)
             rc = 3;
         }
     }
+    if (html_path) {
+        FILE *f = fopen(html_path, "w");
+        int bad = !f || emu_html_write(f, tr.rec, c, &info) != 0;
+        if (f && fclose(f) != 0)
+            bad = 1;
+        if (bad) {
+            fprintf(stderr, "%s: error: cannot write the replay page\n", html_path);
+            rc = 3;
+        }
+    }
 out:
+    emu_html_destroy(tr.rec);
     if (tr.f)
         fclose(tr.f);
     emu_verify_free(&v);
