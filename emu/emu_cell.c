@@ -468,7 +468,7 @@ static void model_fault(emu_cell_t *c, const emu_fault_t *f)
 /* The ram or the back gauge is moving. */
 static int press_moving(const emu_cell_t *c)
 {
-    const emu_press_t *p = &c->press;
+    const emu_press_view_t *p = &c->press;
     switch (p->state) {
     case EMU_PRESS_FAST: case EMU_PRESS_SLOW: case EMU_PRESS_FORMING:
         return !p->stopped;
@@ -597,12 +597,17 @@ static void advance_models(emu_cell_t *c, long n)
     emu_press_cmd_t cmd;
     press_cmd(c, &cmd);
     emu_fault_clear(&f);
-    if (c->has_press && emu_press_tick(&c->press, &cmd, c->has_part ? &c->part : NULL, t0, dt, &f) != 0)
+    if (c->has_press && c->pops->step(c->pimpl, &cmd, t0, dt, &c->press, &f) != 0)
+        model_fault(c, &f);
+    else if (c->has_press && c->has_part &&
+             emu_bend_follow(&c->bend, c->cell, &c->press, &c->part, &f) != 0)
         model_fault(c, &f);
     update_inputs(c, t0, c->t, 1);
     record_path(c, &w, 0);
     if (c->trace)
         c->trace(c->trace_ctx, c);
+    if (c->on_tick)
+        c->on_tick(c->on_tick_ctx, c);
 }
 
 /* One interpolation period: motion, check hook, part, press, inputs. */
@@ -638,7 +643,7 @@ double emu_cell_next_event(const emu_cell_t *c)
 {
     emu_press_cmd_t cmd;
     press_cmd(c, &cmd);
-    double a = c->has_press ? emu_press_next_event(&c->press, &cmd, c->t) : (double)INFINITY;
+    double a = c->has_press ? c->pops->next_event(c->pimpl, &cmd, c->t) : (double)INFINITY;
     double b = c->has_part ? emu_part_next_event(&c->part, out_sig(c, c->cell->sig_gripper), c->t)
                            : (double)INFINITY;
     return a < b ? a : b;
@@ -703,8 +708,14 @@ emu_cell_t *emu_cell_create(const cell_t *cell, const emu_cell_opts_t *o, diag_t
         free(c);
         return NULL;                            /* [part geometry] */
     }
-    if (c->has_press)
-        emu_press_init(&c->press, cell);
+    c->pops = &emu_press_local;
+    c->pimpl = &c->pmodel;
+    emu_bend_init(&c->bend);
+    if (c->has_press) {
+        emu_press_cmd_t idle = { 0 };
+        emu_press_init(&c->pmodel, cell);
+        emu_press_view(&c->pmodel, &idle, 0.0, &c->press);
+    }
     fill_sigmap(c);
     c->path_step = EMU_PATH_STEP;
     c->act = EMU_ACT_NONE;
@@ -713,6 +724,19 @@ emu_cell_t *emu_cell_create(const cell_t *cell, const emu_cell_opts_t *o, diag_t
     emu_cell_tcp(c, NULL, &w);
     record_path(c, &w, 1);
     return c;
+}
+
+/* Talk to another press brake from now on. */
+void emu_cell_set_press(emu_cell_t *c, const emu_press_ops_t *ops, void *impl)
+{
+    c->pops = ops;
+    c->pimpl = impl;
+}
+
+/* Ram position as last seen, mm (NAN without a press). */
+double emu_cell_ram(const emu_cell_t *c)
+{
+    return c->has_press ? c->press.ram : (double)NAN;
 }
 
 /* Free a cell from emu_cell_create (NULL is fine). */

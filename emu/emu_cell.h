@@ -21,8 +21,9 @@
 #include "diag.h"         /* diag_t */
 #include "emu.h"          /* emu_cell_t, emu_act_t, emu_target_t */
 #include "emu_motion.h"   /* emu_motion_t */
+#include "emu_bend.h"     /* emu_bend_t */
 #include "emu_part.h"     /* emu_part_t */
-#include "emu_press.h"    /* emu_press_t */
+#include "emu_press.h"    /* emu_press_t, emu_press_view_t, emu_press_ops_t */
 
 /* ---------- capacities ---------- */
 #define EMU_IO_MAX       2048     /* IN#(1..2048), OT#(1..2048) */
@@ -97,6 +98,9 @@ typedef int (*emu_cell_check_fn)(void *ctx, emu_cell_t *c, const double q0[ROBOT
                                  const double q1[ROBOT_NJ]);
 /* Trace writer, called after every tick (and once at t = 0). */
 typedef void (*emu_cell_trace_fn)(void *ctx, const emu_cell_t *c);
+/* Observer called after every advance of virtual time (a tick or a bulk
+ * of idle ticks; idle skipping stays on): publishing, pacing. */
+typedef void (*emu_cell_tick_fn)(void *ctx, const emu_cell_t *c);
 
 typedef struct {
     double period;            /* interpolation period, s (0.004) */
@@ -118,7 +122,11 @@ struct emu_cell {
     emu_motion_t mo;
     int mo_line;              /* line of the running move */
     xform_t base;             /* ROBOT frame in A */
-    emu_press_t press;
+    emu_press_view_t press;   /* the press as last seen through its signals */
+    emu_press_t pmodel;       /* the in-process press model */
+    const emu_press_ops_t *pops;  /* the press the cell talks to (&emu_press_local) */
+    void *pimpl;              /* its state (&pmodel) */
+    emu_bend_t bend;          /* the part through the strokes */
     emu_part_t part;
 
     int line;                 /* current job line (last call of the VM) */
@@ -149,6 +157,8 @@ struct emu_cell {
     void *check_ctx;
     emu_cell_trace_fn trace;  /* NULL: no trace */
     void *trace_ctx;
+    emu_cell_tick_fn on_tick; /* NULL: none */
+    void *on_tick_ctx;
     long ticks_skipped;       /* idle ticks advanced in bulk */
 };
 
@@ -165,6 +175,12 @@ void emu_cell_destroy(emu_cell_t *c);
 /* Install the per-tick check (collisions): fn(ctx, c, q0, q1) after the
  * motion of every tick; NULL removes it. */
 void emu_cell_set_check(emu_cell_t *c, emu_cell_check_fn fn, void *ctx);
+
+/* Talk to another press brake (ops, impl) instead of the in-process model,
+ * e.g. the press-brake node over LCM; call before the first tick. */
+void emu_cell_set_press(emu_cell_t *c, const emu_press_ops_t *ops, void *impl);
+/* The ram position (punch tip above the die top, mm) as last seen. */
+double emu_cell_ram(const emu_cell_t *c);
 
 /* Advance n >= 1 ticks at once while only waiting (no move running): the
  * same as n calls of emu_cell_tick when nothing happens inside them. */

@@ -149,10 +149,10 @@ static double next_boundary(const emu_press_t *p, const emu_press_cmd_t *out, do
     return t + (rest > 0 ? rest : 0);
 }
 
-/* Move the ram (and the part while forming) over tau seconds. The ram
+/* Move the ram over tau seconds. The ram
  * never passes the target of its phase: the transition sets the exact
  * position, so rounding cannot build up over a stroke. */
-static void advance(emu_press_t *p, const emu_press_cmd_t *out, emu_part_t *part, double tau)
+static void advance(emu_press_t *p, const emu_press_cmd_t *out, double tau)
 {
     if (tau <= 0)
         return;
@@ -168,122 +168,71 @@ static void advance(emu_press_t *p, const emu_press_cmd_t *out, emu_part_t *part
     p->ram += speed * tau;
     if ((speed < 0 && p->ram < target) || (speed > 0 && p->ram > target))
         p->ram = target;
-    if (p->state == EMU_PRESS_FORMING && part && p->cell->nbends > 0)
-        emu_part_form(part, cp_pos(p->cell) - p->ram);
-}
-
-/* A gripper still holding the part while forming a non-following bend. */
-static int check_held(const emu_press_t *p, const emu_part_t *part, emu_fault_t *f)
-{
-    const cell_t *c = p->cell;
-    if (!part || c->nbends <= 0 || !emu_part_held(part) || c->bends[p->bend].follow)
-        return 0;
-    return emu_fault_set(f, "A_FORM_HELD",
-                         "forming bend %d while the gripper still holds part %d (bend %d is not "
-                         "a bend-following bend)",
-                         p->bend + 1, part->part_no, p->bend + 1);        // [held at forming]
-}
-
-/* A_PRESS_NO_PART with where the part is and how far the line of bend k
- * (the one to form) is from the die line. */
-static int no_part(const emu_part_t *part, int k, const char *what, emu_fault_t *f)
-{
-    double d;
-    if (part->state != EMU_PART_GRIPPER || emu_part_bend_to_die(part, k, &d, NULL) < 0)
-        return emu_fault_set(f, "A_PRESS_NO_PART",
-                             "%s with no part lying on the die (part %d on the %s)", what,
-                             part->part_no, emu_part_state_name(part->state));
-    return emu_fault_set(f, "A_PRESS_NO_PART",
-                         "%s with no part lying on the die: part %d in the gripper has no flat "
-                         "face on the die across the die line (bend %d's line %.1f mm off)",
-                         what, part->part_no, k + 1, d);
 }
 
 /* Take the transition due at time t. Returns 0 or -1 with f. */
-static int transition(emu_press_t *p, const emu_press_cmd_t *out, emu_part_t *part,
-                      double t, emu_fault_t *f)
+static void transition(emu_press_t *p, const emu_press_cmd_t *out, double t)
 {
     const cell_t *c = p->cell;
     if (closing(p->state) && out->beam_up) {        /* rule 4: abort the closing */
         p->stopped = 0;
-        if (p->state == EMU_PRESS_CP_HOLD) {
+        if (p->state == EMU_PRESS_CP_HOLD)
             set_in(p, EMU_PIN_CLAMPED, 0, t);
-            if (part)
-                emu_part_set_clamped(part, 0);
-        }
         p->t_ev[EMU_PEV_OPEN] = t;
         enter(p, EMU_PRESS_OPENING, t);
-        return 0;
+        return;
     }
     switch (p->state) {
     case EMU_PRESS_FAST:
         p->ram = mute_pos(c);
         p->t_ev[EMU_PEV_MUTE] = t;
         enter(p, EMU_PRESS_SLOW, t);
-        return 0;
+        return;
     case EMU_PRESS_SLOW:
-        /* the punch touches the sheet: the part must be there, it is
-         * pinched from now until the opening starts */
+        /* the punch touches the sheet (whether one lies there is the
+         * cell's check, emu_bend.c): clamped until the opening starts */
         p->ram = cp_pos(c);
         p->t_ev[EMU_PEV_CP] = t;
         set_in(p, EMU_PIN_CLAMPED, 1, t);
         enter(p, EMU_PRESS_CP_HOLD, t);
-        if (part && !emu_part_on_die(part))
-            return no_part(part, p->bend, "clamping point reached", f);   // [no part at CP]
-        if (part)
-            emu_part_set_clamped(part, 1);
-        return 0;
+        return;
     case EMU_PRESS_CP_HOLD:                          /* rule 2: reset CP, form */
-        if (part && c->nbends <= 0)
-            return emu_fault_set(f, "A_BEND_LINE",
-                                 "forming started but the part has no bends");   // [no bends]
-        if (check_held(p, part, f))
-            return -1;
-        if (part && c->nbends > 0 && emu_part_form_begin(part, p->bend, f))
-            return -1;
         p->formed_stroke = 1;
         p->t_ev[EMU_PEV_FORM] = t;
         enter(p, EMU_PRESS_FORMING, t);
-        return 0;
+        return;
     case EMU_PRESS_FORMING:
         p->ram = cp_pos(c) - p->depth;
-        if (part && c->nbends > 0) {
-            emu_part_form(part, p->depth);
-            emu_part_form_end(part);
-        }
         p->formed++;
         p->t_ev[EMU_PEV_EOB] = t;
         set_in(p, EMU_PIN_END_BEND, 1, t);
         enter(p, EMU_PRESS_EOB_HOLD, t);
-        return 0;
+        return;
     case EMU_PRESS_EOB_HOLD:                         /* rule 3: reset EOB, open */
         p->t_decomp_end = t + c->decompress_time;
         enter(p, EMU_PRESS_DECOMPRESS, t);
-        return 0;
+        return;
     case EMU_PRESS_DECOMPRESS:
-        /* the punch leaves the sheet: clamped drops, a held part follows
-         * the TCP again */
+        /* the punch leaves the sheet: clamped drops */
         p->t_decomp_end = INF;
         p->t_ev[EMU_PEV_OPEN] = t;
         set_in(p, EMU_PIN_CLAMPED, 0, t);
-        if (part)
-            emu_part_set_clamped(part, 0);
         enter(p, EMU_PRESS_OPENING, t);
-        return 0;
+        return;
     case EMU_PRESS_OPENING:
         p->ram = c->udp_open;
         p->t_ev[EMU_PEV_UDP] = t;
         set_in(p, EMU_PIN_END_BEND, 0, t);
         set_in(p, EMU_PIN_UDP, 1, t);
         enter(p, EMU_PRESS_UDP, t);
-        return 0;
+        return;
     default:
-        return 0;
+        return;
     }
 }
 
 /* Rule 1: a beam_down rising edge at UDP starts a stroke (checks first). */
-static int start_stroke(emu_press_t *p, emu_part_t *part, double t, emu_fault_t *f)
+static int start_stroke(emu_press_t *p, double t, emu_fault_t *f)
 {
     const cell_t *c = p->cell;
     if (!p->auto_mode)
@@ -294,9 +243,6 @@ static int start_stroke(emu_press_t *p, emu_part_t *part, double t, emu_fault_t 
                              "beam down requested while the back gauge is moving (in position "
                              "at t=%.3f s)",
                              p->t_gauge_done);                              // [gauge moving]
-    if (part && !emu_part_on_die(part))
-        return no_part(part, c->nbends > 0 ? p->formed % c->nbends : 0, "beam down requested",
-                       f);                      // [no part]
     /* the k-th forming forms bends[k mod nbends] (conventions "Part
      * model"); fixed now, so the depth of the whole stroke is known */
     p->strokes++;
@@ -313,8 +259,8 @@ static int start_stroke(emu_press_t *p, emu_part_t *part, double t, emu_fault_t 
 }
 
 /* Advance the press over [t, t+dt]. */
-int emu_press_tick(emu_press_t *p, const emu_press_cmd_t *out, emu_part_t *part,
-                   double t, double dt, emu_fault_t *f)
+int emu_press_tick(emu_press_t *p, const emu_press_cmd_t *out, double t, double dt,
+                   emu_fault_t *f)
 {
     const cell_t *c = p->cell;
     double now = t, t_end = t + dt;
@@ -333,7 +279,7 @@ int emu_press_tick(emu_press_t *p, const emu_press_cmd_t *out, emu_part_t *part,
             set_in(p, EMU_PIN_GAUGE_OK, 0, t);
     }
     if (down_edge && p->state == EMU_PRESS_UDP)
-        if (start_stroke(p, part, t, f))
+        if (start_stroke(p, t, f))
             return -1;
     /* Cut the tick at every boundary inside it: a stroke has at most a
      * dozen transitions, the guard only protects against a model bug. */
@@ -342,19 +288,17 @@ int emu_press_tick(emu_press_t *p, const emu_press_cmd_t *out, emu_part_t *part,
         double tg = p->in[EMU_PIN_GAUGE_OK] ? INF : p->t_gauge_done;
         double tn = fmin(tb, tg);
         if (tn > t_end + EMU_T_EPS) {
-            advance(p, out, part, t_end - now);
-            if (p->state == EMU_PRESS_FORMING && check_held(p, part, f))
-                return -1;
+            advance(p, out, t_end - now);
             return 0;
         }
         if (tn > now) {
-            advance(p, out, part, tn - now);
+            advance(p, out, tn - now);
             now = tn;
         }
         if (tg <= now && !p->in[EMU_PIN_GAUGE_OK])
             set_in(p, EMU_PIN_GAUGE_OK, 1, tg);
-        if (tb <= now && transition(p, out, part, now, f))
-            return -1;
+        if (tb <= now)
+            transition(p, out, now);
     }
     return emu_fault_set(f, "A_PRESS_INTERNAL", "press model did not settle at t=%.6f s",
                          now);                                             // [internal]
@@ -370,3 +314,47 @@ double emu_press_next_event(const emu_press_t *p, const emu_press_cmd_t *out, do
     double tn = fmin(tb, tg);
     return tn == INF ? INF : fmax(0, tn - t);
 }
+
+/* ==== the press behind its signals ==== */
+
+/* What the cell sees of the press at time t with the outputs out held. */
+void emu_press_view(const emu_press_t *p, const emu_press_cmd_t *out, double t,
+                    emu_press_view_t *v)
+{
+    v->t = t;
+    v->state = p->state;
+    v->stopped = p->stopped;
+    v->ram = p->ram;
+    phase_target(p, &v->ram_target, &v->ram_speed);
+    if (needs_down(p->state) && !out->beam_down)
+        v->ram_speed = 0;                     /* stopped: the ram stands */
+    double dn = emu_press_next_event(p, out, t);
+    v->t_next = dn == INF ? INF : t + dn;
+    v->t_gauge_done = p->t_gauge_done;
+    v->strokes = p->strokes;
+    v->formed = p->formed;
+    v->bend = p->bend;
+    v->depth = p->depth;
+    v->auto_mode = p->auto_mode;
+    memcpy(v->in, p->in, sizeof v->in);
+    memcpy(v->t_in, p->t_in, sizeof v->t_in);
+    memcpy(v->t_ev, p->t_ev, sizeof v->t_ev);
+}
+
+/* In-process step: tick the model, then look at it. */
+static int local_step(void *impl, const emu_press_cmd_t *out, double t, double dt,
+                      emu_press_view_t *v, emu_fault_t *f)
+{
+    emu_press_t *p = impl;
+    int r = emu_press_tick(p, out, t, dt, f);
+    emu_press_view(p, out, t + dt, v);
+    return r;
+}
+
+/* In-process time to the next event. */
+static double local_next(void *impl, const emu_press_cmd_t *out, double t)
+{
+    return emu_press_next_event(impl, out, t);
+}
+
+const emu_press_ops_t emu_press_local = { "in-process", local_step, local_next };

@@ -23,7 +23,15 @@
  * levels: held ON they remove the stop.
  *
  * The k-th forming (k = strokes formed so far, from 0) forms the cell's
- * bends[k mod nbends]; forming moves the part through emu_part_form*().
+ * bends[k mod nbends]. The press knows nothing of the part: it reads the
+ * robot's outputs and drives its inputs and its ram, like the real press.
+ * Whether a part lies on the die, whether the gripper still holds it while
+ * forming, and the part's shape are the cell's business (emu_bend.h),
+ * from the press's signals and ram (emu_press_view_t).
+ *
+ * The cell talks to the press through emu_press_ops_t: outputs in, inputs
+ * and the ram state out. emu_press_local is this in-process model; the
+ * LCM client (emu_lcm.h) is the press-brake node on the cell bus.
  *
  * Ticks are exact at phase boundaries: a tick is split at every boundary
  * inside it, so event times do not depend on dt. Events and input changes
@@ -32,13 +40,14 @@
  * The positions and phase times come from press_time.h, the formulas the
  * generator writes its WAIT timeouts from.
  *
- * Pure C: depends on cell.h, press_time.h, vmath.h and emu_part.h only.
+ * Pure C: depends on cell.h, press_time.h, vmath.h and emu_part.h (for
+ * emu_fault_t) only.
  */
 #ifndef CADOLP_EMU_PRESS_H
 #define CADOLP_EMU_PRESS_H
 
 #include "cell.h"       /* cell_t */
-#include "emu_part.h"   /* emu_part_t, emu_fault_t */
+#include "emu_part.h"   /* emu_fault_t */
 #include "press_time.h" /* press_stroke_t, press_stroke_time (stroke phases) */
 
 /* Ram states. */
@@ -107,13 +116,11 @@ void emu_press_init(emu_press_t *p, const cell_t *c);
 
 /* Advance the press from t to t + dt with the robot outputs out (levels as
  * set at t, held over the tick; edges against the previous tick's levels
- * are taken at t). part is the gripper/part model (forming, clamping,
- * checks); NULL runs the press alone (no part checks, nothing formed).
- * Any dt works, 0 included (takes the edges only). Returns 0, or -1 with f
- * filled (A_PRESS_NO_PART, A_PRESS_GAUGE, A_PRESS_AUTO, A_PRESS_STEP,
- * A_FORM_HELD, A_BEND_LINE, or the part's A_BEND_LINE from forming). */
-int emu_press_tick(emu_press_t *p, const emu_press_cmd_t *out, emu_part_t *part,
-                   double t, double dt, emu_fault_t *f);
+ * are taken at t). Any dt works, 0 included (takes the edges only).
+ * Returns 0, or -1 with f filled (A_PRESS_GAUGE, A_PRESS_AUTO,
+ * A_PRESS_STEP: what the press itself refuses). */
+int emu_press_tick(emu_press_t *p, const emu_press_cmd_t *out, double t, double dt,
+                   emu_fault_t *f);
 
 /* Time from t until the next state or input change if out stays as it is
  * (0 when an edge in out is pending, INFINITY when idle). */
@@ -126,5 +133,49 @@ int emu_press_input(const emu_press_t *p, cell_sig_t sig);
 
 /* "udp", "fast closing", ... */
 const char *emu_press_state_name(emu_press_state_t s);
+
+/* ---------- the press brake behind its signals ---------- */
+
+/* What the cell sees of the press at time t: its inputs with the exact
+ * time each last changed, and its ram. Between two views the ram moves at
+ * ram_speed (mm/s, 0 when it stands) towards ram_target, and nothing else
+ * changes before t_next, as long as the outputs stay as they are: that is
+ * what lets a client follow the press between messages. */
+typedef struct {
+    double t;                 /* virtual time of the view, s */
+    emu_press_state_t state;
+    int stopped;              /* beam_down dropped while the ram needs it */
+    double ram;               /* punch tip above the die top at t, mm */
+    double ram_speed;         /* mm/s, signed (down < 0), 0 while standing */
+    double ram_target;        /* ram height where the current phase ends */
+    double t_next;            /* next change with the outputs held (INFINITY) */
+    double t_gauge_done;      /* back gauge in position from then on */
+    int strokes, formed;      /* strokes started, formings completed */
+    int bend;                 /* bend index of the current/next forming */
+    double depth;             /* forming depth of the current stroke, mm */
+    int auto_mode;
+    int in[EMU_PIN_N];
+    double t_in[EMU_PIN_N];
+    double t_ev[EMU_PEV_N];   /* events of the current/last stroke (NAN) */
+} emu_press_view_t;
+
+/* The view of the model p at time t with the outputs out. */
+void emu_press_view(const emu_press_t *p, const emu_press_cmd_t *out, double t,
+                    emu_press_view_t *v);
+
+/* A press brake the cell can talk to. step advances it from t to t + dt
+ * with the outputs out (levels from t on, as emu_press_tick) and fills v
+ * with its view at t + dt; 0, or -1 with f (the press refused an output,
+ * or could not be reached: A_PRESS_TIMEOUT...). next_event is the time
+ * from t to its next change with out held (0: an edge is pending). */
+typedef struct {
+    const char *name;         /* "in-process", "lcm" */
+    int (*step)(void *impl, const emu_press_cmd_t *out, double t, double dt,
+                emu_press_view_t *v, emu_fault_t *f);
+    double (*next_event)(void *impl, const emu_press_cmd_t *out, double t);
+} emu_press_ops_t;
+
+/* The in-process model: impl is an emu_press_t from emu_press_init. */
+extern const emu_press_ops_t emu_press_local;
 
 #endif

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "emu_part.h"
+#include "emu_bend.h"    /* emu_bend_follow */
 #include "emu_press.h"
 #include "test.h"
 
@@ -59,6 +60,8 @@ typedef struct {
     emu_part_t pt;
     emu_press_t pr;
     emu_press_cmd_t o;
+    emu_press_view_t v;   /* the press as the cell sees it */
+    emu_bend_t b;         /* the part through the strokes */
     xform_t tcp;
     int grip;
     double t;
@@ -79,11 +82,13 @@ static world_t *mkworld(void (*tweak)(cell_t *))
         return NULL;
     }
     emu_press_init(&w->pr, &w->c);
+    emu_bend_init(&w->b);
     w->tcp = vm_xf_identity();
     return w;
 }
 
-/* Run part then press ticks of 4 ms for s seconds. */
+/* Run part then press ticks of 4 ms for s seconds, the cell's part
+ * checks after each press tick. */
 static int run(world_t *w, double s)
 {
     double until = w->t + s;
@@ -91,7 +96,10 @@ static int run(world_t *w, double s)
         double dt = fmin(0.004, until - w->t);
         if (emu_part_tick(&w->pt, &w->tcp, w->grip, w->t, dt, &w->f))
             return -1;
-        if (emu_press_tick(&w->pr, &w->o, &w->pt, w->t, dt, &w->f))
+        if (emu_press_tick(&w->pr, &w->o, w->t, dt, &w->f))
+            return -1;
+        emu_press_view(&w->pr, &w->o, w->t + dt, &w->v);
+        if (emu_bend_follow(&w->b, &w->c, &w->v, &w->pt, &w->f))
             return -1;
         w->t += dt;
     }
@@ -863,7 +871,7 @@ static int test_left_in_die(void)
     CHECK(run(w, 0.004) == -1);
     CHECK(strcmp(w->f.code, "A_PRESS_NO_PART") == 0);
     CHECK(strstr(w->f.msg, "bend 1's line 40.0 mm off") != NULL);
-    CHECK(w->pr.strokes == 0);
+    CHECK(w->pr.strokes == 1);   /* the press took the stroke: the check is the cell's */
     free(w);
     return 0;
 }

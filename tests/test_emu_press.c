@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "emu_bend.h"    /* emu_bend_follow */
 #include "emu_press.h"
 #include "press_time.h"
 #include "test.h"
@@ -48,12 +49,12 @@ static void mkcell(cell_t *c)
 }
 
 /* Tick the press from *t until until (fixed step dt); stop on a fault. */
-static int run(emu_press_t *p, const emu_press_cmd_t *o, emu_part_t *pt, double *t,
+static int run(emu_press_t *p, const emu_press_cmd_t *o, double *t,
                double until, double dt, emu_fault_t *f)
 {
     while (*t < until - 1e-12) {
         double step = fmin(dt, until - *t);
-        if (emu_press_tick(p, o, pt, *t, step, f))
+        if (emu_press_tick(p, o, *t, step, f))
             return -1;
         *t += step;
     }
@@ -107,7 +108,7 @@ static int test_wait_times(void)
     emu_fault_t f;
     emu_press_cmd_t o = { .beam_down = 1, .reset_cp = 1, .reset_eob = 1 };
     double t = 0;
-    CHECK(run(&p, &o, NULL, &t, 60.0, 0.004, &f) == 0);
+    CHECK(run(&p, &o, &t, 60.0, 0.004, &f) == 0);
     CHECK(p.state == EMU_PRESS_UDP && p.formed == 1);
     CHECK_NEAR(p.t_ev[EMU_PEV_CP] - p.t_ev[EMU_PEV_START],
                press_wait_time(&c, PRESS_WAIT_CLAMPED, 90), 1e-9);
@@ -129,11 +130,11 @@ static int stroke_events(double dt, double ev[EMU_PEV_N], double tin[EMU_PIN_N])
     emu_press_cmd_t o = { .beam_down = 1, .reset_cp = 1, .reset_eob = 1 };
     double t = 0;
     CHECK(p.in[EMU_PIN_UDP] == 1 && p.in[EMU_PIN_GAUGE_OK] == 1 && p.in[EMU_PIN_PRESS_AUTO] == 1);
-    CHECK(run(&p, &o, NULL, &t, 2.5, dt, &f) == 0);
+    CHECK(run(&p, &o, &t, 2.5, dt, &f) == 0);
     CHECK(p.state == EMU_PRESS_FORMING);
     CHECK(p.in[EMU_PIN_CLAMPED] == 1 && p.in[EMU_PIN_UDP] == 0);
     CHECK_NEAR(p.ram, 2.0 - (2.5 - 2.15) * 10, 1e-9);
-    CHECK(run(&p, &o, NULL, &t, 5.0, dt, &f) == 0);
+    CHECK(run(&p, &o, &t, 5.0, dt, &f) == 0);
     CHECK(p.state == EMU_PRESS_UDP && p.in[EMU_PIN_UDP] == 1);
     CHECK(p.in[EMU_PIN_CLAMPED] == 0 && p.in[EMU_PIN_END_BEND] == 0);
     CHECK(p.strokes == 1 && p.formed == 1 && p.bend == 0);
@@ -189,13 +190,13 @@ static int test_event_steps(void)
     double t = 0;
     int n = 0;
     CHECK(emu_press_next_event(&p, &o, t) == 0);          /* the edge is pending */
-    CHECK(emu_press_tick(&p, &o, NULL, t, 0.0, &f) == 0);
+    CHECK(emu_press_tick(&p, &o, t, 0.0, &f) == 0);
     while (n < 20) {
         double dt = emu_press_next_event(&p, &o, t);
         if (dt == (double)INFINITY)
             break;
         CHECK(dt > 0);
-        CHECK(emu_press_tick(&p, &o, NULL, t, dt, &f) == 0);
+        CHECK(emu_press_tick(&p, &o, t, dt, &f) == 0);
         t += dt;
         n++;
     }
@@ -207,7 +208,7 @@ static int test_event_steps(void)
     CHECK_NEAR(p.t_ev[EMU_PEV_UDP], s.total, 1e-9);
     /* one long tick over the whole stroke: the same */
     emu_press_init(&p, &c);
-    CHECK(emu_press_tick(&p, &o, NULL, 0.0, 10.0, &f) == 0);
+    CHECK(emu_press_tick(&p, &o, 0.0, 10.0, &f) == 0);
     CHECK(p.state == EMU_PRESS_UDP);
     CHECK_NEAR(p.t_ev[EMU_PEV_OPEN], s.close + s.form + s.decompress, 1e-9);
     CHECK_NEAR(p.t_in[EMU_PIN_UDP], s.total, 1e-9);
@@ -224,27 +225,27 @@ static int test_holds(void)
     emu_fault_t f;
     emu_press_cmd_t o = { .beam_down = 1 };
     double t = 0, dt = 0.004;
-    CHECK(run(&p, &o, NULL, &t, 3.0, dt, &f) == 0);
+    CHECK(run(&p, &o, &t, 3.0, dt, &f) == 0);
     CHECK(p.state == EMU_PRESS_CP_HOLD && p.in[EMU_PIN_CLAMPED] == 1);
     CHECK_NEAR(p.ram, 2.0, 1e-12);
     CHECK_NEAR(p.t_in[EMU_PIN_CLAMPED], 2.15, 1e-9);
     CHECK(emu_press_next_event(&p, &o, t) == (double)INFINITY);
     o.reset_cp = 1;                         /* at t = 3.0 */
     CHECK(emu_press_next_event(&p, &o, t) == 0);
-    CHECK(run(&p, &o, NULL, &t, 4.0, dt, &f) == 0);
+    CHECK(run(&p, &o, &t, 4.0, dt, &f) == 0);
     CHECK(p.state == EMU_PRESS_EOB_HOLD && p.in[EMU_PIN_END_BEND] == 1);
     CHECK_NEAR(p.t_ev[EMU_PEV_FORM], 3.0, 1e-9);
     CHECK_NEAR(p.t_ev[EMU_PEV_EOB], 3.8, 1e-9);
     CHECK_NEAR(p.ram, -6.0, 1e-12);
     o.beam_down = 0;                        /* not needed after forming */
-    CHECK(run(&p, &o, NULL, &t, 5.0, dt, &f) == 0);
+    CHECK(run(&p, &o, &t, 5.0, dt, &f) == 0);
     CHECK(p.state == EMU_PRESS_EOB_HOLD);
     o.reset_eob = 1;                        /* at t = 5.0 */
     CHECK_NEAR(emu_press_next_event(&p, &o, t), 0, 0);
-    CHECK(run(&p, &o, NULL, &t, 5.1, dt, &f) == 0);
+    CHECK(run(&p, &o, &t, 5.1, dt, &f) == 0);
     CHECK(p.state == EMU_PRESS_DECOMPRESS && p.in[EMU_PIN_CLAMPED] == 1);
     CHECK_NEAR(emu_press_next_event(&p, &o, t), 0.2, 1e-9);
-    CHECK(run(&p, &o, NULL, &t, 8.0, dt, &f) == 0);
+    CHECK(run(&p, &o, &t, 8.0, dt, &f) == 0);
     CHECK_NEAR(p.t_ev[EMU_PEV_OPEN], 5.3, 1e-9);
     CHECK_NEAR(p.t_ev[EMU_PEV_UDP], 5.3 + 156.0 / 150.0, 1e-9);
     CHECK(p.state == EMU_PRESS_UDP);
@@ -261,26 +262,26 @@ static int test_beam_down_level(void)
     emu_fault_t f;
     emu_press_cmd_t o = { .beam_down = 1, .reset_cp = 1, .reset_eob = 1 };
     double t = 0, dt = 0.004;
-    CHECK(run(&p, &o, NULL, &t, 0.5, dt, &f) == 0);
+    CHECK(run(&p, &o, &t, 0.5, dt, &f) == 0);
     CHECK_NEAR(p.ram, 150 - 0.5 * 120, 1e-9);
     o.beam_down = 0;
-    CHECK(run(&p, &o, NULL, &t, 1.5, dt, &f) == 0);
+    CHECK(run(&p, &o, &t, 1.5, dt, &f) == 0);
     CHECK(p.state == EMU_PRESS_FAST && p.stopped);
     CHECK_NEAR(p.ram, 90, 1e-9);
     CHECK(emu_press_next_event(&p, &o, t) == (double)INFINITY);
     o.beam_down = 1;                        /* continue: 1 s later on every event */
-    CHECK(run(&p, &o, NULL, &t, 3.4, dt, &f) == 0);
+    CHECK(run(&p, &o, &t, 3.4, dt, &f) == 0);
     CHECK(p.strokes == 1);
     CHECK_NEAR(p.t_ev[EMU_PEV_MUTE], 2.15, 1e-9);
     CHECK_NEAR(p.t_ev[EMU_PEV_CP], 3.15, 1e-9);
     CHECK(p.state == EMU_PRESS_FORMING);
     o.beam_down = 0;                        /* stop in forming, at 2.5 mm depth */
-    CHECK(run(&p, &o, NULL, &t, 4.0, dt, &f) == 0);
+    CHECK(run(&p, &o, &t, 4.0, dt, &f) == 0);
     CHECK(p.state == EMU_PRESS_FORMING && p.stopped);
     CHECK_NEAR(p.ram, 2.0 - 2.5, 1e-9);
     CHECK(p.in[EMU_PIN_CLAMPED] == 1);
     o.beam_down = 1;
-    CHECK(run(&p, &o, NULL, &t, 9.0, dt, &f) == 0);
+    CHECK(run(&p, &o, &t, 9.0, dt, &f) == 0);
     CHECK_NEAR(p.t_ev[EMU_PEV_EOB], 4.0 + 0.55, 1e-9);
     CHECK(p.state == EMU_PRESS_UDP);
     return 0;
@@ -296,34 +297,34 @@ static int test_new_edge(void)
     emu_fault_t f;
     emu_press_cmd_t o = { .beam_down = 1, .reset_cp = 1, .reset_eob = 1 };
     double t = 0, dt = 0.004;
-    CHECK(run(&p, &o, NULL, &t, 6.0, dt, &f) == 0);
+    CHECK(run(&p, &o, &t, 6.0, dt, &f) == 0);
     CHECK(p.state == EMU_PRESS_UDP && p.strokes == 1);
     CHECK(p.in[EMU_PIN_UDP] == 1);
     o.beam_down = 0;
-    CHECK(run(&p, &o, NULL, &t, 6.1, dt, &f) == 0);
+    CHECK(run(&p, &o, &t, 6.1, dt, &f) == 0);
     CHECK(p.state == EMU_PRESS_UDP && p.strokes == 1);
     o.beam_down = 1;
     CHECK(emu_press_next_event(&p, &o, t) == 0);
-    CHECK(run(&p, &o, NULL, &t, 6.2, dt, &f) == 0);
+    CHECK(run(&p, &o, &t, 6.2, dt, &f) == 0);
     CHECK(p.state == EMU_PRESS_FAST && p.strokes == 2);
     CHECK_NEAR(p.t_ev[EMU_PEV_START], 6.1, 1e-9);
-    CHECK(run(&p, &o, NULL, &t, 12.0, dt, &f) == 0);
+    CHECK(run(&p, &o, &t, 12.0, dt, &f) == 0);
     /* the second forming is bend 2 (120 degrees: d = 8 tan 30) */
     CHECK(p.formed == 2 && p.bend == 1);
     CHECK_NEAR(p.t_ev[EMU_PEV_EOB] - p.t_ev[EMU_PEV_FORM], 8 * tan(30 * VM_DEG) / 10, 1e-9);
     /* the third wraps to bend 1 (next part of the batch) */
     o.beam_down = 0;
-    CHECK(run(&p, &o, NULL, &t, 12.1, dt, &f) == 0);
+    CHECK(run(&p, &o, &t, 12.1, dt, &f) == 0);
     o.beam_down = 1;
-    CHECK(run(&p, &o, NULL, &t, 12.2, dt, &f) == 0);
+    CHECK(run(&p, &o, &t, 12.2, dt, &f) == 0);
     CHECK(p.bend == 0 && p.strokes == 3);
     /* a beam_down edge while the ram is not at UDP is ignored */
-    CHECK(run(&p, &o, NULL, &t, 16.0, dt, &f) == 0);
+    CHECK(run(&p, &o, &t, 16.0, dt, &f) == 0);
     CHECK(p.state == EMU_PRESS_OPENING);
     o.beam_down = 0;
-    CHECK(run(&p, &o, NULL, &t, 16.1, dt, &f) == 0);
+    CHECK(run(&p, &o, &t, 16.1, dt, &f) == 0);
     o.beam_down = 1;
-    CHECK(run(&p, &o, NULL, &t, 20.0, dt, &f) == 0);
+    CHECK(run(&p, &o, &t, 20.0, dt, &f) == 0);
     CHECK(p.state == EMU_PRESS_UDP && p.strokes == 3);
     return 0;
 }
@@ -338,36 +339,36 @@ static int test_beam_up(void)
     emu_fault_t f;
     emu_press_cmd_t o = { .beam_down = 1 };
     double t = 0, dt = 0.004;
-    CHECK(run(&p, &o, NULL, &t, 1.5, dt, &f) == 0);
+    CHECK(run(&p, &o, &t, 1.5, dt, &f) == 0);
     CHECK(p.state == EMU_PRESS_SLOW);
     CHECK_NEAR(p.ram, 12 - 0.35 * 10, 1e-9);
     o.beam_up = 1;
-    CHECK(run(&p, &o, NULL, &t, 4.0, dt, &f) == 0);
+    CHECK(run(&p, &o, &t, 4.0, dt, &f) == 0);
     CHECK(p.state == EMU_PRESS_UDP && p.formed == 0 && p.in[EMU_PIN_END_BEND] == 0);
     CHECK_NEAR(p.t_ev[EMU_PEV_UDP], 1.5 + (150 - 8.5) / 150.0, 1e-9);
     CHECK(isnan(p.t_ev[EMU_PEV_CP]));
     /* from the CP hold: clamped drops when opening starts */
     o.beam_up = 0;
     o.beam_down = 0;
-    CHECK(run(&p, &o, NULL, &t, 4.1, dt, &f) == 0);
+    CHECK(run(&p, &o, &t, 4.1, dt, &f) == 0);
     o.beam_down = 1;
-    CHECK(run(&p, &o, NULL, &t, 7.0, dt, &f) == 0);
+    CHECK(run(&p, &o, &t, 7.0, dt, &f) == 0);
     CHECK(p.state == EMU_PRESS_CP_HOLD && p.in[EMU_PIN_CLAMPED]);
     o.beam_up = 1;
-    CHECK(run(&p, &o, NULL, &t, 7.004, dt, &f) == 0);
+    CHECK(run(&p, &o, &t, 7.004, dt, &f) == 0);
     CHECK(p.state == EMU_PRESS_OPENING && !p.in[EMU_PIN_CLAMPED]);
     CHECK_NEAR(p.t_in[EMU_PIN_CLAMPED], 7.0, 1e-9);
     /* beam_up during forming is ignored */
-    CHECK(run(&p, &o, NULL, &t, 9.0, dt, &f) == 0);
+    CHECK(run(&p, &o, &t, 9.0, dt, &f) == 0);
     o.beam_up = 0;
     o.beam_down = 0;
-    CHECK(run(&p, &o, NULL, &t, 9.1, dt, &f) == 0);
+    CHECK(run(&p, &o, &t, 9.1, dt, &f) == 0);
     o.beam_down = 1;
     o.reset_cp = 1;
-    CHECK(run(&p, &o, NULL, &t, 11.5, dt, &f) == 0);
+    CHECK(run(&p, &o, &t, 11.5, dt, &f) == 0);
     CHECK(p.state == EMU_PRESS_FORMING);
     o.beam_up = 1;
-    CHECK(run(&p, &o, NULL, &t, 11.6, dt, &f) == 0);
+    CHECK(run(&p, &o, &t, 11.6, dt, &f) == 0);
     CHECK(p.state == EMU_PRESS_FORMING || p.state == EMU_PRESS_EOB_HOLD);
     return 0;
 }
@@ -383,10 +384,10 @@ static int test_gauge(void)
     emu_fault_t f;
     emu_press_cmd_t o = { .change_step = 1 };
     double t = 0.1, dt = 0.004;
-    CHECK(run(&p, &o, NULL, &t, 0.2, dt, &f) == 0);
+    CHECK(run(&p, &o, &t, 0.2, dt, &f) == 0);
     CHECK(p.in[EMU_PIN_GAUGE_OK] == 0);
     CHECK_NEAR(emu_press_next_event(&p, &o, t), 0.9, 1e-9);
-    CHECK(run(&p, &o, NULL, &t, 1.2, dt, &f) == 0);
+    CHECK(run(&p, &o, &t, 1.2, dt, &f) == 0);
     CHECK(p.in[EMU_PIN_GAUGE_OK] == 1);
     CHECK_NEAR(p.t_in[EMU_PIN_GAUGE_OK], 1.1, 1e-9);
     CHECK(emu_press_input(&p, c.sig_gauge_ok) == 1);
@@ -395,19 +396,19 @@ static int test_gauge(void)
     CHECK(emu_press_input(&p, (cell_sig_t){ CELL_SIG_IN, 9 }) == -1);
     /* a new edge, then beam down 0.5 s later: alarm */
     o.change_step = 0;
-    CHECK(run(&p, &o, NULL, &t, 1.3, dt, &f) == 0);
+    CHECK(run(&p, &o, &t, 1.3, dt, &f) == 0);
     o.change_step = 1;
-    CHECK(run(&p, &o, NULL, &t, 1.8, dt, &f) == 0);
+    CHECK(run(&p, &o, &t, 1.8, dt, &f) == 0);
     o.beam_down = 1;
-    CHECK(run(&p, &o, NULL, &t, 2.0, dt, &f) == -1);
+    CHECK(run(&p, &o, &t, 2.0, dt, &f) == -1);
     CHECK(strcmp(f.code, "A_PRESS_GAUGE") == 0);
     /* change step while closing */
     emu_press_init(&p, &c);
     emu_press_cmd_t o2 = { .beam_down = 1 };
     t = 0;
-    CHECK(run(&p, &o2, NULL, &t, 0.5, dt, &f) == 0);
+    CHECK(run(&p, &o2, &t, 0.5, dt, &f) == 0);
     o2.change_step = 1;
-    CHECK(run(&p, &o2, NULL, &t, 0.6, dt, &f) == -1);
+    CHECK(run(&p, &o2, &t, 0.6, dt, &f) == -1);
     CHECK(strcmp(f.code, "A_PRESS_STEP") == 0);
     return 0;
 }
@@ -423,15 +424,17 @@ static int test_auto(void)
     p.auto_mode = 0;
     emu_press_cmd_t o = { 0 };
     double t = 0;
-    CHECK(run(&p, &o, NULL, &t, 0.1, 0.004, &f) == 0);
+    CHECK(run(&p, &o, &t, 0.1, 0.004, &f) == 0);
     CHECK(p.in[EMU_PIN_PRESS_AUTO] == 0);
     o.beam_down = 1;
-    CHECK(run(&p, &o, NULL, &t, 0.2, 0.004, &f) == -1);
+    CHECK(run(&p, &o, &t, 0.2, 0.004, &f) == -1);
     CHECK(strcmp(f.code, "A_PRESS_AUTO") == 0);
     return 0;
 }
 
-/* With a part model: a stroke with the part on the stack is an alarm. */
+/* The press knows no part: a beam down with the part on the stack starts
+ * the stroke; the cell's check (emu_bend_follow on the press's view) is
+ * the alarm, naming where the part is. */
 static int test_no_part(void)
 {
     cell_t c;
@@ -444,13 +447,45 @@ static int test_no_part(void)
     CHECK(pt->state == EMU_PART_STACK);
     emu_press_init(&p, &c);
     emu_press_cmd_t o = { .beam_down = 1 };
-    double t = 0;
-    int r = run(&p, &o, pt, &t, 0.1, 0.004, &f);
+    CHECK(emu_press_tick(&p, &o, 0.0, 0.004, &f) == 0);
+    CHECK(p.strokes == 1 && p.state == EMU_PRESS_FAST);
+    emu_press_view_t v;
+    emu_press_view(&p, &o, 0.004, &v);
+    CHECK(v.strokes == 1 && v.in[EMU_PIN_UDP] == 0 && v.ram_speed == -c.fast_speed);
+    emu_bend_t b;
+    emu_bend_init(&b);
+    int r = emu_bend_follow(&b, &c, &v, pt, &f);
     free(pt);
     CHECK(r == -1);
     CHECK(strcmp(f.code, "A_PRESS_NO_PART") == 0);
-    CHECK(strstr(f.msg, "stack") != NULL);
-    CHECK(p.strokes == 0);
+    CHECK(strstr(f.msg, "beam down requested") != NULL && strstr(f.msg, "stack") != NULL);
+    return 0;
+}
+
+/* The view lets a client follow the ram exactly between messages: from a
+ * view in fast closing, ram + speed * (t - v.t) is the model's ram up to
+ * t_next, and t_next is the mute point. */
+static int test_view_follow(void)
+{
+    cell_t c;
+    mkcell(&c);
+    emu_press_t p;
+    emu_press_init(&p, &c);
+    emu_fault_t f;
+    emu_press_cmd_t o = { .beam_down = 1 };
+    CHECK(emu_press_tick(&p, &o, 0.0, 0.1, &f) == 0);
+    emu_press_view_t v;
+    emu_press_view(&p, &o, 0.1, &v);
+    CHECK(v.state == EMU_PRESS_FAST);
+    CHECK_NEAR(v.t_next, (150.0 - 12.0) / 120.0, 1e-12);
+    CHECK_NEAR(v.ram_target, 12.0, 1e-12);
+    CHECK(emu_press_tick(&p, &o, 0.1, 0.5, &f) == 0);
+    CHECK_NEAR(p.ram, v.ram + v.ram_speed * 0.5, 1e-9);
+    /* beam down dropped: the ram stands, nothing is due */
+    emu_press_cmd_t off = { 0 };
+    CHECK(emu_press_tick(&p, &off, 0.6, 0.0, &f) == 0);
+    emu_press_view(&p, &off, 0.6, &v);
+    CHECK(v.ram_speed == 0 && v.t_next == (double)INFINITY);
     return 0;
 }
 
@@ -468,5 +503,6 @@ int main(void)
     RUN(test_gauge);
     RUN(test_auto);
     RUN(test_no_part);
+    RUN(test_view_follow);
     return TEST_END();
 }
