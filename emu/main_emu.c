@@ -15,6 +15,7 @@
 #include "diag.h"         /* diag_t */
 #include "emu_cell.h"     /* emu_cell_t */
 #include "emu_job.h"      /* emu_job_load_buf, emu_vm_* */
+#include "emu_lcm.h"      /* emu_lcm_create, emu_lcm_press_client, emu_lcm_on_tick */
 #include "emu_report.h"   /* emu_report_* */
 #include "emu_run.h"      /* emu_run */
 #include "fileio.h"       /* fileio_read */
@@ -39,7 +40,14 @@ static const char usage[] =
     "  --json              print one JSON object instead of the report\n"
     "  --trace FILE.csv    one row per tick: time, line, joints, TCP, IO\n"
     "  --svg FILE.svg      path simulation and IO timeline\n"
-    "  -q                  no report (exit status only)\n";
+    "  -q                  no report (exit status only)\n"
+    "  --lcm URL           join the LCM cell bus: publish robot state, IO edges and\n"
+    "                      alarms (doc/lcm.md), e.g. udpm://239.255.76.67:7667?ttl=0\n"
+    "  --press lcm|model   the press brake from the pressbrake node on the bus, or\n"
+    "                      the in-process model (default)\n"
+    "  --press-timeout S   wall seconds the press node may take to answer (5)\n"
+    "  --state-rate HZ     robot states per virtual second on the bus (50; 0: every tick)\n"
+    "  --rate R            pace virtual time to R times wall time (with --lcm)\n";
 
 /* Parse a number; 0 ok. */
 static int num(const char *s, double *out)
@@ -171,7 +179,10 @@ int main(int argc, char **argv)
     const char *frames_path = NULL;
     double unit = 0.0;
     const char *prof_name = "NX100";
-    int json = 0, quiet = 0, wait_continue = 0;
+    int json = 0, quiet = 0, wait_continue = 0, press_lcm = 0;
+    const char *lcm_url = NULL;
+    emu_lcm_opts_t lo;
+    emu_lcm_opts_default(&lo);
     emu_cell_opts_t co;
     emu_run_opts_t ro;
     emu_cell_opts_default(&co);
@@ -243,6 +254,31 @@ int main(int argc, char **argv)
             }
             ro.resume_after = x;
             i++;
+        } else if (!strcmp(a, "--lcm")) {
+            lcm_url = argv[++i];
+        } else if (!strcmp(a, "--press")) {
+            if (strcmp(v, "lcm") && strcmp(v, "model")) {
+                fprintf(stderr, "nx100emu: error: --press \"%s\": use lcm or model\n", v);
+                return 2;
+            }
+            press_lcm = !strcmp(v, "lcm");
+            i++;
+        } else if (!strcmp(a, "--press-timeout") || !strcmp(a, "--state-rate") ||
+                   !strcmp(a, "--rate")) {
+            int to = !strcmp(a, "--press-timeout"), sr = !strcmp(a, "--state-rate");
+            double lo_ = to ? 0.001 : sr ? 0.0 : 1e-3, hi = to ? 3600.0 : sr ? 1e6 : 1e6;
+            if (num(v, &x) != 0 || !(x >= lo_ && x <= hi) || (!sr && !to && x <= 0.0)) {
+                fprintf(stderr, "nx100emu: error: %s: expected a number in [%g, %g], got '%s'\n",
+                        a, lo_, hi, v);
+                return 2;
+            }
+            if (to)
+                lo.timeout = x;
+            else if (sr)
+                lo.state_rate = x;
+            else
+                lo.rate = x;
+            i++;
         } else if (!strcmp(a, "--start")) {
             if (six(v, co.start) != 0) {
                 fprintf(stderr, "nx100emu: error: --start: expected S,L,U,R,B,T in degrees, got '%s'\n", v);
@@ -262,6 +298,11 @@ int main(int argc, char **argv)
     }
     if (!job_path) {
         fputs(usage, stderr);
+        return 2;
+    }
+    if ((press_lcm || lo.rate > 0.0) && !lcm_url) {
+        fprintf(stderr, "nx100emu: error: %s needs --lcm URL (the cell bus)\n",
+                press_lcm ? "--press lcm" : "--rate");
         return 2;
     }
     const jbi_profile_t *prof = jbi_profile(prof_name);
@@ -286,6 +327,7 @@ int main(int argc, char **argv)
     emu_cell_t *c = NULL;
     emu_vm_t *vm = NULL;
     FILE *trace = NULL;
+    emu_lcm_t *bus = NULL;
 
     size_t len = 0;
     int err;
@@ -340,6 +382,42 @@ int main(int argc, char **argv)
         }
         goto out;
     }
+    if (lcm_url) {
+        size_t n;
+        char *t = cell_canonical(cell, &n);
+        if (!t) {
+            fprintf(stderr, "nx100emu: error: out of memory\n");
+            rc = 3;
+            goto out;
+        }
+        lo.cell_id = cell_fingerprint(t, n);
+        free(t);
+        lo.job = job_path;
+        char why[256];
+        bus = emu_lcm_create(lcm_url, &lo, why, sizeof why);
+        if (!bus) {
+            fprintf(stderr, "nx100emu: error: --lcm: %s\n", why);
+            rc = 3;
+            goto out;
+        }
+        c->on_tick = emu_lcm_on_tick;
+        c->on_tick_ctx = bus;
+        if (press_lcm) {
+            const emu_press_ops_t *ops;
+            void *impl;
+            if (!c->has_press) {
+                fprintf(stderr, "nx100emu: error: --press lcm: the cell has no press brake\n");
+                rc = 2;
+                goto out;
+            }
+            if (emu_lcm_press_client(bus, cell, &ops, &impl) != 0) {
+                fprintf(stderr, "nx100emu: error: --press lcm: cannot subscribe on the bus\n");
+                rc = 3;
+                goto out;
+            }
+            emu_cell_set_press(c, ops, impl);
+        }
+    }
     if (trace_path) {
         trace = fopen(trace_path, "w");
         if (!trace) {
@@ -365,6 +443,14 @@ int main(int argc, char **argv)
     emu_vm_init(vm, prog, &vo);
 
     rc = emu_run(c, vm, &ro);
+    if (bus) {
+        emu_lcm_stats_t st;
+        emu_lcm_finish(bus, c);
+        emu_lcm_stats(bus, &st);
+        fprintf(stderr, "nx100emu: lcm: %ld sent, %ld press round trips, %ld resent; ignored "
+                "%ld malformed and %ld foreign messages\n", st.sent, st.round_trips, st.resent,
+                st.malformed, st.foreign);
+    }
 
     if (json)
         emu_report_json(stdout, c, &info);
@@ -399,6 +485,7 @@ int main(int argc, char **argv)
 out:
     if (trace)
         fclose(trace);
+    emu_lcm_destroy(bus);
     free(vm);
     emu_cell_destroy(c);
     emu_job_free(prog);
