@@ -31,7 +31,8 @@ struct emu_lcm {
     lcm_t *lcm;
     emu_lcm_opts_t opt;
     emu_lcm_stats_t st;
-    lcm_subscription_t *sub;     /* PRESS_STATE (client) or PRESS_CMD (node) */
+    lcm_subscription_t *sub_state;   /* PRESS_STATE (client) */
+    lcm_subscription_t *sub_cmd;     /* PRESS_CMD (node); both on memq:// tests */
 
     /* client: the press over the bus */
     const cell_t *cell;
@@ -53,6 +54,7 @@ struct emu_lcm {
 
     /* node: the press model served */
     const cell_t *scell;
+    uint64_t scell_id;           /* fingerprint of the node's cell */
     emu_press_t model;
     double model_t;              /* virtual time the model stands at */
     emu_press_cmd_t mprev;       /* outputs it holds */
@@ -134,8 +136,10 @@ void emu_lcm_destroy(emu_lcm_t *l)
 {
     if (!l)
         return;
-    if (l->sub)
-        lcm_unsubscribe(l->lcm, l->sub);
+    if (l->sub_state)
+        lcm_unsubscribe(l->lcm, l->sub_state);
+    if (l->sub_cmd)
+        lcm_unsubscribe(l->lcm, l->sub_cmd);
     lcm_destroy(l->lcm);
     free(l);
 }
@@ -400,10 +404,11 @@ int emu_lcm_press_client(emu_lcm_t *l, const cell_t *cell, const emu_press_ops_t
     l->seq = 0;
     memset(&l->sent, 0, sizeof l->sent);
     l->have_view = 0;                           /* the first step asks the press */
-    l->sub = lcm_subscribe(l->lcm, CH_PSTATE, on_state, l);
-    if (!l->sub)
+    if (!l->sub_state)
+        l->sub_state = lcm_subscribe(l->lcm, CH_PSTATE, on_state, l);
+    if (!l->sub_state)
         return -1;                              /* [LCM refused] */
-    lcm_subscription_set_queue_capacity(l->sub, 0);   /* no answer dropped in the queue */
+    lcm_subscription_set_queue_capacity(l->sub_state, 0);   /* no answer dropped in the queue */
     *ops = &client_ops;
     *impl = l;
     return 0;
@@ -540,11 +545,11 @@ static void on_cmd(const lcm_recv_buf_t *rb, const char *ch, void *user)
         l->st.foreign++;
         return;                                 /* [nonsense times] */
     }
-    if (l->opt.cell_id && m.cell && (uint64_t)m.cell != l->opt.cell_id) {
+    if (l->scell_id && m.cell && (uint64_t)m.cell != l->scell_id) {
         char msg[200];
         snprintf(msg, sizeof msg, "the press-brake node runs cell %016llx, the emulator's cell "
                  "is %016llx: start pressbrake with the job's cell",
-                 (unsigned long long)l->opt.cell_id, (unsigned long long)(uint64_t)m.cell);
+                 (unsigned long long)l->scell_id, (unsigned long long)(uint64_t)m.cell);
         answer(l, m.run, m.seq, CELLBUS_PRESS_STATE_T_STATUS_CELL, "A_PRESS_CELL", msg, 0);
         return;                                 /* [other cell] */
     }
@@ -593,18 +598,29 @@ static void on_cmd(const lcm_recv_buf_t *rb, const char *ch, void *user)
            r ? f.code : "", r ? f.msg : "", 1);
 }
 
+/* Stop serving (between handler calls only). */
+void emu_lcm_press_stop(emu_lcm_t *l)
+{
+    if (l->sub_cmd)
+        lcm_unsubscribe(l->lcm, l->sub_cmd);
+    l->sub_cmd = NULL;
+}
+
 /* Serve the press of cell. */
-int emu_lcm_press_serve(emu_lcm_t *l, const cell_t *cell, int manual, FILE *log)
+int emu_lcm_press_serve(emu_lcm_t *l, const cell_t *cell, uint64_t cell_id, int manual,
+                        FILE *log)
 {
     l->scell = cell;
+    l->scell_id = cell_id;
     l->manual = manual;
     l->log = log;
     l->have_run = 0;
     emu_press_init(&l->model, cell);
     l->model.auto_mode = !manual;
-    l->sub = lcm_subscribe(l->lcm, CH_CMD, on_cmd, l);
-    if (!l->sub)
+    if (!l->sub_cmd)
+        l->sub_cmd = lcm_subscribe(l->lcm, CH_CMD, on_cmd, l);
+    if (!l->sub_cmd)
         return -1;                              /* [LCM refused] */
-    lcm_subscription_set_queue_capacity(l->sub, 0);
+    lcm_subscription_set_queue_capacity(l->sub_cmd, 0);
     return 0;
 }

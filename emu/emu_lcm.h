@@ -36,7 +36,7 @@ typedef struct {
     double resend;        /* press: wall s before a command is sent again (0.02) */
     double state_rate;    /* robot state per virtual s (50; 0: every tick) */
     double rate;          /* pace virtual time to rate x wall time (0: free) */
-    uint64_t cell_id;     /* fingerprint of the cell (the press node checks it) */
+    uint64_t cell_id;     /* fingerprint of the emulator's cell, sent with every command */
     const char *job;      /* job file the alarms name (the main job's lines) */
     int drop;             /* node: drop every drop-th answer (tests of the resend; 0) */
 } emu_lcm_opts_t;
@@ -72,10 +72,16 @@ void emu_lcm_finish(emu_lcm_t *l, const emu_cell_t *c);
 
 /* ---- the press-brake node ---- */
 
-/* Serve the press model of cell (the press of cell, not owned) on l: from
- * now on emu_lcm_handle answers PRESS_CMD. manual = 1 puts the press in
- * manual mode (press_auto OFF). log: one line per run start (or NULL). */
-int emu_lcm_press_serve(emu_lcm_t *l, const cell_t *cell, int manual, FILE *log);
+/* Serve the press model of cell (not owned; cell_id its fingerprint,
+ * commands for another cell are refused) on l: from now on emu_lcm_handle
+ * answers PRESS_CMD. A new run (seq 1 of a new run id) starts the press
+ * afresh at UDP; a command of a run it does not know is answered "unknown
+ * run". manual = 1 puts the press in manual mode (press_auto OFF). log:
+ * one line per run start (or NULL). */
+int emu_lcm_press_serve(emu_lcm_t *l, const cell_t *cell, uint64_t cell_id, int manual,
+                        FILE *log);
+/* Stop serving (as a node that is gone); not from inside a handler. */
+void emu_lcm_press_stop(emu_lcm_t *l);
 
 /* ---- both ---- */
 

@@ -119,7 +119,7 @@ int main(int argc, char **argv)
     free(t);
     char err[256];
     l = emu_lcm_create(url, &lo, err, sizeof err);
-    if (!l || emu_lcm_press_serve(l, cell, manual, quiet ? NULL : stderr) != 0) {
+    if (!l || emu_lcm_press_serve(l, cell, lo.cell_id, manual, quiet ? NULL : stderr) != 0) {
         fprintf(stderr, "pressbrake: error: --lcm: %s\n", l ? "cannot subscribe" : err);
         rc = 3;
         goto out;
