@@ -194,7 +194,7 @@ static void view_to_msg(const emu_press_view_t *v, cellbus_press_state_t *m)
     m->depth = v->depth;
     m->auto_mode = (int8_t)v->auto_mode;
     for (int i = 0; i < EMU_PIN_N; i++) {
-        m->in[i] = (int8_t)v->in[i];
+        m->inputs[i] = (int8_t)v->in[i];
         m->t_in[i] = v->t_in[i];
     }
     for (int e = 0; e < EMU_PEV_N; e++)
@@ -221,7 +221,7 @@ static int msg_to_view(const cellbus_press_state_t *m, emu_press_view_t *v)
     v->depth = m->depth;
     v->auto_mode = m->auto_mode != 0;
     for (int i = 0; i < EMU_PIN_N; i++) {
-        v->in[i] = m->in[i] != 0;
+        v->in[i] = m->inputs[i] != 0;
         v->t_in[i] = m->t_in[i];
     }
     for (int e = 0; e < EMU_PEV_N; e++)
