@@ -95,7 +95,7 @@ $(BUILD)/pressbrake: $(BUILD)/emu/main_press.o $(LCM_OBJ) $(LIBEMU) $(LIBCAD)
 	$(Q)$(CC) $(LDFLAGS) -o $@ $^ $(LDLIBS) $(LCM_LIBS)
 $(BUILD)/tests/test_lcm: $(BUILD)/tests/test_lcm.o $(LCM_OBJ) $(LIBEMU) $(LIBCAD)
 	$(Q)$(CC) $(LDFLAGS) -o $@ $^ $(LDLIBS) $(LCM_LIBS)
-$(BUILD)/tests/bench_lcm: $(BUILD)/tests/bench_lcm.o $(LCM_OBJ) $(LIBEMU) $(LIBCAD)
+$(BUILD)/tests/tool_lcmrt: $(BUILD)/tests/tool_lcmrt.o $(LCM_OBJ) $(LIBEMU) $(LIBCAD)
 	$(Q)$(CC) $(LDFLAGS) -o $@ $^ $(LDLIBS) $(LCM_LIBS)
 # A fuzz target linked with the replay driver instead of libFuzzer.
 $(BUILD)/tests/replay_%: $(BUILD)/tests/fuzz_%.o $(BUILD)/tests/fuzz_replay.o $(LIBEMU) $(LIBCAD)

@@ -100,13 +100,13 @@ static int cmd_eq(const emu_press_cmd_t *a, const emu_press_cmd_t *b)
            a->change_step == b->change_step;
 }
 
-/* Defaults: 5 s answer timeout, 20 ms resend, 50 Hz state, free running. */
+/* Defaults: 5 s answer timeout, 20 ms resend, 10 Hz state, free running. */
 void emu_lcm_opts_default(emu_lcm_opts_t *o)
 {
     memset(o, 0, sizeof *o);
     o->timeout = 5.0;
     o->resend = 0.02;
-    o->state_rate = 50.0;
+    o->state_rate = 10.0;
 }
 
 /* Connect to url. */
