@@ -62,7 +62,7 @@ MSG_PY   := $(BUILD)/gen/py/cellbus/__init__.py
 LCM_OBJ  := $(BUILD)/emu/emu_lcm.o $(MSG_C:.c=.o)
 
 .SECONDARY:
-.PHONY: all test test-plain test-san bench fuzz clean check-globals lint
+.PHONY: all test test-plain test-san bench fuzz clean check-globals lint spy-types
 all: $(PROGS) $(TESTS) $(BENCHES) $(TOOLS) $(REPLAYS) $(MSG_PY)
 
 $(BUILD)/%.o: %.c
@@ -81,6 +81,16 @@ $(BUILD)/gen/%.o: $(BUILD)/gen/%.c
 $(BUILD)/emu/emu_lcm.o: emu/emu_lcm.c | $(MSG_H)
 	@mkdir -p $(dir $@)
 	$(Q)$(CC) $(CPPFLAGS) $(LCM_CFLAGS) $(CFLAGS) -c $< -o $@
+
+# lcm-spy's Java types (doc/lcm.md): Debian liblcm-java and a JDK.
+LCMJAR ?= /usr/share/java/lcm.jar
+spy-types: $(BUILD)/gen/cellbus.jar
+$(BUILD)/gen/cellbus.jar: $(MSG)
+	@test -f $(LCMJAR) || { echo "spy-types: $(LCMJAR) is missing (Debian liblcm-java)"; exit 1; }
+	$(Q)rm -rf $(BUILD)/gen/java && mkdir -p $(BUILD)/gen/java/classes
+	$(Q)$(LCMGEN) -j --jpath $(BUILD)/gen/java $(MSG)
+	$(Q)javac -nowarn -cp $(LCMJAR) -d $(BUILD)/gen/java/classes $(BUILD)/gen/java/cellbus/*.java
+	$(Q)jar cf $@ -C $(BUILD)/gen/java/classes .
 
 $(LIBCAD): $(LIB_OBJ)
 	$(Q)rm -f $@ && ar rcs $@ $^
