@@ -133,7 +133,7 @@ bench: all
 # No mutable state outside main_*.c (STYLE 2.4): no object in .data or .bss
 # (pointer tables that are const land in .data.rel.ro and are fine).
 check-globals: all
-	$(Q)bad=$$(for o in $(LIB_OBJ) $(EMU_OBJ); do objdump -t $$o | \
+	$(Q)bad=$$(for o in $(LIB_OBJ) $(EMU_OBJ) $(BUILD)/emu/emu_lcm.o; do objdump -t $$o | \
 	  awk -v o=$$o '$$3 == "O" && ($$4 == ".data" || $$4 == ".bss" || $$4 ~ /^\.(data|bss)\./ && $$4 !~ /rel\.ro/) {print o": "$$NF}'; done); \
 	if [ -n "$$bad" ]; then echo "$$bad"; echo "check-globals: mutable globals found"; exit 1; fi; \
 	echo "check-globals: ok"
