@@ -182,6 +182,45 @@ t_check restarted_ok $?
 stop_node
 cmp -s in.csv again.csv; t_check restarted_same_trace $?
 
+# ---- 4. a cell of our own: the minimal sample's part with a slow press
+# (work speed 2 mm/s, back gauge 1.5 s, decompression 0.7 s) and its own IO
+# map; same trace over the bus. A node with another cell, and one in
+# manual mode, are alarms that name why.
+"$PY" - "$top/samples/minimal/frames.json" own.json <<'EOF2'
+import json, sys
+d = json.load(open(sys.argv[1]))
+c = d["cell"]
+c["press"].update({"udp_open": 120.0, "mute": 8.0, "fast_speed": 100.0, "work_speed": 2.0,
+                   "return_speed": 130.0, "decompress_time": 0.7, "gauge_time": 1.5})
+c["io"] = {"gripper": "OT#(9)", "beam_down": "OT#(10)", "beam_up": "OT#(11)",
+           "reset_cp": "OT#(12)", "reset_eob": "OT#(13)", "change_step": "OT#(14)",
+           "clamped": "IN#(21)", "vacuum_ok": "IN#(22)", "press_auto": "IN#(23)",
+           "udp": "IN#(24)", "end_bend": "IN#(25)", "gauge_ok": "IN#(26)"}
+c["process"].update({"job": "OWNLCM"})
+json.dump(d, open(sys.argv[2], "w"), indent=1)
+EOF2
+"$B/cadolp" -o OWNLCM.JBI own.json 2>/dev/null; t_check own_gen $?
+"$B/nx100emu" --trace own_in.csv OWNLCM.JBI > own_in.txt 2>/dev/null; t_check own_inproc_ok $?
+"$B/pressbrake" --lcm "$U" --cell OWNLCM.cell.json 2> node.err &
+NODE=$!
+i=0; while ! grep -q serving node.err 2>/dev/null && [ $i -lt 100 ]; do sleep 0.05; i=$((i+1)); done
+"$B/nx100emu" --lcm "$U" --press lcm --trace own_lcm.csv OWNLCM.JBI > own_lcm.txt 2>/dev/null
+t_check own_lcm_ok $?
+"$B/nx100emu" --lcm "$U" --press lcm -q job.jbi 2> other.err
+t_check_rc other_cell_exit_1 $? 1
+stop_node
+cmp -s own_in.csv own_lcm.csv; t_check own_same_trace $?
+cmp -s own_in.txt own_lcm.txt; t_check own_same_report $?
+grep -q 'press  *slow closing' own_in.txt || grep -q 'slow closing' own_in.csv; t_check own_slow_closing $?
+grep -q 'alarm\[A_PRESS_CELL\]: the press-brake node runs cell [0-9a-f]\{16\}, the emulator.s cell is [0-9a-f]\{16\}: start pressbrake with the job.s cell' other.err
+t_check other_cell_alarm $?
+start_node --manual
+"$B/nx100emu" --lcm "$U" --press lcm -q job.jbi 2> manual.err
+t_check_rc manual_exit_1 $? 1
+stop_node
+grep -q 'alarm\[A_PRESS_AUTO\]: beam down requested, press not in automatic' manual.err
+t_check manual_alarm $?
+
 # bad use: --press lcm without a bus, a cell without a press, no cell
 "$B/nx100emu" --press lcm job.jbi 2> e1.err; t_check_rc press_needs_lcm $? 2
 grep -q "^nx100emu: error: --press lcm needs --lcm URL" e1.err; t_check press_needs_lcm_msg $?
