@@ -179,8 +179,15 @@ grep -q '"result": *"alarm"' kill.json; t_check killed_json $?
 start_node
 "$B/nx100emu" --lcm "$U" --press lcm --trace again.csv job.jbi > again.txt 2> again.err
 t_check restarted_ok $?
+# --json (idle ticks skipped: no trace): the same but for the count of
+# skipped ticks, which follows the rounding of the press's next event
+"$B/nx100emu" --lcm "$U" --press lcm --json job.jbi > again.json 2> /dev/null
+t_check restarted_json_ok $?
 stop_node
 cmp -s in.csv again.csv; t_check restarted_same_trace $?
+sed 's/"ticks_skipped": [0-9]*//' in.json > in_j.txt
+sed 's/"ticks_skipped": [0-9]*//' again.json > again_j.txt
+cmp -s in_j.txt again_j.txt; t_check same_json $?
 
 # ---- 4. a cell of our own: the minimal sample's part with a slow press
 # (work speed 2 mm/s, back gauge 1.5 s, decompression 0.7 s) and its own IO
