@@ -18,6 +18,7 @@ st.run, st.seq, st.t, st.code, st.msg = 12345, 1, 0.0, "", ""
 cmd = press_cmd_t()
 cmd.run, cmd.seq, cmd.t, cmd.dt = 54321, 7, 1.0, 0.004   # a run the node does not know
 n = 0
+print("flood started", file=sys.stderr, flush=True)
 while time.monotonic() < end:
     for _ in range(50):
         lc.publish("FLOOD", b"x" * 200)

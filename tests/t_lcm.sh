@@ -65,23 +65,28 @@ start_node() {
     i=0; while ! grep -q serving node.err 2>/dev/null && [ $i -lt 100 ]; do sleep 0.05; i=$((i+1)); done
 }
 stop_node() { kill -INT "$NODE" 2>/dev/null; wait "$NODE"; }
+# wait_for FILE TEXT: until a helper said it listens (at most 10 s)
+wait_for() { i=0; while ! grep -q "$2" "$1" 2>/dev/null && [ $i -lt 200 ]; do sleep 0.05; i=$((i+1)); done; }
 
 # ---- 1. same trace over LCM, with the logger recording
 start_node
-$LOGGER --lcm-url="$U" -f -q run.lcmlog > logger.out 2>&1 &
+$LOGGER --lcm-url="$U" -f run.lcmlog > logger.out 2>&1 &
 LOG=$!
 PYTHONPATH=$GENPY "$PY" "$top/samples/lcm/monitor.py" "$U" > monitor.txt 2> monitor.err &
 MON=$!
-sleep 0.5
+wait_for logger.out "Opening log file"
+wait_for monitor.err "monitor: listening"
+sleep 0.2
 # paced (--rate 40: 4.4 s of wall time): lcm-logger 1.3.1 listens with LCM's
 # default queue of 30 messages, which a stall of the machine overruns at
 # full speed (the emulator's own queues are unlimited)
 "$B/nx100emu" --lcm "$U" --press lcm --rate 40 --state-rate 2 --trace lcm.csv job.jbi > lcm.txt 2> lcm.err
 t_check lcm_ok $?
-sleep 0.3
-kill -INT $LOG; wait $LOG
-i=0; while kill -0 $MON 2>/dev/null && [ $i -lt 40 ]; do sleep 0.05; i=$((i+1)); done
+# the monitor ends by itself at the final robot state (the last message)
+i=0; while kill -0 $MON 2>/dev/null && [ $i -lt 100 ]; do sleep 0.05; i=$((i+1)); done
 kill $MON 2>/dev/null; wait $MON
+sleep 0.2
+kill -INT $LOG; wait $LOG
 stop_node
 t_check node_exit_0 $?
 cmp -s in.csv lcm.csv; t_check same_trace $?
@@ -140,7 +145,7 @@ awk '{printf "%.3f %s %s %s\n", $1, $2, $3, $4}' mon3.txt | cmp -s - log3.txt; t
 start_node --drop 4
 "$PY" "$top/tests/lcm_flood.py" "$GENPY" "$U" 2 > flood.txt 2> flood.err &
 FLOOD=$!
-sleep 0.3
+wait_for flood.err "flood started"
 "$B/nx100emu" --lcm "$U" --press lcm --trace flood.csv job.jbi > flood_rep.txt 2> flood_emu.err
 t_check flood_ok $?
 wait $FLOOD

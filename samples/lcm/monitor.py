@@ -37,6 +37,7 @@ def on_state(channel, data):
 
 for ch, fn in (("NX100_IO", on_io), ("NX100_ALARM", on_alarm), ("NX100_STATE", on_state)):
     lc.subscribe(ch, fn).set_queue_capacity(0)
+print("monitor: listening on %s" % url, file=sys.stderr, flush=True)
 try:
     while not done:
         lc.handle_timeout(200)
