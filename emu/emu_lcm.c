@@ -100,13 +100,14 @@ static int cmd_eq(const emu_press_cmd_t *a, const emu_press_cmd_t *b)
            a->change_step == b->change_step;
 }
 
-/* Defaults: 5 s answer timeout, 20 ms resend, 10 Hz state, free running. */
+/* Defaults: 5 s answer timeout, 20 ms resend, robot state 10 Hz when
+ * paced and 1 Hz free running (virtual), free running. */
 void emu_lcm_opts_default(emu_lcm_opts_t *o)
 {
     memset(o, 0, sizeof *o);
     o->timeout = 5.0;
     o->resend = 0.02;
-    o->state_rate = 10.0;
+    o->state_rate = -1.0;
 }
 
 /* Connect to url. */
@@ -121,6 +122,8 @@ emu_lcm_t *emu_lcm_create(const char *url, const emu_lcm_opts_t *o, char *err, s
         l->opt = *o;
     else
         emu_lcm_opts_default(&l->opt);
+    if (l->opt.state_rate < 0.0)    /* free running, 10 Hz would flood the bus */
+        l->opt.state_rate = l->opt.rate > 0.0 ? 10.0 : 1.0;
     l->lcm = lcm_create(url);
     if (!l->lcm) {
         snprintf(err, errlen, "LCM cannot open '%s' (for udpm: is there a route to the "

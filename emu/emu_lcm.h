@@ -34,7 +34,8 @@ typedef struct emu_lcm emu_lcm_t;
 typedef struct {
     double timeout;       /* press: wall s without an answer -> alarm (5) */
     double resend;        /* press: wall s before a command is sent again (0.02) */
-    double state_rate;    /* robot state per virtual s (10; 0: every tick) */
+    double state_rate;    /* robot state per virtual s (0: every tick; < 0, the
+                             default: 10 with rate, 1 without) */
     double rate;          /* pace virtual time to rate x wall time (0: free) */
     uint64_t cell_id;     /* fingerprint of the emulator's cell, sent with every command */
     const char *job;      /* job file the alarms name (the main job's lines) */

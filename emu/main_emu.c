@@ -46,7 +46,8 @@ static const char usage[] =
     "  --press lcm|model   the press brake from the pressbrake node on the bus, or\n"
     "                      the in-process model (default)\n"
     "  --press-timeout S   wall seconds the press node may take to answer (5)\n"
-    "  --state-rate HZ     robot states per virtual second on the bus (10; 0: every tick)\n"
+    "  --state-rate HZ     robot states per virtual second on the bus (0: every tick;\n"
+    "                      default 10 with --rate, else 1)\n"
     "  --rate R            pace virtual time to R times wall time (with --lcm)\n";
 
 /* Parse a number; 0 ok. */
