@@ -138,8 +138,8 @@ static emu_lcm_t *bus_with_node(const fix_t *x, int drop, double timeout)
 }
 
 /* Same trace and report, byte for byte, in-process and over the bus; the
- * press was asked at output changes and press events only (far fewer
- * round trips than ticks), and nothing was ignored. */
+ * press was asked at output changes and press events only (fewer than one
+ * command per 100 ticks), and nothing was malformed. */
 static int test_same_trace(void)
 {
     fix_t *x = calloc(1, sizeof *x);
@@ -156,9 +156,10 @@ static int test_same_trace(void)
     long ticks = 0;
     for (const char *p = a; *p; p++)
         ticks += *p == '\n';
-    CHECK(st.round_trips > 40 && st.round_trips * 100 < ticks * 2);   /* 2 per command */
     /* client and node share the counters here: each command counts twice;
      * an answer late for a stalled VM is sent again and then foreign */
+    long commands = st.round_trips / 2;
+    CHECK(commands > 40 && commands < ticks / 100);
     CHECK(st.malformed == 0 && st.foreign <= st.resent);
     emu_lcm_destroy(l);
     free(a);
