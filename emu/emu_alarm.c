@@ -21,6 +21,10 @@ static const emu_alarm_def_t defs[] = {
     { "A_FORM_HELD", "reset_cp", "forming while the gripper holds the part" },
     { "A_BEND_LINE", "reset_cp", "the bend line is off the die line at forming" },
     { "A_PRESS_INTERNAL", NULL, "the press model did not settle (a model bug)" },
+    { "A_PRESS_TIMEOUT", NULL, "the press node on the bus did not answer in time" },
+    { "A_PRESS_LOST", NULL, "the press node on the bus was restarted during the run" },
+    { "A_PRESS_CELL", NULL, "the press node on the bus runs another cell" },
+    { "A_PRESS", NULL, "the press node refused an output (its own code missing)" },
     /* motion */
     { "A_COLLISION", NULL, "two bodies of the cell collide (ODE)" },
     { "A_UNREACHABLE", NULL, "no inverse kinematics solution" },

@@ -19,6 +19,7 @@
 #include "emu_run.h"      /* emu_run_opts_t */
 #include "emu_coll.h"     /* emu_coll_contact, emu_coll_ncontacts */
 #include "emu_html.h"     /* emu_html_* */
+#include "emu_lcm.h"      /* emu_lcm_create, emu_lcm_press_client, emu_lcm_on_tick */
 #include "emu_verify.h"   /* emu_verify_run: the run path cadolp shares */
 #include "fileio.h"       /* fileio_read */
 #include "cell_src.h"     /* cell_load_files */
@@ -47,7 +48,15 @@ static const char usage[] =
     "  --trace FILE.csv    one row per tick: time, line, joints, TCP, IO\n"
     "  --svg FILE.svg      path simulation and IO timeline\n"
     "  --html FILE.html    3-D replay page (one file, opens from disk)\n"
-    "  -q                  no report (exit status only)\n";
+    "  -q                  no report (exit status only)\n"
+    "  --lcm URL           join the LCM cell bus: publish robot state, IO edges and\n"
+    "                      alarms (doc/lcm.md), e.g. udpm://239.255.76.67:7667?ttl=0\n"
+    "  --press lcm|model   the press brake from the pressbrake node on the bus, or\n"
+    "                      the in-process model (default)\n"
+    "  --press-timeout S   wall seconds the press node may take to answer (5)\n"
+    "  --state-rate HZ     robot states per virtual second on the bus (0: every tick;\n"
+    "                      default 10 with --rate, else 1)\n"
+    "  --rate R            pace virtual time to R times wall time (with --lcm)\n";
 
 /* Parse a number; 0 ok. */
 static int num(const char *s, double *out)
@@ -89,6 +98,11 @@ typedef struct {
     int failed;               /* the trace could not be opened, or no memory: exit 3 */
     int html;                 /* --html given: record the run */
     emu_html_t *rec;
+    const char *lcm_url;      /* --lcm URL, or NULL */
+    int press_lcm;            /* --press lcm */
+    emu_lcm_opts_t lo;
+    emu_lcm_t *bus;
+    int rc;                   /* the exit code when the hook refused */
 } trace_t;
 
 /* Trace function of the cell: a trace row and/or a replay sample. */
@@ -129,6 +143,40 @@ static int install_trace(void *ctx, emu_cell_t *c, diag_t *d)
     if (t->f || t->rec) {
         c->trace = tick_out;
         c->trace_ctx = t;
+    }
+    if (t->lcm_url) {                           /* the cell bus (doc/lcm.md) */
+        size_t n;
+        char *txt = cell_canonical(c->cell, &n), why[256];
+        if (!txt) {
+            fprintf(stderr, "nx100emu: error: out of memory\n");
+            t->failed = 1;
+            return -1;                           /* [allocation] */
+        }
+        t->lo.cell_id = cell_fingerprint(txt, n);
+        free(txt);
+        t->bus = emu_lcm_create(t->lcm_url, &t->lo, why, sizeof why);
+        if (!t->bus) {
+            fprintf(stderr, "nx100emu: error: --lcm: %s\n", why);
+            t->failed = 1;
+            return -1;                           /* [bus] */
+        }
+        c->on_tick = emu_lcm_on_tick;
+        c->on_tick_ctx = t->bus;
+        if (t->press_lcm) {
+            const emu_press_ops_t *ops;
+            void *impl;
+            if (!c->has_press) {
+                fprintf(stderr, "nx100emu: error: --press lcm: the cell has no press brake\n");
+                t->rc = 2;
+                return -1;                       /* [no press] */
+            }
+            if (emu_lcm_press_client(t->bus, c->cell, &ops, &impl) != 0) {
+                fprintf(stderr, "nx100emu: error: --press lcm: cannot subscribe on the bus\n");
+                t->failed = 1;
+                return -1;                       /* [subscribe] */
+            }
+            emu_cell_set_press(c, ops, impl);
+        }
     }
     return 0;
 }
@@ -231,7 +279,10 @@ static int job_cell(cell_t *cell, const char *job_path, const char *src, size_t 
 int main(int argc, char **argv)
 {
     const char *cell_path = NULL, *job_path = NULL, *trace_path = NULL, *svg_path = NULL;
-    const char *frames_path = NULL, *html_path = NULL;
+    const char *frames_path = NULL, *html_path = NULL, *lcm_url = NULL;
+    int press_lcm = 0;
+    emu_lcm_opts_t lo;
+    emu_lcm_opts_default(&lo);
     double unit = 0.0;
     const char *prof_name = "NX100";
     int json = 0, quiet = 0, wait_continue = 0, coll_on = -1, coll_all = 0;
@@ -314,6 +365,31 @@ int main(int argc, char **argv)
             }
             ro.resume_after = x;
             i++;
+        } else if (!strcmp(a, "--lcm")) {
+            lcm_url = argv[++i];
+        } else if (!strcmp(a, "--press")) {
+            if (strcmp(v, "lcm") && strcmp(v, "model")) {
+                fprintf(stderr, "nx100emu: error: --press \"%s\": use lcm or model\n", v);
+                return 2;
+            }
+            press_lcm = !strcmp(v, "lcm");
+            i++;
+        } else if (!strcmp(a, "--press-timeout") || !strcmp(a, "--state-rate") ||
+                   !strcmp(a, "--rate")) {
+            int to = !strcmp(a, "--press-timeout"), sr = !strcmp(a, "--state-rate");
+            double lo_ = to ? 0.001 : sr ? 0.0 : 1e-3, hi = to ? 3600.0 : sr ? 1e6 : 1e6;
+            if (num(v, &x) != 0 || !(x >= lo_ && x <= hi) || (!sr && !to && x <= 0.0)) {
+                fprintf(stderr, "nx100emu: error: %s: expected a number in [%g, %g], got '%s'\n",
+                        a, lo_, hi, v);
+                return 2;
+            }
+            if (to)
+                lo.timeout = x;
+            else if (sr)
+                lo.state_rate = x;
+            else
+                lo.rate = x;
+            i++;
         } else if (!strcmp(a, "--start")) {
             if (six(v, co.start) != 0) {
                 fprintf(stderr, "nx100emu: error: --start: expected S,L,U,R,B,T in degrees, got '%s'\n", v);
@@ -341,6 +417,11 @@ int main(int argc, char **argv)
         return 2;
     }
 
+    if ((press_lcm || lo.rate > 0.0) && !lcm_url) {
+        fprintf(stderr, "nx100emu: error: %s needs --lcm URL (the cell bus)\n",
+                press_lcm ? "--press lcm" : "--rate");
+        return 2;
+    }
     if (coll_all && coll_on < 0)
         coll_on = 1;
     if (coll_all && !coll_on) {
@@ -363,7 +444,8 @@ int main(int argc, char **argv)
     emu_verify_t v;
     memset(&v, 0, sizeof v);
     emu_cell_t *c = NULL;
-    trace_t tr = { trace_path, NULL, 0, 0, NULL };
+    trace_t tr = { trace_path, NULL, 0, 0, NULL, lcm_url, press_lcm, lo, NULL, 0 };
+    tr.lo.job = job_path;
 
     size_t len = 0;
     int err;
@@ -413,6 +495,19 @@ int main(int argc, char **argv)
     vo.collisions = coll_on <= 0 ? EMU_VERIFY_COLL_OFF : coll_all ? EMU_VERIFY_COLL_ALL
                                                               : EMU_VERIFY_COLL_FIRST;
     int r = emu_verify_run(&v, cell, job_path, src, len, &vo, d);
+    if (tr.bus) {
+        emu_lcm_stats_t st;
+        if (v.cell)
+            emu_lcm_finish(tr.bus, v.cell);
+        emu_lcm_stats(tr.bus, &st);
+        fprintf(stderr, "nx100emu: lcm: %ld sent, %ld press round trips, %ld resent; ignored "
+                "%ld malformed and %ld foreign messages\n", st.sent, st.round_trips, st.resent,
+                st.malformed, st.foreign);
+    }
+    if (tr.rc) {
+        rc = tr.rc;
+        goto out;
+    }
     if (r == EMU_VERIFY_NOMEM || tr.failed) {
         diag_print(d, stderr);
         rc = 3;
@@ -471,6 +566,7 @@ int main(int argc, char **argv)
         }
     }
 out:
+    emu_lcm_destroy(tr.bus);
     emu_html_destroy(tr.rec);
     if (tr.f)
         fclose(tr.f);
