@@ -25,7 +25,7 @@
  *  - emu_cell_activity(EMU_ACT_WAIT, arg): arg = n for IN#(n), -n for OT#(n).
  *  - PULSE offs are emu_cell_out(n, 0, line of the PULSE).
  *  - alarm codes: A_WAIT_TIMEOUT A_DIV_ZERO A_INDEX A_RANGE A_UNDEF_POS
- *    A_POS_TYPE A_SHIFT A_CALL_DEPTH A_PULSE_TABLE A_LOOP A_TYPE; inside a
+ *    A_POS_TYPE A_SHIFT A_CALL_DEPTH A_PULSE_TABLE A_LOOP A_TYPE A_USER; inside a
  *    called job the message starts with "JOB:NAME: ".
  * Details and the exact load messages: doc/emulator-jobs.md.
  */
@@ -47,6 +47,9 @@
 #define EMU_STR_LEN       16     /* S variable characters (HSES: 16 bytes) */
 #define EMU_MAX_ERRORS    50     /* load errors stored per job (the rest are counted) */
 #define EMU_STEP_BUDGET   100000 /* zero-time instructions per step before A_LOOP */
+#define EMU_NLVAR         64     /* local variables per type and job (///LVARS counts) */
+#define EMU_NREG          1000   /* M registers MREG#(0..999) */
+#define EMU_XSTACK        32     /* expression evaluation depth */
 
 /* ---------- instructions ---------- */
 typedef enum {
@@ -56,6 +59,14 @@ typedef enum {
     EMU_OP_JUMP, EMU_OP_CALL, EMU_OP_RET, EMU_OP_PAUSE, EMU_OP_MSG,
     EMU_OP_SET, EMU_OP_ADD, EMU_OP_SUB, EMU_OP_MUL, EMU_OP_DIV,
     EMU_OP_INC, EMU_OP_DEC, EMU_OP_SFTON, EMU_OP_SFTOF,
+    /* structured blocks (expanded language level, DX100 and later) */
+    EMU_OP_IFTHEN, EMU_OP_ELSEIF, EMU_OP_ELSE, EMU_OP_ENDIF,
+    EMU_OP_WHILE, EMU_OP_ENDWHILE, EMU_OP_FOR, EMU_OP_NEXT,
+    EMU_OP_SETX,            /* SET dst EXPRESS expr */
+    EMU_OP_SETE, EMU_OP_GETE, /* element n of a P variable (um, 0.0001 deg) */
+    EMU_OP_SETREG, EMU_OP_GETREG, /* M registers MREG#(n) */
+    EMU_OP_SETUALM,         /* user alarm: raises alarm A_USER */
+    EMU_OP_NOTMOD,          /* loaded, effect not modelled (listed as a warning) */
     EMU_OP_COUNT
 } emu_op_t;
 
@@ -77,9 +88,22 @@ typedef struct {
     unsigned char kind;     /* emu_argkind_t */
     unsigned char vtype;    /* emu_vtype_t or emu_iokind_t */
     unsigned char ixtype;   /* 0 direct; else 1 + emu_vtype_t of the index variable */
+    unsigned char loc;      /* 1: a local variable (LB LI LD LR LS LP) */
+    unsigned char ixloc;    /* 1: the index variable of X[var] is local */
     int index;              /* variable/IO/C number, or the index variable number */
     double num;             /* constant value */
 } emu_arg_t;
+
+/* One node of an expression in postfix order (EXPRESS, IFTHENEXP, the
+ * ANDIF/ORIF chains of IFTHEN): an operand pushes its value, an operator
+ * pops two. */
+typedef enum { EMU_X_ARG = 0, EMU_X_ADD, EMU_X_SUB, EMU_X_MUL, EMU_X_DIV, EMU_X_NEG,
+               EMU_X_CMP, EMU_X_AND, EMU_X_OR } emu_xop_t;
+typedef struct {
+    unsigned char op;       /* emu_xop_t */
+    unsigned char cmp;      /* EMU_X_CMP: emu_cmp_t */
+    emu_arg_t a;            /* EMU_X_ARG */
+} emu_xnode_t;
 
 typedef enum { EMU_CMP_NONE = 0, EMU_CMP_EQ, EMU_CMP_NE, EMU_CMP_LT, EMU_CMP_GT,
                EMU_CMP_LE, EMU_CMP_GE } emu_cmp_t;
@@ -103,6 +127,9 @@ typedef struct {
     int movc;               /* MOVC role: 1 first point (reached linearly), 2 arc
                                mid point, 3 arc end point */
     int text;               /* COMMENT/MSG/LABEL: offset in the job's string pool */
+    int x, nx;              /* expression: first node in the job's xn[], count (0 none) */
+    int target2;            /* ELSEIF/ELSE: the ENDIF; FOR: the NEXT */
+    int elem;               /* SETE/GETE element 1..6 */
 } emu_insn_t;
 
 /* ---------- one job ---------- */
@@ -121,6 +148,9 @@ typedef struct {
     int ninsn;
     char *pool;             /* NUL-separated strings (heap) */
     size_t npool, cappool;
+    emu_xnode_t *xn;        /* expression nodes (heap, grows) */
+    int nxn, capxn;
+    int lvars[6];           /* ///LVARS counts of LB LI LD LR LS LP */
 } emu_job_t;
 
 /* A loaded program: jobs[0] is the job given; the others are the jobs it
@@ -146,6 +176,14 @@ int emu_job_load(emu_prog_t **out, const char *path, const jbi_profile_t *prof, 
  * is a load error). */
 int emu_job_load_buf(emu_prog_t **out, const char *file, const char *buf, size_t len,
                      const char *dir, const jbi_profile_t *prof, diag_t *d);
+
+/* --profile auto: load with each profile of jbi_profile_at() in turn
+ * (NX100, DX100, DX200, YRC1000, FS100, YRC1000micro) and keep the first
+ * that loads the job; *picked is that profile. When none loads, the
+ * messages are those of the widest profile (YRC1000, also in *picked) and
+ * -1 is returned. d is replaced, not appended to. */
+int emu_job_load_auto(emu_prog_t **out, const char *file, const char *buf, size_t len,
+                      const char *dir, const jbi_profile_t **picked, diag_t *d);
 
 /* Free a program from emu_job_load (NULL is fine). */
 void emu_job_free(emu_prog_t *prog);
@@ -212,6 +250,17 @@ typedef struct {
     int job, pc;            /* return address */
 } emu_frame_t;
 
+/* The local variables of one running job (a CALL gets a fresh set, as
+ * the controller allocates them per job activation). */
+typedef struct {
+    unsigned char b[EMU_NLVAR];
+    short i[EMU_NLVAR];
+    int d[EMU_NLVAR];
+    float r[EMU_NLVAR];
+    emu_str_t s[EMU_NLVAR];
+    emu_pos_t p[EMU_NLVAR];
+} emu_locals_t;
+
 typedef struct {
     int n;                  /* OT#(n) */
     double t_off;           /* virtual time of the OFF */
@@ -238,6 +287,9 @@ typedef struct {
     float r[EMU_NVAR];
     emu_str_t s[EMU_NVAR];
     emu_pos_t p[EMU_NPVAR];
+    int reg[EMU_NREG];      /* M registers (SETREG / GETREG) */
+    int branch;             /* internal: a structured-block test jumped here */
+    emu_locals_t loc[EMU_CALL_DEPTH + 1];   /* per call depth */
 } emu_vm_t;
 
 /* Default options: alarm on WAIT timeout, PULSE 0.3 s. */

@@ -60,6 +60,10 @@ typedef struct {
     int rconf_set;
     robot_conf_t conf;
     int tool;
+    int loc_pending;            /* the next check_index is of a local variable */
+    const char *ls;             /* the instruction line being parsed */
+    int llen;
+    int blocks;                 /* structured-block instructions seen */
     int last_line;              /* last line number seen */
     int end_line;               /* line of the first END, 0 none */
     int after_end;              /* "text after END" reported */
@@ -103,6 +107,27 @@ static void unsup(pctx_t *c, int line, int col, const char *what, const char *na
         err(c, line, col, "unsupported %s", what);
     else
         err(c, line, col, "unsupported %s '%s'", what, key);
+}
+
+/* A construct the loader accepts but whose effect is not modelled: a
+ * warning once per job and key (the report lists it), never an error. */
+static void notmod(pctx_t *c, int line, int col, const char *key, const char *fmt, ...)
+    __attribute__((format(printf, 5, 6)));
+static void notmod(pctx_t *c, int line, int col, const char *key, const char *fmt, ...)
+{
+    char k[24];
+    snprintf(k, sizeof k, "~%s", key);
+    for (int i = 0; i < c->nseen; i++)
+        if (strcmp(c->seen[i], k) == 0)
+            return;                                 /* [already listed] */
+    if (c->nseen < MAX_SEEN)
+        memcpy(c->seen[c->nseen++], k, sizeof k);
+    char buf[DIAG_MSG_LEN];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    diag_warn(c->d, c->file, line, col, "not modelled: %s", buf);
 }
 
 /* Append len bytes of s plus NUL to the job's string pool; its offset. */
@@ -212,9 +237,54 @@ static int is_other_var(const char *s, int len)
     return 0;
 }
 
+/* Variable prefix s[0..len): B I D R S P (and PX, the expanded form of
+ * P: only the robot part is modelled) are global, LB LI LD LR LS LP LPX
+ * local (NOTES 4.5). Returns 1 with *vt and *loc, 0 for anything else. */
+static int var_kind(const char *s, int len, int *vt, int *loc)
+{
+    *loc = 0;
+    if (len == 2 && s[0] == 'P' && s[1] == 'X') {
+        *vt = EMU_V_P;
+        return 1;
+    }
+    if (len >= 2 && s[0] == 'L') {
+        if (len == 3 && s[1] == 'P' && s[2] == 'X') {
+            *vt = EMU_V_P;
+            *loc = 1;
+            return 1;
+        }
+        *vt = vtype_of(s + 1, len - 1);
+        *loc = 1;
+        return *vt >= 0;
+    }
+    *vt = vtype_of(s, len);
+    return *vt >= 0;
+}
+
+/* A local variable needs the expanded language level and a ///LVARS count
+ * that covers its index. */
+static int check_local(pctx_t *c, int line, int col, int vt, long ix, const emu_tok_t *t)
+{
+    if (!c->prof->expanded) {
+        err(c, line, col, "local variable '%.*s' needs the expanded language level (DX100 and "
+            "later, not %s)", t->len, t->s, c->prof->name);
+        return -1;
+    }
+    if (ix < 0 || ix >= c->job->lvars[vt]) {
+        err(c, line, col, "%.*s is outside the ///LVARS count (%d L%s variables)", t->len, t->s,
+            c->job->lvars[vt], vletters[vt]);
+        return -1;
+    }
+    return 0;
+}
+
 /* Check a direct variable index against the profile. */
 static int check_index(pctx_t *c, int line, int col, int vt, long ix, const emu_tok_t *t)
 {
+    if (c->loc_pending) {
+        c->loc_pending = 0;
+        return check_local(c, line, col, vt, ix, t);
+    }
     if (vt == EMU_V_P) {
         if (ix < c->prof->p_min || ix > c->prof->p_max || ix >= EMU_NPVAR) {
             err(c, line, col, "%.*s is outside P%03d..P%03d (%s)", t->len, t->s,
@@ -330,7 +400,9 @@ static int operand(pctx_t *c, int line, const emu_tok_t *t, int n, int *ip, int 
             a->index = (int)ix;
         } else {
             int al = alpha_len(num->s, num->len);
-            int vt = vtype_of(num->s, al);
+            int vt, vloc = 0;
+            if (!var_kind(num->s, al, &vt, &vloc))
+                vt = -1;
             if (vt != EMU_V_B && vt != EMU_V_I && vt != EMU_V_D) {
                 if (al > 0 && is_other_var(num->s, al))
                     unsup(c, line, num->col, "variable", num->s, num->len);
@@ -339,11 +411,13 @@ static int operand(pctx_t *c, int line, const emu_tok_t *t, int n, int *ip, int 
                         "found '%.*s'", num->len, num->s);
                 return -1;
             }
+            c->loc_pending = vloc;
             if (!all_digits(num->s + al, num->len - al) ||
                 parse_int(num->s + al, num->len - al, &ix) ||
                 check_index(c, line, num->col, vt, ix, num))
-                return -1;
+                return c->loc_pending = 0, -1;
             a->ixtype = (unsigned char)(1 + vt);
+            a->ixloc = (unsigned char)vloc;
             a->index = (int)ix;
         }
         *ip = i + 4;
@@ -354,14 +428,21 @@ static int operand(pctx_t *c, int line, const emu_tok_t *t, int n, int *ip, int 
     int al = alpha_len(k->s, k->len);
     if (al == k->len && i + 3 < n && t[i + 1].kind == EMU_TOK_PUNCT && t[i + 1].s[0] == '[') {
         /* array form X[var]: the element index is held in a variable */
-        int vt = vtype_of(k->s, al);
-        if (vt < 0) {
+        int vt, aloc = 0;
+        if (!var_kind(k->s, al, &vt, &aloc)) {
             unsup(c, line, k->col, "variable", k->s, k->len);
+            return -1;
+        }
+        if (aloc && !c->prof->expanded) {
+            err(c, line, k->col, "local variable '%.*s[...]' needs the expanded language level "
+                "(DX100 and later, not %s)", k->len, k->s, c->prof->name);
             return -1;
         }
         const emu_tok_t *ixt = &t[i + 2];
         int xl = ixt->kind == EMU_TOK_WORD ? alpha_len(ixt->s, ixt->len) : 0;
-        int xt = vtype_of(ixt->s, xl);
+        int xt, xloc = 0;
+        if (!var_kind(ixt->s, xl, &xt, &xloc))
+            xt = -1;
         long ix;
         if (xt != EMU_V_B && xt != EMU_V_I && xt != EMU_V_D) {
             if (xl > 0 && is_other_var(ixt->s, xl))
@@ -370,10 +451,11 @@ static int operand(pctx_t *c, int line, const emu_tok_t *t, int n, int *ip, int 
                 err(c, line, ixt->col, "array index must be a B, I or D variable");
             return -1;
         }
+        c->loc_pending = xloc;
         if (!all_digits(ixt->s + xl, ixt->len - xl) ||
             parse_int(ixt->s + xl, ixt->len - xl, &ix) ||
             check_index(c, line, ixt->col, xt, ix, ixt))
-            return -1;
+            return c->loc_pending = 0, -1;
         if (t[i + 3].kind != EMU_TOK_PUNCT || t[i + 3].s[0] != ']') {
             err(c, line, t[i + 3].col, "expected ']'");
             return -1;
@@ -384,7 +466,9 @@ static int operand(pctx_t *c, int line, const emu_tok_t *t, int n, int *ip, int 
         }
         a->kind = EMU_ARG_VAR;
         a->vtype = (unsigned char)vt;
+        a->loc = (unsigned char)aloc;
         a->ixtype = (unsigned char)(1 + xt);
+        a->ixloc = (unsigned char)xloc;
         a->index = (int)ix;
         *ip = i + 4;
         return 0;
@@ -417,8 +501,8 @@ static int operand(pctx_t *c, int line, const emu_tok_t *t, int n, int *ip, int 
     }
     /* global variables: 3 digits (B000), P with 3 to 5 (NOTES 4.5: the
      * digit count follows the number of P variables of the controller) */
-    int vt = vtype_of(k->s, al);
-    if (vt < 0) {
+    int vt, vloc = 0;
+    if (!var_kind(k->s, al, &vt, &vloc)) {
         if (is_other_var(k->s, al))
             unsup(c, line, k->col, "variable", k->s, k->len);
         else
@@ -434,10 +518,12 @@ static int operand(pctx_t *c, int line, const emu_tok_t *t, int n, int *ip, int 
         err(c, line, k->col, "%.*s is not allowed here", k->len, k->s);
         return -1;
     }
+    c->loc_pending = vloc;
     if (check_index(c, line, k->col, vt, ix, k))
         return -1;
     a->kind = EMU_ARG_VAR;
     a->vtype = (unsigned char)vt;
+    a->loc = (unsigned char)vloc;
     a->index = (int)ix;
     *ip = i + 1;
     return 0;
@@ -448,12 +534,39 @@ static int operand(pctx_t *c, int line, const emu_tok_t *t, int n, int *ip, int 
  * name. Types must agree at load time: a signal compares with ON/OFF, a
  * string with a string, numbers with numbers; P variables do not compare. */
 /* cond -> IF operand cmp operand ; for JUMP, CALL, RET, PAUSE. */
-static int condition(pctx_t *c, int line, const emu_tok_t *t, int n, int *ip, emu_cond_t *cd)
+static int expr_compile(pctx_t *c, int line, const char *s, int len, int col,
+                        emu_insn_t *in, const char *what);
+
+/* The rest of the current line from token k on (for expressions). */
+static int rest_len(const pctx_t *c, const emu_tok_t *k)
 {
+    return (int)(c->ls + c->llen - k->s);
+}
+
+static int condition(pctx_t *c, int line, const emu_tok_t *t, int n, int *ip, emu_insn_t *in)
+{
+    emu_cond_t *cd = &in->cond;
     int i = *ip;
     cd->cmp = EMU_CMP_NONE;
     if (i >= n)
         return 0;
+    if (emu_lex_is(&t[i], "IFEXPRESS")) {
+        /* IFEXPRESS expr (YRC1000 exports): the expression runs to the line end */
+        if (!c->prof->expanded) {
+            err(c, line, t[i].col, "IFEXPRESS needs the expanded language level (DX100 and "
+                "later, not %s)", c->prof->name);
+            return -1;
+        }
+        if (i + 1 >= n) {
+            err(c, line, t[i].col, "IFEXPRESS needs an expression");
+            return -1;
+        }
+        if (expr_compile(c, line, t[i + 1].s, rest_len(c, &t[i + 1]), t[i + 1].col, in,
+                         "IFEXPRESS"))
+            return -1;
+        *ip = n;
+        return 0;
+    }
     if (!emu_lex_is(&t[i], "IF")) {
         if (t[i].kind == EMU_TOK_WORD && t[i].len > 2 && memcmp(t[i].s, "IF", 2) == 0)
             unsup(c, line, t[i].col, "condition", t[i].s, t[i].len);   /* IFEXPRESS */
@@ -499,6 +612,289 @@ static int condition(pctx_t *c, int line, const emu_tok_t *t, int n, int *ip, em
         return -1;
     }
     *ip = i;
+    return 0;
+}
+
+/* ==== expressions ==== */
+
+/* EXPRESS (SET I055  EXPRESS I051 * 100), IFTHENEXP/ELSEIFEXP/WHILEEXP
+ * (IG#(75)<>LB000 ANDEXP LB000=1), the ANDIF/ORIF chains of IFTHEN
+ * (LD000>LD004 ORIF LD000<LD005) and IFEXPRESS on JUMP/CALL/RET/PAUSE/
+ * PULSE share one grammar, compiled to postfix nodes in the job:
+ *   or   -> and { (OREXP|ORIF) and }
+ *   and  -> cmp { (ANDEXP|ANDIF) cmp }
+ *   cmp  -> sum [ (= <> < > <= >=) sum ]
+ *   sum  -> prod { (+|-) prod }
+ *   prod -> unary { (*|/) unary }
+ *   unary-> - unary | ( or ) | operand
+ * AND binds tighter than OR, as in the exports' use of them; the manuals'
+ * own precedence is not published. A comparison is 1 or 0. */
+
+#define XTOK_MAX 96
+
+/* Split an expression into tokens; + - * / are operators, a '-' where an
+ * operand is expected and before a digit is a sign. Returns the count or
+ * -1 with *bad set (1-based within s). */
+static int xlex(const char *s, int len, emu_tok_t *t, int max, int *bad)
+{
+    int n = 0, i = 0;
+    while (i < len) {
+        char ch = s[i];
+        if (ch == ' ' || ch == '\t') {
+            i++;
+            continue;
+        }
+        if (ch == '/' && i + 1 < len && s[i + 1] == '/' && i > 0 && s[i - 1] == ' ')
+            break;                                  /* inline comment */
+        if (n >= max) {
+            *bad = i + 1;
+            return -1;
+        }
+        emu_tok_t *k = &t[n];
+        k->col = i + 1;
+        k->cmp = EMU_CMP_NONE;
+        int after_operand = n > 0 && (t[n - 1].kind == EMU_TOK_WORD ||
+                                      (t[n - 1].kind == EMU_TOK_PUNCT &&
+                                       (t[n - 1].s[0] == ')' || t[n - 1].s[0] == ']')));
+        int wordc = (ch >= 'A' && ch <= 'Z') || (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') ||
+                    ch == '_' || ch == '#' || ch == '$' || ch == '.';
+        if (wordc || (ch == '-' && !after_operand && i + 1 < len && s[i + 1] >= '0' && s[i + 1] <= '9')) {
+            int j = i + 1;
+            while (j < len && ((s[j] >= 'A' && s[j] <= 'Z') || (s[j] >= 'a' && s[j] <= 'z') ||
+                               (s[j] >= '0' && s[j] <= '9') || s[j] == '_' || s[j] == '#' ||
+                               s[j] == '$' || s[j] == '.'))
+                j++;
+            k->kind = EMU_TOK_WORD;
+            k->s = s + i;
+            k->len = j - i;
+            i = j;
+        } else if (ch == '=' || ch == '<' || ch == '>') {
+            k->kind = EMU_TOK_CMP;
+            k->s = s + i;
+            k->len = 1;
+            if (ch == '=')
+                k->cmp = EMU_CMP_EQ;
+            else if (ch == '<' && i + 1 < len && s[i + 1] == '>')
+                k->cmp = EMU_CMP_NE, k->len = 2;
+            else if (ch == '<' && i + 1 < len && s[i + 1] == '=')
+                k->cmp = EMU_CMP_LE, k->len = 2;
+            else if (ch == '>' && i + 1 < len && s[i + 1] == '=')
+                k->cmp = EMU_CMP_GE, k->len = 2;
+            else
+                k->cmp = ch == '<' ? EMU_CMP_LT : EMU_CMP_GT;
+            i += k->len;
+        } else if (strchr("()[]+-*/", ch) && ch) {
+            k->kind = EMU_TOK_PUNCT;
+            k->s = s + i;
+            k->len = 1;
+            i++;
+        } else if (ch == '"') {
+            *bad = i + 1;
+            return -2;                              /* [a string] */
+        } else {
+            *bad = i + 1;
+            return -1;
+        }
+        n++;
+    }
+    return n;
+}
+
+typedef struct {
+    pctx_t *c;
+    int line;
+    const emu_tok_t *t;
+    int n, i;
+    int depth, maxdepth;    /* evaluation stack */
+    int bad;                /* an error was reported */
+} xparse_t;
+
+/* Append a node to the job's expression table. */
+static int xemit(xparse_t *x, int op, int cmp, const emu_arg_t *a)
+{
+    emu_job_t *j = x->c->job;
+    if (j->nxn >= j->capxn) {
+        int cap = j->capxn ? j->capxn * 2 : 64;
+        emu_xnode_t *nx = realloc(j->xn, (size_t)cap * sizeof *nx);
+        if (!nx) {
+            err(x->c, x->line, 1, "out of memory");
+            x->bad = 1;
+            return -1;
+        }
+        j->xn = nx;
+        j->capxn = cap;
+    }
+    emu_xnode_t *e = &j->xn[j->nxn++];
+    memset(e, 0, sizeof *e);
+    e->op = (unsigned char)op;
+    e->cmp = (unsigned char)cmp;
+    if (a)
+        e->a = *a;
+    if (op == EMU_X_ARG) {
+        if (++x->depth > x->maxdepth)
+            x->maxdepth = x->depth;
+    } else if (op != EMU_X_NEG) {
+        x->depth--;
+    }
+    return 0;
+}
+
+static int xor_(xparse_t *x);
+
+/* 1 when t[i] is the punctuation character ch. */
+static int xpunct(const xparse_t *x, char ch)
+{
+    return x->i < x->n && x->t[x->i].kind == EMU_TOK_PUNCT && x->t[x->i].s[0] == ch;
+}
+
+/* unary -> - unary | ( or ) | operand */
+static int xunary(xparse_t *x)
+{
+    if (x->i >= x->n) {
+        int col = x->n ? x->t[x->n - 1].col + x->t[x->n - 1].len : 1;
+        err(x->c, x->line, col, "expression ends where an operand is expected");
+        return x->bad = 1, -1;
+    }
+    if (xpunct(x, '-')) {
+        x->i++;
+        if (xunary(x))
+            return -1;
+        return xemit(x, EMU_X_NEG, 0, NULL);
+    }
+    if (xpunct(x, '(')) {
+        int col = x->t[x->i].col;
+        x->i++;
+        if (xor_(x))
+            return -1;
+        if (!xpunct(x, ')')) {
+            err(x->c, x->line, col, "'(' without ')' in the expression");
+            return x->bad = 1, -1;
+        }
+        x->i++;
+        return 0;
+    }
+    emu_arg_t a;
+    int col = x->t[x->i].col;
+    if (operand(x->c, x->line, x->t, x->n, &x->i, A_NUM | A_VAR | A_IO | A_ONOFF, &a))
+        return x->bad = 1, -1;
+    if (a.kind == EMU_ARG_VAR && (a.vtype == EMU_V_P || a.vtype == EMU_V_S)) {
+        err(x->c, x->line, col, "%s variable in an expression (numbers only)",
+            a.vtype == EMU_V_P ? "a P" : "an S");
+        return x->bad = 1, -1;
+    }
+    return xemit(x, EMU_X_ARG, 0, &a);
+}
+
+/* prod -> unary { (*|/) unary } */
+static int xprod(xparse_t *x)
+{
+    if (xunary(x))
+        return -1;
+    while (xpunct(x, '*') || xpunct(x, '/')) {
+        int op = x->t[x->i].s[0] == '*' ? EMU_X_MUL : EMU_X_DIV;
+        x->i++;
+        if (xunary(x) || xemit(x, op, 0, NULL))
+            return -1;
+    }
+    return 0;
+}
+
+/* sum -> prod { (+|-) prod } */
+static int xsum(xparse_t *x)
+{
+    if (xprod(x))
+        return -1;
+    while (xpunct(x, '+') || xpunct(x, '-')) {
+        int op = x->t[x->i].s[0] == '+' ? EMU_X_ADD : EMU_X_SUB;
+        x->i++;
+        if (xprod(x) || xemit(x, op, 0, NULL))
+            return -1;
+    }
+    return 0;
+}
+
+/* cmp -> sum [ cmp sum ] */
+static int xcmp(xparse_t *x)
+{
+    if (xsum(x))
+        return -1;
+    if (x->i < x->n && x->t[x->i].kind == EMU_TOK_CMP) {
+        int cmp = x->t[x->i].cmp;
+        x->i++;
+        if (xsum(x) || xemit(x, EMU_X_CMP, cmp, NULL))
+            return -1;
+    }
+    return 0;
+}
+
+/* 1 when t[i] is one of the two connective words. */
+static int xword(const xparse_t *x, const char *a, const char *b)
+{
+    return x->i < x->n && x->t[x->i].kind == EMU_TOK_WORD &&
+           (emu_lex_is(&x->t[x->i], a) || emu_lex_is(&x->t[x->i], b));
+}
+
+/* and -> cmp { (ANDEXP|ANDIF) cmp } */
+static int xand(xparse_t *x)
+{
+    if (xcmp(x))
+        return -1;
+    while (xword(x, "ANDEXP", "ANDIF")) {
+        x->i++;
+        if (xcmp(x) || xemit(x, EMU_X_AND, 0, NULL))
+            return -1;
+    }
+    return 0;
+}
+
+/* or -> and { (OREXP|ORIF) and } */
+static int xor_(xparse_t *x)
+{
+    if (xand(x))
+        return -1;
+    while (xword(x, "OREXP", "ORIF")) {
+        x->i++;
+        if (xand(x) || xemit(x, EMU_X_OR, 0, NULL))
+            return -1;
+    }
+    return 0;
+}
+
+/* Compile the expression in s[0..len) (column col of the line) into
+ * in->x / in->nx. what names the construct in messages. */
+static int expr_compile(pctx_t *c, int line, const char *s, int len, int col,
+                        emu_insn_t *in, const char *what)
+{
+    emu_tok_t t[XTOK_MAX];
+    int bad = 0;
+    int n = xlex(s, len, t, XTOK_MAX, &bad);
+    if (n == -2) {
+        err(c, line, col + bad - 1, "a string in %s (numbers only)", what);
+        return -1;
+    }
+    if (n < 0) {
+        err(c, line, col + bad - 1, "cannot read %s here", what);
+        return -1;
+    }
+    for (int k = 0; k < n; k++)
+        t[k].col += col - 1;
+    if (n == 0) {
+        err(c, line, col, "%s needs an expression", what);
+        return -1;
+    }
+    xparse_t x = { c, line, t, n, 0, 0, 0, 0 };
+    in->x = c->job->nxn;
+    if (xor_(&x))
+        return -1;
+    if (x.i < n) {
+        err(c, line, t[x.i].col, "unexpected '%.*s' in %s", t[x.i].len, t[x.i].s, what);
+        return -1;
+    }
+    if (x.maxdepth > EMU_XSTACK) {
+        err(c, line, col, "%s is nested deeper than %d", what, EMU_XSTACK);
+        return -1;
+    }
+    in->nx = c->job->nxn - in->x;
     return 0;
 }
 
@@ -549,7 +945,7 @@ static int tag_value(pctx_t *c, int line, const emu_tok_t *t, int i, double lo, 
 /* The instruction subset of DESIGN 5 plus MUL and DIV; every other
  * mnemonic is "unsupported instruction". Comments and labels are not in
  * the table: they are recognised by their first character. */
-typedef struct { char name[8]; int op; } opname_t;
+typedef struct { char name[12]; int op; } opname_t;
 static const opname_t opnames[] = {
     { "NOP", EMU_OP_NOP }, { "END", EMU_OP_END }, { "MOVJ", EMU_OP_MOVJ },
     { "MOVL", EMU_OP_MOVL }, { "MOVC", EMU_OP_MOVC }, { "DOUT", EMU_OP_DOUT },
@@ -559,6 +955,12 @@ static const opname_t opnames[] = {
     { "ADD", EMU_OP_ADD }, { "SUB", EMU_OP_SUB }, { "MUL", EMU_OP_MUL },
     { "DIV", EMU_OP_DIV }, { "INC", EMU_OP_INC }, { "DEC", EMU_OP_DEC },
     { "SFTON", EMU_OP_SFTON }, { "SFTOF", EMU_OP_SFTOF },
+    { "IFTHEN", EMU_OP_IFTHEN }, { "IFTHENEXP", EMU_OP_IFTHEN }, { "ELSEIF", EMU_OP_ELSEIF },
+    { "ELSEIFEXP", EMU_OP_ELSEIF }, { "ELSE", EMU_OP_ELSE }, { "ENDIF", EMU_OP_ENDIF },
+    { "WHILEEXP", EMU_OP_WHILE }, { "ENDWHILE", EMU_OP_ENDWHILE }, { "FOR", EMU_OP_FOR },
+    { "NEXT", EMU_OP_NEXT }, { "SETE", EMU_OP_SETE }, { "GETE", EMU_OP_GETE },
+    { "SETREG", EMU_OP_SETREG }, { "GETREG", EMU_OP_GETREG }, { "SETUALM", EMU_OP_SETUALM },
+    { "TSYNC", EMU_OP_NOTMOD }, { "SKILLSND", EMU_OP_NOTMOD },
 };
 
 const char *emu_job_op_name(int op)
@@ -612,8 +1014,26 @@ static int parse_move(pctx_t *c, int line, const emu_tok_t *t, int n, emu_insn_t
     if (operand(c, line, t, n, &i, A_POS, &in->a[0]))
         return -1;
     int have_speed = 0;
+    /* base and station axes of the same group: BC/EC points, BP/EX variables */
+    while (i < n && t[i].kind == EMU_TOK_WORD && !tag_at(t, n, i)) {
+        int al = alpha_len(t[i].s, t[i].len);
+        int aux = al == 2 && all_digits(t[i].s + 2, t[i].len - 2) &&
+                  (memcmp(t[i].s, "EC", 2) == 0 || memcmp(t[i].s, "BC", 2) == 0 ||
+                   memcmp(t[i].s, "EX", 2) == 0 || memcmp(t[i].s, "BP", 2) == 0);
+        if (!aux || !c->prof->expanded)
+            break;                                  /* [NX100: refused as before] */
+        notmod(c, line, t[i].col, "aux-axes", "base and station axes (%.*s); the line is timed "
+               "by the robot's move alone", t[i].len, t[i].s);
+        i++;
+    }
     while (i < n) {
         double v;
+        if (t[i].kind == EMU_TOK_WORD && t[i].s[0] == '+' && t[i].len > 1 && c->prof->expanded) {
+            /* +MOVJ ...: the next group's part of a coordinated move */
+            notmod(c, line, t[i].col, "coordinated", "'%.*s' (the second group's part of a "
+                   "coordinated move); the line runs the first group's move", t[i].len, t[i].s);
+            break;
+        }
         if (tag_at(t, n, i)) {
             const emu_tok_t *k = &t[i];
             if (emu_lex_is(k, "VJ") && in->op == EMU_OP_MOVJ) {
@@ -670,8 +1090,17 @@ static int parse_move(pctx_t *c, int line, const emu_tok_t *t, int n, emu_insn_t
 static int opt_time(pctx_t *c, int line, const emu_tok_t *t, int n, int *ip, emu_insn_t *in)
 {
     if (*ip < n && tag_at(t, n, *ip) && emu_lex_is(&t[*ip], "T")) {
-        if (tag_value(c, line, t, *ip, 0.01, 655.35, 0, &in->t))
+        if (tag_value(c, line, t, *ip, 0.01, c->prof->timer_max, 0, &in->t))
             return -1;
+        /* the controller stores 2 decimals (3 on FS100 and YRC1000micro) */
+        const emu_tok_t *v = &t[*ip + 2];
+        const char *dot = memchr(v->s, '.', (size_t)v->len);
+        int dec = dot ? v->len - (int)(dot - v->s) - 1 : 0;
+        if (dec > c->prof->timer_decimals) {
+            err(c, line, v->col, "T=%.*s has %d decimals (%s stores %d)", v->len, v->s, dec,
+                c->prof->name, c->prof->timer_decimals);
+            return -1;
+        }
         *ip += 3;
     }
     return 0;
@@ -708,6 +1137,25 @@ static int parse_arith(pctx_t *c, int line, const emu_tok_t *t, int n, emu_insn_
         return trailing(c, line, t, n, i);
     }
     int scol = i < n ? t[i].col : dcol;
+    if (in->op == EMU_OP_SET && i < n && emu_lex_is(&t[i], "EXPRESS")) {
+        /* set -> SET dst EXPRESS expr (YRC1000 exports; the expanded level) */
+        if (!c->prof->expanded) {
+            err(c, line, t[i].col, "EXPRESS arithmetic in SET needs the expanded language level "
+                "(DX100 and later, not %s)", c->prof->name);
+            return -1;
+        }
+        if (dc != 0) {
+            err(c, line, dcol, "SET ... EXPRESS needs a B, I, D or R destination");
+            return -1;
+        }
+        if (i + 1 >= n) {
+            err(c, line, t[i].col, "EXPRESS needs an expression");
+            return -1;
+        }
+        in->op = EMU_OP_SETX;
+        return expr_compile(c, line, t[i + 1].s, rest_len(c, &t[i + 1]), t[i + 1].col, in,
+                            "EXPRESS");
+    }
     if (operand(c, line, t, n, &i, A_NUM | A_STR | A_VAR, &in->a[1]))
         return -1;
     int sc = aclass(&in->a[1]);
@@ -784,7 +1232,188 @@ static int parse_insn(pctx_t *c, const emu_lex_line_t *ln, const char *s, int le
     }
     in->op = (unsigned char)op;
     int i = 1;
+    c->ls = ln->s;
+    c->llen = ln->len;
+    if (op >= EMU_OP_IFTHEN && op <= EMU_OP_SETX && !c->prof->expanded) {
+        err(c, line, t[0].col, "%.*s needs the expanded language level (DX100 and later, not %s)",
+            t[0].len, t[0].s, c->prof->name);
+        return -1;
+    }
     switch (op) {
+    /* structured blocks: the tests compile to expressions; the block
+     * structure is matched in finish_job */
+    case EMU_OP_IFTHEN:
+    case EMU_OP_ELSEIF:
+    case EMU_OP_WHILE:
+        c->blocks++;
+        if (i >= n) {
+            err(c, line, t[0].col, "%.*s needs a condition", t[0].len, t[0].s);
+            return -1;
+        }
+        {
+            char what[16];
+            snprintf(what, sizeof what, "%.*s", t[0].len > 12 ? 12 : t[0].len, t[0].s);
+            return expr_compile(c, line, t[1].s, rest_len(c, &t[1]), t[1].col, in, what);
+        }
+    case EMU_OP_ELSE:
+    case EMU_OP_ENDIF:
+    case EMU_OP_ENDWHILE:
+        c->blocks++;
+        return trailing(c, line, t, n, i);
+    case EMU_OP_FOR:
+        /* for -> FOR var (START=|=) a TO b [STEP=s] ; the loop variable is a
+         * B/I/D variable; NEXT var adds the step and loops while var <= b
+         * (var >= b for a negative step) */
+        c->blocks++;
+        if (operand(c, line, t, n, &i, A_VAR, &in->a[0]))
+            return -1;
+        if (in->a[0].vtype > EMU_V_D) {
+            err(c, line, t[1].col, "FOR counts with a B, I or D variable");
+            return -1;
+        }
+        if (i < n && emu_lex_is(&t[i], "START"))
+            i++;
+        if (!(i < n && t[i].kind == EMU_TOK_CMP && t[i].cmp == EMU_CMP_EQ)) {
+            err(c, line, i < n ? t[i].col : t[n - 1].col, "FOR needs START= (FOR I000 START=1 "
+                "TO 10)");
+            return -1;
+        }
+        i++;
+        if (operand(c, line, t, n, &i, A_NUM | A_VAR, &in->a[1]))
+            return -1;
+        if (!(i < n && emu_lex_is(&t[i], "TO"))) {
+            err(c, line, i < n ? t[i].col : t[n - 1].col, "FOR needs TO");
+            return -1;
+        }
+        i++;
+        if (operand(c, line, t, n, &i, A_NUM | A_VAR, &in->cond.lhs))
+            return -1;
+        in->cond.rhs.kind = EMU_ARG_NUM;
+        in->cond.rhs.num = 1;
+        if (i + 2 < n && emu_lex_is(&t[i], "STEP") && t[i + 1].kind == EMU_TOK_CMP) {
+            i += 2;
+            if (operand(c, line, t, n, &i, A_NUM | A_VAR, &in->cond.rhs))
+                return -1;
+            if (in->cond.rhs.kind == EMU_ARG_NUM && in->cond.rhs.num == 0) {
+                err(c, line, t[i - 1].col, "FOR STEP=0 never ends");
+                return -1;
+            }
+        }
+        for (int k = 1; k < 2; k++)
+            if (in->a[k].kind == EMU_ARG_VAR && in->a[k].vtype > EMU_V_R) {
+                err(c, line, t[1].col, "FOR bounds are numbers");
+                return -1;
+            }
+        return trailing(c, line, t, n, i);
+    case EMU_OP_NEXT:
+        c->blocks++;
+        if (operand(c, line, t, n, &i, A_VAR, &in->a[0]))
+            return -1;
+        return trailing(c, line, t, n, i);
+    case EMU_OP_SETE:
+    case EMU_OP_GETE: {
+        /* sete -> SETE Pn (e) value ; gete -> GETE dst Pn (e). Element e is
+         * 1..6 (X,Y,Z,Rx,Ry,Rz or axes); integer units um and 0.0001 deg
+         * (NOTES 4.4, DX100 and later). The NX100's units are not known. */
+        if (!c->prof->expanded) {
+            err(c, line, t[0].col, "%s: the element units of the %s are not known (DX100 and "
+                "later: um and 0.0001 deg)", op == EMU_OP_SETE ? "SETE" : "GETE", c->prof->name);
+            return -1;
+        }
+        int pa = op == EMU_OP_SETE ? 0 : 1;
+        if (op == EMU_OP_GETE) {
+            if (operand(c, line, t, n, &i, A_VAR, &in->a[0]))
+                return -1;
+            if (in->a[0].vtype > EMU_V_R) {
+                err(c, line, t[1].col, "GETE needs a number variable");
+                return -1;
+            }
+        }
+        int pcol = i < n ? t[i].col : t[0].col;
+        if (operand(c, line, t, n, &i, A_VAR, &in->a[pa]))
+            return -1;
+        if (in->a[pa].vtype != EMU_V_P) {
+            err(c, line, pcol, "%s needs a P variable", op == EMU_OP_SETE ? "SETE" : "GETE");
+            return -1;
+        }
+        long e;
+        if (!(i + 2 < n && t[i].kind == EMU_TOK_PUNCT && t[i].s[0] == '(' &&
+              parse_int(t[i + 1].s, t[i + 1].len, &e) == 0 && t[i + 2].kind == EMU_TOK_PUNCT &&
+              t[i + 2].s[0] == ')') || e < 1 || e > 6) {
+            err(c, line, i < n ? t[i].col : pcol, "expected the element (1) .. (6)");
+            return -1;
+        }
+        in->elem = (int)e;
+        i += 3;
+        if (op == EMU_OP_SETE) {
+            if (operand(c, line, t, n, &i, A_NUM | A_VAR, &in->a[1]))
+                return -1;
+            if (in->a[1].kind == EMU_ARG_VAR && in->a[1].vtype > EMU_V_R) {
+                err(c, line, t[i - 1].col, "SETE takes a number");
+                return -1;
+            }
+        }
+        return trailing(c, line, t, n, i);
+    }
+    case EMU_OP_SETREG:
+    case EMU_OP_GETREG: {
+        /* setreg -> SETREG MREG#(n) value ; getreg -> GETREG var MREG#(n) */
+        int ra = op == EMU_OP_SETREG ? 0 : 1;
+        if (op == EMU_OP_GETREG) {
+            if (operand(c, line, t, n, &i, A_VAR, &in->a[0]))
+                return -1;
+            if (in->a[0].vtype > EMU_V_D) {
+                err(c, line, t[1].col, "GETREG needs a B, I or D variable");
+                return -1;
+            }
+        }
+        long r;
+        if (!(i + 3 < n && emu_lex_is(&t[i], "MREG#") && t[i + 1].s[0] == '(' &&
+              parse_int(t[i + 2].s, t[i + 2].len, &r) == 0 && t[i + 3].s[0] == ')') ||
+            r < 0 || r >= EMU_NREG) {
+            err(c, line, i < n ? t[i].col : t[0].col, "expected MREG#(n) with n 0..%d",
+                EMU_NREG - 1);
+            return -1;
+        }
+        in->a[ra].kind = EMU_ARG_NUM;
+        in->a[ra].index = (int)r;
+        i += 4;
+        if (op == EMU_OP_SETREG) {
+            if (operand(c, line, t, n, &i, A_NUM | A_VAR, &in->a[1]))
+                return -1;
+            if (in->a[1].kind == EMU_ARG_VAR && in->a[1].vtype > EMU_V_D) {
+                err(c, line, t[i - 1].col, "SETREG takes an integer");
+                return -1;
+            }
+        }
+        return trailing(c, line, t, n, i);
+    }
+    case EMU_OP_SETUALM:
+        /* setualm -> SETUALM code "text"|Sn subcode : a user alarm stops the
+         * job like any alarm (A_USER with the code and text) */
+        if (operand(c, line, t, n, &i, A_NUM, &in->a[0]))
+            return -1;
+        if (i < n && t[i].kind == EMU_TOK_STR) {
+            in->text = pool_add(c->job, t[i].s, t[i].len);
+            i++;
+        } else if (operand(c, line, t, n, &i, A_VAR, &in->a[1])) {
+            return -1;
+        }
+        if (i < n && operand(c, line, t, n, &i, A_NUM | A_VAR, &in->cond.lhs))
+            return -1;
+        return trailing(c, line, t, n, i);
+    case EMU_OP_NOTMOD:
+        if (!c->prof->expanded) {
+            unsup(c, line, t[0].col, "instruction", t[0].s, t[0].len);   /* [NX100 strict] */
+            return -1;
+        }
+        if (emu_lex_is(&t[0], "TSYNC"))
+            notmod(c, line, t[0].col, "TSYNC", "TSYNC (synchronisation of independent tasks); "
+                   "it runs as a no-op");
+        else
+            notmod(c, line, t[0].col, "SKILLSND", "SKILLSND (a message to a MotoPlus "
+                   "application); it runs as a no-op");
+        return 0;
     /* no operands */
     case EMU_OP_NOP:
     case EMU_OP_END:
@@ -860,7 +1489,7 @@ static int parse_insn(pctx_t *c, const emu_lex_line_t *ln, const char *s, int le
             err(c, line, i < n ? t[i].col : t[0].col, "JUMP needs *label");
             return -1;
         }
-        if (condition(c, line, t, n, &i, &in->cond))
+        if (condition(c, line, t, n, &i, in))
             return -1;
         return trailing(c, line, t, n, i);
     case EMU_OP_CALL:
@@ -889,13 +1518,13 @@ static int parse_insn(pctx_t *c, const emu_lex_line_t *ln, const char *s, int le
             unsup(c, line, t[i].col, "form", "CALL arguments", 14);
             return -1;
         }
-        if (condition(c, line, t, n, &i, &in->cond))
+        if (condition(c, line, t, n, &i, in))
             return -1;
         return trailing(c, line, t, n, i);
     /* ret -> RET [IF cond] ; pause -> PAUSE [IF cond] */
     case EMU_OP_RET:
     case EMU_OP_PAUSE:
-        if (condition(c, line, t, n, &i, &in->cond))
+        if (condition(c, line, t, n, &i, in))
             return -1;
         return trailing(c, line, t, n, i);
     case EMU_OP_MSG:
@@ -1020,9 +1649,10 @@ static void pos_line(pctx_t *c, const emu_lex_line_t *ln)
     if (head_is(s, len, "///TOOL") || head_is(s, len, "///USER")) {
         int tool = s[3] == 'T';
         arg = head_arg(s, len, tool ? "///TOOL" : "///USER", &alen);
-        if (int_fields(arg, alen, f, 2) != 1 || f[0] < 0 || f[0] > c->prof->tool_max) {
-            err(c, line, 9, "%s needs a number 0..%d", tool ? "///TOOL" : "///USER",
-                c->prof->tool_max);
+        int max = tool ? c->prof->tool_max : c->prof->user_max;
+        if (int_fields(arg, alen, f, 2) != 1 || f[0] < 0 || f[0] > max) {
+            err(c, line, 9, "%s needs a number 0..%d (%s)", tool ? "///TOOL" : "///USER", max,
+                c->prof->name);
             return;
         }
         if (tool)
@@ -1291,8 +1921,23 @@ static void inst_head(pctx_t *c, const emu_lex_line_t *ln)
         int neg = 0;
         for (int i = 0; i < k; i++)
             neg |= f[i] < 0;
-        if (k != 8 || neg)
+        if (k != 8 || neg) {
             err(c, line, 10, "///LVARS needs 8 counts B,I,D,R,S,P,BP,EX");
+            return;
+        }
+        if (!c->prof->expanded) {
+            err(c, line, 1, "///LVARS (local variables) needs the expanded language level "
+                "(DX100 and later, not %s)", c->prof->name);
+            return;
+        }
+        for (int i = 0; i < 6; i++) {
+            if (f[i] > EMU_NLVAR) {
+                err(c, line, 10, "///LVARS gives %ld L%s variables; the emulator holds %d",
+                    f[i], vletters[i], EMU_NLVAR);
+                return;
+            }
+            c->job->lvars[i] = (int)f[i];
+        }
     } else {
         err(c, line, 1, "unknown header line '%.*s'", len > 40 ? 40 : len, s);
     }
@@ -1331,7 +1976,9 @@ static void inst_line(pctx_t *c, const emu_lex_line_t *ln)
      * the subset does not have: one message per job, then the line is
      * parsed without its indentation so that its own problems show too. */
     if (len > 0 && (s[0] == ' ' || s[0] == '\t')) {
-        unsup(c, ln->line, 1, "indentation (lines inside IFTHEN blocks)", "", 0);
+        /* the expanded level indents block bodies with TAB + space */
+        if (!c->prof->expanded)
+            unsup(c, ln->line, 1, "indentation (lines inside IFTHEN blocks)", "", 0);
         while (col0 < len && (s[col0] == ' ' || s[col0] == '\t'))
             col0++;
     }
@@ -1397,6 +2044,8 @@ static void inst_line(pctx_t *c, const emu_lex_line_t *ln)
         if (in->op == EMU_OP_END && !c->end_line)
             c->end_line = ln->line;
         j->ninsn++;
+    } else if (in->op >= EMU_OP_IFTHEN && in->op <= EMU_OP_ENDWHILE) {
+        j->ninsn++;     /* [refused, but kept for block matching: no follow-up errors] */
     }
 }
 
@@ -1405,6 +2054,83 @@ static void inst_line(pctx_t *c, const emu_lex_line_t *ln)
  * circular arc needs three points (NOTES 4.1), so a run of consecutive
  * MOVC lines is 1 + 2k points: the first is reached linearly, then each
  * (mid, end) pair is one arc; FPT closes a run early. */
+/* Structured blocks nest: IFTHEN [ELSEIF...] [ELSE] ENDIF, WHILEEXP
+ * ENDWHILE, FOR NEXT. Each test's target is the next branch (or the end);
+ * every branch of an IF chain also knows its ENDIF (target2), where a
+ * branch that ran to its end continues. */
+/* Link the structured blocks of the job; unbalanced blocks are errors. */
+static void match_blocks(pctx_t *c)
+{
+    emu_job_t *j = c->job;
+    enum { DEPTH = 64 };
+    int open[DEPTH], last[DEPTH], sp = 0;
+    for (int k = 0; k < j->ninsn; k++) {
+        emu_insn_t *in = &j->insn[k];
+        int op = in->op;
+        if (op == EMU_OP_IFTHEN || op == EMU_OP_WHILE || op == EMU_OP_FOR) {
+            if (sp >= DEPTH) {
+                err(c, in->line, 1, "blocks nested deeper than %d", DEPTH);
+                return;
+            }
+            open[sp] = k;
+            last[sp] = k;
+            sp++;
+            continue;
+        }
+        if (op != EMU_OP_ELSEIF && op != EMU_OP_ELSE && op != EMU_OP_ENDIF &&
+            op != EMU_OP_ENDWHILE && op != EMU_OP_NEXT)
+            continue;
+        int want = op == EMU_OP_ENDWHILE ? EMU_OP_WHILE : op == EMU_OP_NEXT ? EMU_OP_FOR
+                   : EMU_OP_IFTHEN;
+        static const char opener[][10] = { "IFTHEN", "WHILEEXP", "FOR" };
+        int wi = want == EMU_OP_IFTHEN ? 0 : want == EMU_OP_WHILE ? 1 : 2;
+        if (sp == 0 || j->insn[open[sp - 1]].op != want) {
+            if (sp == 0)
+                err(c, in->line, 1, "%s without %s", emu_job_op_name(op), opener[wi]);
+            else
+                err(c, in->line, 1, "%s inside the %s of line %d (close that block first)",
+                    emu_job_op_name(op), emu_job_op_name(j->insn[open[sp - 1]].op),
+                    j->insn[open[sp - 1]].line);
+            continue;
+        }
+        emu_insn_t *o = &j->insn[open[sp - 1]];
+        if (op == EMU_OP_ELSEIF || op == EMU_OP_ELSE) {
+            if (j->insn[last[sp - 1]].op == EMU_OP_ELSE) {
+                err(c, in->line, 1, "%s after the ELSE of line %d", emu_job_op_name(op),
+                    j->insn[last[sp - 1]].line);
+                continue;
+            }
+            j->insn[last[sp - 1]].target = k;
+            last[sp - 1] = k;
+            continue;
+        }
+        if (op == EMU_OP_ENDIF) {
+            j->insn[last[sp - 1]].target = k;
+            for (int m = open[sp - 1]; m >= 0 && m < k; m = j->insn[m].target)
+                j->insn[m].target2 = k;
+        } else if (op == EMU_OP_ENDWHILE) {
+            o->target = k;
+            in->target = open[sp - 1];
+        } else {
+            const emu_arg_t *a = &o->a[0], *b = &in->a[0];
+            if (a->vtype != b->vtype || a->loc != b->loc || a->index != b->index ||
+                a->ixtype != b->ixtype) {
+                err(c, in->line, 6, "NEXT names another variable than the FOR of line %d",
+                    o->line);
+                continue;
+            }
+            o->target2 = k;
+            in->target = open[sp - 1];
+        }
+        sp--;
+    }
+    while (sp > 0) {
+        const emu_insn_t *o = &j->insn[open[--sp]];
+        err(c, o->line, 1, "%s has no %s", emu_job_op_name(o->op),
+            o->op == EMU_OP_IFTHEN ? "ENDIF" : o->op == EMU_OP_WHILE ? "ENDWHILE" : "NEXT");
+    }
+}
+
 /* Checks that need the whole job: NOP/END, labels, positions, MOVC groups. */
 static void finish_job(pctx_t *c)
 {
@@ -1426,6 +2152,8 @@ static void finish_job(pctx_t *c)
     if (!c->end_line)
         err(c, c->last_line, 1, "the job must end with END (ERROR 3200: NOP or END "
             "instruction not found)");
+    if (c->blocks)
+        match_blocks(c);
     for (int k = 0; k < j->ninsn; k++) {
         emu_insn_t *in = &j->insn[k];
         if (in->op == EMU_OP_JUMP) {
@@ -1528,7 +2256,7 @@ static void parse_job(pctx_t *c, const char *buf, size_t len)
         } else if (head_is(s, n, "//NAME")) {
             name_line(c, &ln);
         } else if (head_is(s, n, "///FOLDERNAME")) {
-            if (c->prof->name_max <= 8)
+            if (!c->prof->folder)
                 err(c, ln.line, 1, "///FOLDERNAME is DX100 and later, not %s", c->prof->name);
             if (c->phase != PH_NAME)
                 err(c, ln.line, 1, "///FOLDERNAME must follow //NAME");
@@ -1593,6 +2321,7 @@ static void job_free(emu_job_t *j)
     free(j->cpos);
     free(j->insn);
     free(j->pool);
+    free(j->xn);
     free(j);
 }
 
@@ -1815,6 +2544,39 @@ int emu_job_load_buf(emu_prog_t **out, const char *file, const char *buf, size_t
     }
     *out = p;
     return 0;
+}
+
+/* --profile auto: the header alone seldom names the controller (a
+ * 24-field RCONF is any controller from the DX100 on), so every profile is
+ * tried, narrowest first, and the first that loads the job is taken. */
+int emu_job_load_auto(emu_prog_t **out, const char *file, const char *buf, size_t len,
+                      const char *dir, const jbi_profile_t **picked, diag_t *d)
+{
+    *out = NULL;
+    *picked = NULL;
+    diag_t *t = malloc(sizeof *t);
+    if (!t)
+        return diag_error(d, file, 0, 0, "out of memory"), -2;
+    for (int k = 0; k < jbi_profile_count(); k++) {
+        const jbi_profile_t *p = jbi_profile_at(k);
+        diag_init(t);
+        int r = emu_job_load_buf(out, file, buf, len, dir, p, t);
+        if (r == -2) {
+            memcpy(d, t, sizeof *d);
+            free(t);
+            return -2;
+        }
+        if (r == 0) {
+            memcpy(d, t, sizeof *d);
+            free(t);
+            *picked = p;
+            return 0;
+        }
+    }
+    free(t);
+    /* none loads: the errors under the widest profile */
+    *picked = jbi_profile("YRC1000");
+    return emu_job_load_buf(out, file, buf, len, dir, *picked, d);
 }
 
 int emu_job_load(emu_prog_t **out, const char *path, const jbi_profile_t *prof, diag_t *d)

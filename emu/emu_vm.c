@@ -109,21 +109,39 @@ static int raise_alarm(emu_vm_t *vm, emu_cell_t *cell, const char *code, const c
 /* ==== operands ==== */
 
 /* Indirect indexes are only known at run time: the loader checked the
- * index variable, the VM checks its value against the variable range. */
+ * index variable, the VM checks its value against the variable range.
+ * Local variables live in the frame of the running job (vm->loc[depth]);
+ * their range is the job's ///LVARS count. */
+/* The local variables of the running job. */
+static emu_locals_t *locals(emu_vm_t *vm)
+{
+    return &vm->loc[vm->depth];
+}
+
+/* Value of an integer index variable (type t, local or not). */
+static long index_value(const emu_vm_t *vm, int t, int loc, int ix)
+{
+    if (loc) {
+        const emu_locals_t *l = &vm->loc[vm->depth];
+        return t == EMU_V_B ? l->b[ix] : t == EMU_V_I ? l->i[ix] : l->d[ix];
+    }
+    return t == EMU_V_B ? vm->b[ix] : t == EMU_V_I ? vm->i[ix] : vm->d[ix];
+}
+
 /* Resolve the index of a variable operand (direct or X[var]); -1 when an
  * indirect index is out of range. */
 static int var_index(const emu_vm_t *vm, const emu_arg_t *a, int vt)
 {
     if (!a->ixtype)
         return a->index;
-    long ix;
-    switch (a->ixtype - 1) {
-    case EMU_V_B: ix = vm->b[a->index]; break;
-    case EMU_V_I: ix = vm->i[a->index]; break;
-    default: ix = vm->d[a->index]; break;
-    }
+    long ix = index_value(vm, a->ixtype - 1, a->ixloc, a->index);
     long max = vt == EMU_V_P ? vm->prog->prof->p_max : EMU_NVAR - 1;
     long min = vt == EMU_V_P ? vm->prog->prof->p_min : 0;
+    if (a->loc) {
+        const emu_job_t *j = vm->prog->jobs[vm->job];
+        min = 0;
+        max = j->lvars[vt] - 1;
+    }
     if (max >= EMU_NPVAR)
         max = EMU_NPVAR - 1;
     return ix < min || ix > max ? -1 : (int)ix;
@@ -133,13 +151,8 @@ static int var_index(const emu_vm_t *vm, const emu_arg_t *a, int vt)
 static int io_number(const emu_vm_t *vm, const emu_arg_t *a)
 {
     int n = a->index;
-    if (a->ixtype) {
-        switch (a->ixtype - 1) {
-        case EMU_V_B: n = vm->b[a->index]; break;
-        case EMU_V_I: n = vm->i[a->index]; break;
-        default: n = vm->d[a->index]; break;
-        }
-    }
+    if (a->ixtype)
+        n = (int)index_value(vm, a->ixtype - 1, a->ixloc, a->index);
     return n >= 1 && n <= vm->prog->prof->io_max ? n : -1;
 }
 
@@ -160,11 +173,12 @@ static int num_value(emu_vm_t *vm, emu_cell_t *cell, const emu_arg_t *a, double 
     int ix = var_index(vm, a, a->vtype);
     if (ix < 0)
         return raise_alarm(vm, cell, "A_INDEX", "variable index out of range (indirect)"), -1;
+    const emu_locals_t *l = locals(vm);
     switch (a->vtype) {
-    case EMU_V_B: *v = vm->b[ix]; break;
-    case EMU_V_I: *v = vm->i[ix]; break;
-    case EMU_V_D: *v = vm->d[ix]; break;
-    case EMU_V_R: *v = (double)vm->r[ix]; break;
+    case EMU_V_B: *v = a->loc ? l->b[ix] : vm->b[ix]; break;
+    case EMU_V_I: *v = a->loc ? l->i[ix] : vm->i[ix]; break;
+    case EMU_V_D: *v = a->loc ? l->d[ix] : vm->d[ix]; break;
+    case EMU_V_R: *v = (double)(a->loc ? l->r[ix] : vm->r[ix]); break;
     default: return raise_alarm(vm, cell, "A_TYPE", "not a number"), -1;
     }
     return 0;
@@ -182,42 +196,52 @@ static int num_store(emu_vm_t *vm, emu_cell_t *cell, const emu_arg_t *a, double 
         return raise_alarm(vm, cell, "A_INDEX", "variable index out of range (indirect)"), -1;
     if (a->vtype != EMU_V_R)
         v = v < 0 ? -floor(-v) : floor(v);          /* integers truncate toward zero */
+    emu_locals_t *l = locals(vm);
     switch (a->vtype) {
     case EMU_V_B:
         if (v < 0 || v > 255)
             return raise_alarm(vm, cell, "A_RANGE", "B variable out of range 0..255"), -1;
-        vm->b[ix] = (unsigned char)v;
+        *(a->loc ? &l->b[ix] : &vm->b[ix]) = (unsigned char)v;
         return 0;
     case EMU_V_I:
         if (v < -32768 || v > 32767)
             return raise_alarm(vm, cell, "A_RANGE", "I variable out of range -32768..32767"), -1;
-        vm->i[ix] = (short)v;
+        *(a->loc ? &l->i[ix] : &vm->i[ix]) = (short)v;
         return 0;
     case EMU_V_D:
         if (v < -2147483648.0 || v > 2147483647.0)
             return raise_alarm(vm, cell, "A_RANGE", "D variable out of range"), -1;
-        vm->d[ix] = (int)v;
+        *(a->loc ? &l->d[ix] : &vm->d[ix]) = (int)v;
         return 0;
     case EMU_V_R:
-        vm->r[ix] = (float)v;
+        *(a->loc ? &l->r[ix] : &vm->r[ix]) = (float)v;
         return 0;
     default:
         return raise_alarm(vm, cell, "A_TYPE", "not a numeric variable"), -1;
     }
 }
 
+/* The S variable of an operand (NULL when its index is out of range). */
+static emu_str_t *svar(emu_vm_t *vm, const emu_arg_t *a)
+{
+    int ix = var_index(vm, a, EMU_V_S);
+    if (ix < 0)
+        return NULL;
+    return a->loc ? &locals(vm)->s[ix] : &vm->s[ix];
+}
+
 /* The string of an S operand or string constant. */
-static const char *str_value(const emu_vm_t *vm, const emu_arg_t *a, int *bad)
+static const char *str_value(emu_vm_t *vm, const emu_arg_t *a, int *bad)
 {
     *bad = 0;
     if (a->kind == EMU_ARG_STR)
         return cur_job(vm)->pool + a->index;
-    int ix = var_index(vm, a, EMU_V_S);
-    if (ix < 0) {
+    emu_str_t *sv = svar(vm, a);
+    if (!sv) {
         *bad = 1;
         return "";
     }
-    return vm->s[ix].s;
+    return sv->s;
 }
 
 /* The P variable of an operand, NULL (alarm raised) when out of range. */
@@ -228,7 +252,7 @@ static emu_pos_t *pvar(emu_vm_t *vm, emu_cell_t *cell, const emu_arg_t *a)
         raise_alarm(vm, cell, "A_INDEX", "P variable index out of range (indirect)");
         return NULL;
     }
-    return &vm->p[ix];
+    return a->loc ? &locals(vm)->p[ix] : &vm->p[ix];
 }
 
 /* Evaluate an IF / WAIT condition: 1 true, 0 false, -1 alarm raised. */
@@ -360,17 +384,16 @@ static int arith(emu_vm_t *vm, emu_cell_t *cell, const emu_insn_t *in)
 {
     const emu_arg_t *d = &in->a[0], *s = &in->a[1];
     if (d->vtype == EMU_V_S) {
-        int b1, b2;
-        int ix = var_index(vm, d, EMU_V_S);
+        int b2;
+        emu_str_t *dv = svar(vm, d);
         const char *src = str_value(vm, s, &b2);
-        b1 = ix < 0;
-        if (b1 || b2)
+        if (!dv || b2)
             return raise_alarm(vm, cell, "A_INDEX", "S variable index out of range (indirect)"), -1;
         size_t n = strlen(src);
         if (n > EMU_STR_LEN)
             n = EMU_STR_LEN;
-        memmove(vm->s[ix].s, src, n);
-        vm->s[ix].s[n] = '\0';
+        memmove(dv->s, src, n);
+        dv->s[n] = '\0';
         return 0;
     }
     if (d->vtype == EMU_V_P) {
@@ -433,6 +456,111 @@ static int arith(emu_vm_t *vm, emu_cell_t *cell, const emu_insn_t *in)
     default: r = a - 1; break;
     }
     return num_store(vm, cell, d, r);
+}
+
+/* ==== expressions and blocks ==== */
+
+/* Evaluate the postfix expression of in (EXPRESS, IFTHENEXP, IFEXPRESS,
+ * ANDIF/ORIF chains) into *v; 0, or -1 (alarm raised). The loader bounded
+ * the stack depth. A comparison gives 1 or 0; AND/OR take non-zero as
+ * true. */
+static int expr_eval(emu_vm_t *vm, emu_cell_t *cell, const emu_insn_t *in, double *v)
+{
+    const emu_job_t *j = cur_job(vm);
+    double st[EMU_XSTACK];
+    int sp = 0;
+    for (int k = 0; k < in->nx; k++) {
+        const emu_xnode_t *e = &j->xn[in->x + k];
+        if (e->op == EMU_X_ARG) {
+            if (sp >= EMU_XSTACK || num_value(vm, cell, &e->a, &st[sp]))
+                return sp >= EMU_XSTACK ? raise_alarm(vm, cell, "A_TYPE", "expression too deep"),
+                       -1 : -1;
+            sp++;
+            continue;
+        }
+        if (e->op == EMU_X_NEG) {
+            if (sp < 1)
+                return raise_alarm(vm, cell, "A_TYPE", "malformed expression"), -1;
+            st[sp - 1] = -st[sp - 1];
+            continue;
+        }
+        if (sp < 2)
+            return raise_alarm(vm, cell, "A_TYPE", "malformed expression"), -1;
+        double b = st[--sp], a = st[sp - 1], r;
+        switch (e->op) {
+        case EMU_X_ADD: r = a + b; break;
+        case EMU_X_SUB: r = a - b; break;
+        case EMU_X_MUL: r = a * b; break;
+        case EMU_X_DIV:
+            if (b == 0.0)
+                return raise_alarm(vm, cell, "A_DIV_ZERO", "division by zero in an expression"), -1;
+            r = a / b;
+            break;
+        case EMU_X_AND: r = (a != 0.0) && (b != 0.0); break;
+        case EMU_X_OR: r = (a != 0.0) || (b != 0.0); break;
+        default:
+            switch (e->cmp) {
+            case EMU_CMP_EQ: r = a == b; break;
+            case EMU_CMP_NE: r = a != b; break;
+            case EMU_CMP_LT: r = a < b; break;
+            case EMU_CMP_GT: r = a > b; break;
+            case EMU_CMP_LE: r = a <= b; break;
+            default: r = a >= b; break;
+            }
+            break;
+        }
+        st[sp - 1] = r;
+    }
+    if (sp != 1)
+        return raise_alarm(vm, cell, "A_TYPE", "malformed expression"), -1;
+    *v = st[0];
+    return 0;
+}
+
+/* The condition of an instruction: its expression when it has one, else
+ * its simple IF (none: true). 1, 0, or -1 (alarm raised). */
+static int insn_cond(emu_vm_t *vm, emu_cell_t *cell, const emu_insn_t *in)
+{
+    if (in->nx > 0) {
+        double v;
+        if (expr_eval(vm, cell, in, &v))
+            return -1;
+        return v != 0.0;
+    }
+    return cond_true(vm, cell, &in->cond);
+}
+
+/* SETE / GETE: element e of a P variable as an integer (um for X/Y/Z,
+ * 0.0001 deg for the angles, pulses for a pulse position). */
+static int element(emu_vm_t *vm, emu_cell_t *cell, const emu_insn_t *in)
+{
+    const emu_arg_t *pa = in->op == EMU_OP_SETE ? &in->a[0] : &in->a[1];
+    emu_pos_t *p = pvar(vm, cell, pa);
+    if (!p)
+        return -1;
+    if (!p->defined)
+        return raise_alarm(vm, cell, "A_UNDEF_POS", in->op == EMU_OP_SETE ?
+                           "SETE on a P variable with no value (its type is not known)" :
+                           "GETE of a P variable with no value"), -1;
+    int e = in->elem - 1;
+    double unit = !p->t.rectan ? 1.0 : e < 3 ? 1000.0 : 10000.0;
+    if (in->op == EMU_OP_GETE)
+        return num_store(vm, cell, &in->a[0], p->t.v[e] * unit + (p->t.v[e] < 0 ? -0.5 : 0.5));
+    double v;
+    if (num_value(vm, cell, &in->a[1], &v))
+        return -1;
+    p->t.v[e] = v / unit;
+    return 0;
+}
+
+/* FOR / NEXT: 1 when the loop goes on with var = v. */
+static int for_goes_on(emu_vm_t *vm, emu_cell_t *cell, const emu_insn_t *f, double v, int *r)
+{
+    double end, step;
+    if (num_value(vm, cell, &f->cond.lhs, &end) || num_value(vm, cell, &f->cond.rhs, &step))
+        return -1;
+    *r = step > 0 ? v <= end : v >= end;
+    return 0;
 }
 
 /* ==== the step ==== */
@@ -554,7 +682,7 @@ int emu_vm_step(emu_vm_t *vm, emu_cell_t *cell)
         case EMU_OP_END:
         case EMU_OP_RET:
             if (in->op == EMU_OP_RET) {
-                c = cond_true(vm, cell, &in->cond);
+                c = insn_cond(vm, cell, in);
                 if (c < 0)
                     return EMU_VM_ALARM;
                 if (!c) {
@@ -572,7 +700,7 @@ int emu_vm_step(emu_vm_t *vm, emu_cell_t *cell)
             emu_cell_job(cell, vm->depth > 0 ? cur_job(vm)->file : NULL);
             break;
         case EMU_OP_CALL:
-            c = cond_true(vm, cell, &in->cond);
+            c = insn_cond(vm, cell, in);
             if (c < 0)
                 return EMU_VM_ALARM;
             if (!c) {
@@ -584,12 +712,13 @@ int emu_vm_step(emu_vm_t *vm, emu_cell_t *cell)
             vm->stack[vm->depth].job = vm->job;
             vm->stack[vm->depth].pc = vm->pc + 1;
             vm->depth++;
+            memset(locals(vm), 0, sizeof *locals(vm));  /* a fresh set of locals */
             vm->job = in->target;
             vm->pc = 0;
             emu_cell_job(cell, cur_job(vm)->file);
             break;
         case EMU_OP_JUMP:
-            c = cond_true(vm, cell, &in->cond);
+            c = insn_cond(vm, cell, in);
             if (c < 0)
                 return EMU_VM_ALARM;
             if (c) {
@@ -599,7 +728,7 @@ int emu_vm_step(emu_vm_t *vm, emu_cell_t *cell)
             vm->pc = c ? in->target : vm->pc + 1;
             break;
         case EMU_OP_PAUSE:
-            c = cond_true(vm, cell, &in->cond);
+            c = insn_cond(vm, cell, in);
             if (c < 0)
                 return EMU_VM_ALARM;
             if (c) {                /* pc stays on the PAUSE: alarms and the */
@@ -683,6 +812,109 @@ int emu_vm_step(emu_vm_t *vm, emu_cell_t *cell)
         }
         case EMU_OP_SFTOF:
             vm->shift_on = 0;
+            vm->pc++;
+            break;
+        /* structured blocks: a false test jumps to the next branch with
+         * vm->branch set; a branch reached by falling out of the previous
+         * branch's body goes on at its ENDIF */
+        case EMU_OP_IFTHEN:
+        case EMU_OP_ELSEIF:
+            if (in->op == EMU_OP_ELSEIF && !vm->branch) {
+                vm->pc = in->target2;
+                break;
+            }
+            vm->branch = 0;
+            c = insn_cond(vm, cell, in);
+            if (c < 0)
+                return EMU_VM_ALARM;
+            if (c) {
+                vm->pc++;
+            } else {
+                vm->pc = in->target;
+                vm->branch = 1;
+            }
+            break;
+        case EMU_OP_ELSE:
+            vm->pc = vm->branch ? vm->pc + 1 : in->target2;
+            vm->branch = 0;
+            break;
+        case EMU_OP_ENDIF:
+            vm->branch = 0;
+            vm->pc++;
+            break;
+        case EMU_OP_WHILE:
+            c = insn_cond(vm, cell, in);
+            if (c < 0)
+                return EMU_VM_ALARM;
+            vm->pc = c ? vm->pc + 1 : in->target + 1;
+            break;
+        case EMU_OP_ENDWHILE:
+            jpc = vm->pc;
+            jjob = vm->job;
+            vm->pc = in->target;
+            break;
+        case EMU_OP_FOR: {
+            double v;
+            int on;
+            if (num_value(vm, cell, &in->a[1], &v) || num_store(vm, cell, &in->a[0], v) ||
+                num_value(vm, cell, &in->a[0], &v) || for_goes_on(vm, cell, in, v, &on))
+                return EMU_VM_ALARM;
+            vm->pc = on ? vm->pc + 1 : in->target2 + 1;
+            break;
+        }
+        case EMU_OP_NEXT: {
+            const emu_insn_t *f = &j->insn[in->target];
+            double v, step;
+            int on;
+            if (num_value(vm, cell, &in->a[0], &v) || num_value(vm, cell, &f->cond.rhs, &step) ||
+                num_store(vm, cell, &in->a[0], v + step) || num_value(vm, cell, &in->a[0], &v) ||
+                for_goes_on(vm, cell, f, v, &on))
+                return EMU_VM_ALARM;
+            if (on) {
+                jpc = vm->pc;
+                jjob = vm->job;
+            }
+            vm->pc = on ? in->target + 1 : vm->pc + 1;
+            break;
+        }
+        case EMU_OP_SETX: {
+            double v;
+            if (expr_eval(vm, cell, in, &v) || num_store(vm, cell, &in->a[0], v))
+                return EMU_VM_ALARM;
+            vm->pc++;
+            break;
+        }
+        case EMU_OP_SETE:
+        case EMU_OP_GETE:
+            if (element(vm, cell, in))
+                return EMU_VM_ALARM;
+            vm->pc++;
+            break;
+        case EMU_OP_SETREG: {
+            double v;
+            if (num_value(vm, cell, &in->a[1], &v))
+                return EMU_VM_ALARM;
+            vm->reg[in->a[0].index] = (int)v;
+            vm->pc++;
+            break;
+        }
+        case EMU_OP_GETREG:
+            if (num_store(vm, cell, &in->a[0], vm->reg[in->a[1].index]))
+                return EMU_VM_ALARM;
+            vm->pc++;
+            break;
+        case EMU_OP_SETUALM: {
+            char msg[96];
+            int bad = 0;
+            const char *txt = in->a[1].kind == EMU_ARG_VAR ? str_value(vm, &in->a[1], &bad)
+                              : j->pool + in->text;
+            double sub = 0;
+            if (in->cond.lhs.kind && num_value(vm, cell, &in->cond.lhs, &sub))
+                return EMU_VM_ALARM;
+            snprintf(msg, sizeof msg, "user alarm %.0f: %s (%.0f)", in->a[0].num, txt, sub);
+            return raise_alarm(vm, cell, "A_USER", msg);
+        }
+        case EMU_OP_NOTMOD:
             vm->pc++;
             break;
         default:

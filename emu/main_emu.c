@@ -28,7 +28,8 @@ static const char usage[] =
     "                      the cell cadolp wrote beside the job, JOB.cell.json)\n"
     "  --frames FILE       the frames export (JSON or CSV) the cell's frame names use\n"
     "  --units mm|cm|m|in  CSV length unit of --frames (default mm)\n"
-    "  --profile NAME      controller profile (NX100, DX100)\n"
+    "  --profile NAME      controller profile: NX100 (default), DX100, DX200, FS100,\n"
+    "                      YRC1000, YRC1000micro, or auto (the narrowest that loads)\n"
     "  --period MS         interpolation period in ms (4)\n"
     "  --start S,L,U,R,B,T start joints in degrees (default robot.home)\n"
     "  --max-time S        virtual-time limit in s (3600)\n"
@@ -264,9 +265,11 @@ int main(int argc, char **argv)
         fputs(usage, stderr);
         return 2;
     }
-    const jbi_profile_t *prof = jbi_profile(prof_name);
-    if (!prof) {
-        fprintf(stderr, "nx100emu: error: unknown profile '%s' (NX100, DX100)\n", prof_name);
+    int prof_auto = !strcmp(prof_name, "auto");
+    const jbi_profile_t *prof = prof_auto ? NULL : jbi_profile(prof_name);
+    if (!prof && !prof_auto) {
+        fprintf(stderr, "nx100emu: error: unknown profile '%s' (NX100, DX100, DX200, FS100, "
+                "YRC1000, YRC1000micro, auto)\n", prof_name);
         return 2;
     }
 
@@ -317,7 +320,18 @@ int main(int argc, char **argv)
     } else {
         snprintf(dir, sizeof dir, ".");
     }
-    int lr = emu_job_load_buf(&prog, job_path, src, len, dir, prof, d);
+    int lr;
+    if (prof_auto) {
+        lr = emu_job_load_auto(&prog, job_path, src, len, dir, &prof, d);
+        if (prof && !quiet)
+            fprintf(stderr, "nx100emu: note: --profile auto: %s %s\n", prof->name, lr == 0 ?
+                    "(the narrowest profile that loads the job)" : "(no profile loads the job; "
+                    "its messages follow)");
+    } else {
+        lr = emu_job_load_buf(&prog, job_path, src, len, dir, prof, d);
+    }
+    if (lr == 0)
+        diag_print(d, stderr);      /* warnings: what the emulator does not model */
     if (lr == -2) {
         diag_print(d, stderr);
         rc = 3;

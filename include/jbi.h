@@ -1,8 +1,9 @@
 /* jbi.h - facts about the Motoman JBI job format shared by the generator
  * and the emulator: the controller profile table and canonical numbers.
  *
- * Profile limits follow DESIGN 5 and jbi-corpus/NOTES.md. Only the NX100
- * profile is complete; DX100 is the later, wider format.
+ * One row per controller generation; the source of every limit is in the
+ * table in src/jbi.c and doc/jbi-format.md#profiles. The NX100 row is the
+ * generator's default and the strictest.
  */
 #ifndef CADOLP_JBI_H
 #define CADOLP_JBI_H
@@ -21,13 +22,30 @@ typedef struct {
     int p_min, p_max;      /* P variable range */
     int tool_max;          /* ///TOOL range 0..tool_max */
     int io_max;            /* IN#/OT# range 1..io_max */
+    int user_max;          /* ///USER, UF#() range 0..user_max */
+    int name_digit;        /* 1: a job name may start with a digit */
+    const char *name_extra;/* characters allowed in job names beyond A-Z 0-9 _ - */
+    int folder;            /* 1: ///FOLDERNAME accepted */
+    int expanded;          /* 1: the expanded language level: IFTHEN, FOR,
+                              WHILEEXP, EXPRESS, local variables, ///LVARS */
+    int arginfo;           /* 1: //ARGINFO, CALL arguments, GETARG */
+    int timer_decimals;    /* T= decimals the controller stores (2 or 3) */
+    double timer_max;      /* T= maximum, s */
+    int generation;        /* order of the rows: 0 NX100, 1 DX100, ... */
 } jbi_profile_t;
 
-/* The profile called name ("NX100", "DX100"; case-insensitive), or NULL. */
+/* Number of rows and the row k (0..n-1, narrowest first), for --profile
+ * auto and for listing the names. */
+int jbi_profile_count(void);
+const jbi_profile_t *jbi_profile_at(int k);
+
+/* The profile called name ("NX100", "DX100", "DX200", "FS100", "YRC1000",
+ * "YRC1000micro"; case-insensitive), or NULL. */
 const jbi_profile_t *jbi_profile(const char *name);
 
-/* 1 when s is a valid job name for the profile (A-Z 0-9 _ -, not starting
- * with a digit, at most name_max characters). */
+/* 1 when s is a valid job name for the profile (A-Z 0-9 _ - and the
+ * profile's name_extra, a leading digit only where name_digit, at most
+ * name_max characters). */
 int jbi_name_ok(const jbi_profile_t *p, const char *s);
 
 /* Canonical number text: fixed decimals, "-0.00" written as "0.00". */

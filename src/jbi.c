@@ -1,21 +1,83 @@
 /* jbi.c - the JBI controller profile table and canonical number text
- * (DESIGN 5, jbi-corpus/NOTES.md sections 2 and 4). */
+ * (doc/jbi-format.md). */
 #include "jbi.h"
 
 #include <ctype.h>    /* toupper */
 #include <stdio.h>    /* snprintf */
-#include <string.h>   /* strlen */
+#include <string.h>   /* strlen, strchr */
 
 /* ==== profile table ==== */
 
-/* One row per controller generation. NX100: manual HW0481924 4.1 (8-char
- * names, 6+2 RCONF fields, 2-decimal angles in the 2012 sample, 4-digit P
- * as in the paper). DX100: 32-char names, 24-field RCONF, 4-decimal
- * angles, 5-digit P in //POS (the DX100 exports). */
+/* One row per controller generation, narrowest first. Sources, limit by
+ * limit (doc/jbi-format.md#profiles repeats them):
+ *  - name_max: NX100 manual HW0481924 4.1.2 "up to 8 characters"; 32 from
+ *    the DX100 (MotoROS2 MAX_JOB_NAME_LEN; real DX100 names of 28).
+ *  - name_digit: the DX100 export 947334-U starts with a digit; the NX100
+ *    is kept without (not established).
+ *  - name_extra: no source allows other characters; none are accepted.
+ *  - comment_max 32: the tshikina INFORM grammar and the longest exports.
+ *  - label_max 8: tshikina grammar; YRC1000 16 *estimated*: a real YRC1000
+ *    export has the 10-character label *LOOP_INPUT, the limit is unknown.
+ *  - rconf_fields: NX100 8 (RoboDK, the 2012 sample; 6 in the manual),
+ *    24 in the DX100 manual 4.1 and every later export.
+ *  - angle decimals / P digits: 2 and 4 in NX100-era files, 4 and 5 in
+ *    DX100 and later exports.
+ *  - p_max 127: VAR.DAT ///SHARE 100,100,100,100,100,128 of a DX100
+ *    backup (the default; controllers can be set up with more).
+ *  - tool_max / user_max: NX100 manual 0..23; 0..63 from the DX100 (HSES).
+ *  - io_max: NX100 1024, DX100 2048 (the generator's cell IO maps); DX200
+ *    and YRC1000 4096: a DX200 job pulses OT#(4095); FS100 and
+ *    YRC1000micro 2048 *estimated*.
+ *  - folder: ///FOLDERNAME in the DX100 export STEUERN.
+ *  - expanded: IFTHEN, IFTHENEXP, ///LVARS and local variables in the DX100
+ *    exports MASTER, STEUERN and HANDLING-TOOL-CALIBRATION.
+ *  - arginfo: //ARGINFO and CALL arguments are DX200 and later (tshikina
+ *    grammar; the DX200/YRC1000 exports); FS100 *estimated* with DX200.
+ *  - timer decimals: MotoROS2 InformCheckerAndGenerator.c writes
+ *    "TIMER T=0.05" for DX200/YRC1000 and "T=0.050" for FS100/YRC1000micro;
+ *    YRC1000micro T <= 65.535 (tshikina diagnostics). */
 static const jbi_profile_t profiles[] = {
-    { "NX100", 8, 32, 8, 8, 2, 4, 4, 0, 127, 23, 1024 },
-    { "DX100", 32, 32, 8, 24, 4, 5, 4, 0, 127, 63, 2048 },
+    { .name = "NX100", .name_max = 8, .comment_max = 32, .label_max = 8, .rconf_fields = 8,
+      .angle_decimals = 2, .pos_p_digits = 4, .ref_p_digits = 4, .p_min = 0, .p_max = 127,
+      .tool_max = 23, .io_max = 1024, .user_max = 23, .name_digit = 0, .name_extra = "",
+      .folder = 0, .expanded = 0, .arginfo = 0, .timer_decimals = 2, .timer_max = 655.35,
+      .generation = 0 },
+    { .name = "DX100", .name_max = 32, .comment_max = 32, .label_max = 8, .rconf_fields = 24,
+      .angle_decimals = 4, .pos_p_digits = 5, .ref_p_digits = 4, .p_min = 0, .p_max = 127,
+      .tool_max = 63, .io_max = 2048, .user_max = 63, .name_digit = 1, .name_extra = "",
+      .folder = 1, .expanded = 1, .arginfo = 0, .timer_decimals = 2, .timer_max = 655.35,
+      .generation = 1 },
+    { .name = "DX200", .name_max = 32, .comment_max = 32, .label_max = 8, .rconf_fields = 24,
+      .angle_decimals = 4, .pos_p_digits = 5, .ref_p_digits = 4, .p_min = 0, .p_max = 127,
+      .tool_max = 63, .io_max = 4096, .user_max = 63, .name_digit = 1, .name_extra = "",
+      .folder = 1, .expanded = 1, .arginfo = 1, .timer_decimals = 2, .timer_max = 655.35,
+      .generation = 2 },
+    { .name = "YRC1000", .name_max = 32, .comment_max = 32, .label_max = 16, .rconf_fields = 24,
+      .angle_decimals = 4, .pos_p_digits = 5, .ref_p_digits = 4, .p_min = 0, .p_max = 127,
+      .tool_max = 63, .io_max = 4096, .user_max = 63, .name_digit = 1, .name_extra = "",
+      .folder = 1, .expanded = 1, .arginfo = 1, .timer_decimals = 2, .timer_max = 655.35,
+      .generation = 3 },
+    { .name = "FS100", .name_max = 32, .comment_max = 32, .label_max = 8, .rconf_fields = 24,
+      .angle_decimals = 4, .pos_p_digits = 5, .ref_p_digits = 4, .p_min = 0, .p_max = 127,
+      .tool_max = 63, .io_max = 2048, .user_max = 63, .name_digit = 1, .name_extra = "",
+      .folder = 1, .expanded = 1, .arginfo = 1, .timer_decimals = 3, .timer_max = 655.35,
+      .generation = 2 },
+    { .name = "YRC1000micro", .name_max = 32, .comment_max = 32, .label_max = 16,
+      .rconf_fields = 24, .angle_decimals = 4, .pos_p_digits = 5, .ref_p_digits = 4,
+      .p_min = 0, .p_max = 127, .tool_max = 63, .io_max = 2048, .user_max = 63,
+      .name_digit = 1, .name_extra = "", .folder = 1, .expanded = 1, .arginfo = 1,
+      .timer_decimals = 3, .timer_max = 65.535, .generation = 3 },
 };
+
+int jbi_profile_count(void)
+{
+    return (int)(sizeof profiles / sizeof profiles[0]);
+}
+
+const jbi_profile_t *jbi_profile_at(int k)
+{
+    return k >= 0 && k < jbi_profile_count() ? &profiles[k] : NULL;
+}
 
 /* Case-insensitive string equality. */
 static int eq_nocase(const char *a, const char *b)
@@ -39,17 +101,19 @@ const jbi_profile_t *jbi_profile(const char *name)
 
 /* ==== names and numbers ==== */
 
-/* name -> [A-Z_-][A-Z0-9_-]{0,name_max-1} (NOTES 2.1: avoid a leading digit). */
+/* name -> [A-Z0-9_-]{1,name_max}, a leading digit only where the profile
+ * has name_digit (the NX100 avoids it). */
 int jbi_name_ok(const jbi_profile_t *p, const char *s)
 {
     size_t n = s ? strlen(s) : 0;
     if (!p || n == 0 || n > (size_t)p->name_max)
         return 0;                               /* [empty or too long] */
-    if (s[0] >= '0' && s[0] <= '9')
+    if (s[0] >= '0' && s[0] <= '9' && !p->name_digit)
         return 0;                               /* [leading digit] */
     for (size_t i = 0; i < n; i++) {
         char c = s[i];
-        int ok = (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+        int ok = (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' ||
+                 (c && p->name_extra && strchr(p->name_extra, c));
         if (!ok)
             return 0;                           /* [bad character] */
     }

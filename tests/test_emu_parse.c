@@ -348,55 +348,69 @@ typedef struct {
     const char *unsup;      /* its message */
 } corpus_case_t;
 
-/* Profile per file: NX100 when the job fits its limits (names <= 8,
- * RCONF <= 8 fields), DX100 for the longer names and 24-field RCONF. */
+/* Profile per file: the controller the file comes from (DX100 for the
+ * andyprv DX100 backup and the DX100 ROS jobs, DX200 for the rpiRobotics
+ * DX200 client and the DX200/FS100/YRC1000 ROS jobs, YRC1000 for MotoROS2
+ * and the tshikina test job); NX100 where a job also fits the NX100, so
+ * that the strict profile keeps its outcome. "unsup" is the first error
+ * that names an unsupported or unmodelled construct. */
 static const corpus_case_t corpus[] = {
-    { "Yaskawa-Global__motoros2__INIT_ROS__single_arm.JBI", "NX100", 1, 0, NULL, 0, NULL },
+    { "Yaskawa-Global__motoros2__INIT_ROS__single_arm.JBI", "YRC1000", 1, 0, NULL, 0, NULL },
     { "ros-industrial__motoman__INIT_ROS__DX200-FS100-YRC1000_single_arm.JBI", "NX100", 1, 0,
       NULL, 0, NULL },
     { "ros-industrial__motoman__INIT_ROS__DX200-FS100-YRC1000_single_arm_with_three_ext_axis.JBI",
-      "NX100", 1, 0, NULL, 0, NULL },
-    { "ros-industrial__motoman__INIT_ROS__DX200-FS100-YRC1000_two_arms.JBI", "NX100", 1, 0, NULL,
+      "DX200", 1, 0, NULL, 0, NULL },
+    { "ros-industrial__motoman__INIT_ROS__DX200-FS100-YRC1000_two_arms.JBI", "DX200", 1, 0, NULL,
       0, NULL },
     { "rpiRobotics__dx200_motion_progam_exec__AAA.JBI", "NX100", 1, 0, NULL, 0, NULL },
-    { "rpiRobotics__dx200_motion_progam_exec__R1-MOVE.JBI", "NX100", 1, 0, NULL, 0, NULL },
-    { "ros-industrial__motoman__INIT_ROS__DX100_single_arm.JBI", "NX100", 0, 13,
-      "unsupported instruction 'SKILLSND'", 13, "unsupported instruction 'SKILLSND'" },
-    { "ros-industrial__motoman__ROS_R1B1.JBI", "NX100", 0, 13,
-      "unsupported instruction 'SKILLSND'", 13, "unsupported instruction 'SKILLSND'" },
-    { "ros-industrial__motoman__ROS_S1.JBI", "NX100", 0, 11,
-      "unsupported instruction 'SKILLSND'", 11, "unsupported instruction 'SKILLSND'" },
-    { "rpiRobotics__dx200_motion_progam_exec__BACK34IN.JBI", "NX100", 0, 7,
+    { "rpiRobotics__dx200_motion_progam_exec__R1-MOVE.JBI", "DX200", 1, 0, NULL, 0, NULL },
+    /* SKILLSND and TSYNC load from the DX100 on (not modelled: warnings) */
+    { "ros-industrial__motoman__INIT_ROS__DX100_single_arm.JBI", "DX100", 1, 0, NULL, 0, NULL },
+    { "ros-industrial__motoman__ROS_R1B1.JBI", "DX100", 1, 0, NULL, 0, NULL },
+    { "ros-industrial__motoman__ROS_S1.JBI", "DX100", 1, 0, NULL, 0, NULL },
+    { "rpiRobotics__dx200_motion_progam_exec__BACK34IN.JBI", "DX200", 0, 7,
       "///POSTYPE USER is not modelled by nx100emu (PULSE, ROBOT or BASE only)", 0, NULL },
-    { "andyprv__yaskawa-inform__MASTER.JBI", "NX100", 0, 9, "unsupported instruction 'IFTHEN'",
-      9, "unsupported instruction 'IFTHEN'" },
-    { "RoboDK__Industrial-Robots-VSCode__PROGRAM.JBI", "NX100", 0, 2,
-      "job name 'Program' may contain only A-Z 0-9 _ -", 32, "unsupported instruction 'SETE'" },
-    { "andyprv__yaskawa-inform__GO-TO-STATION-1-FRONT.JBI", "DX100", 0, 18,
-      "unsupported instruction 'SETREG'", 18, "unsupported instruction 'SETREG'" },
+    /* IFTHEN loads; JUMP JOB: and the called jobs (not in the corpus) do not */
+    { "andyprv__yaskawa-inform__MASTER.JBI", "DX100", 0, 33, "unsupported form 'JUMP JOB:'",
+      0, NULL },
+    { "RoboDK__Industrial-Robots-VSCode__PROGRAM.JBI", "DX200", 0, 2,
+      "job name 'Program' may contain only A-Z 0-9 _ -", 38, "unsupported instruction 'SETTOOL'" },
+    /* SETREG loads and runs */
+    { "andyprv__yaskawa-inform__GO-TO-STATION-1-FRONT.JBI", "DX100", 1, 0, NULL, 0, NULL },
     { "andyprv__yaskawa-inform__HANDLING-TOOL-CALIBRATION.JBI", "DX100", 0, 13,
-      "///POSTYPE TOOL is not modelled by nx100emu (PULSE, ROBOT or BASE only)", 31,
-      "unsupported instruction 'IFTHEN'" },
+      "///POSTYPE TOOL is not modelled by nx100emu (PULSE, ROBOT or BASE only)", 72,
+      "unsupported instruction 'GETS'" },
     { "andyprv__yaskawa-inform__HOME-POSITION-ROBOT.JBI", "DX100", 0, 15,
-      "unsupported signal 'SOUT#'", 16, "unsupported instruction 'SETREG'" },
+      "unsupported signal 'SOUT#'", 0, NULL },
     { "andyprv__yaskawa-inform__STEUERN.JBI", "DX100", 0, 13, "unsupported signal 'OG#'", 18,
       "unsupported instruction 'GETARG'" },
-    { "rpiRobotics__dx200_motion_progam_exec__PSTART-SAMPLE.JBI", "DX100", 0, 9,
+    { "rpiRobotics__dx200_motion_progam_exec__PSTART-SAMPLE.JBI", "DX200", 0, 9,
       "unsupported instruction 'PSTART'", 9, "unsupported instruction 'PSTART'" },
-    { "rpiRobotics__dx200_motion_progam_exec__R1-R2-S1.JBI", "DX100", 0, 42,
-      "unsupported operand 'EC00000'", 42, "unsupported operand 'EC00000'" },
-    { "rpiRobotics__dx200_motion_progam_exec__R1-S1-SAMPLE.JBI", "DX100", 0, 24,
-      "unsupported coordinated motion '+MOVJ'", 27, "unsupported instruction 'SMOVL'" },
-    { "rpiRobotics__dx200_motion_progam_exec__TEST_FIRST_LAYER_ARC.JBI", "DX100", 0, 7,
+    /* EC operands and +MOVJ load (not modelled: warnings) */
+    { "rpiRobotics__dx200_motion_progam_exec__R1-R2-S1.JBI", "DX200", 1, 0, NULL, 0, NULL },
+    { "rpiRobotics__dx200_motion_progam_exec__R1-S1-SAMPLE.JBI", "DX200", 0, 27,
+      "unsupported instruction 'SMOVL'", 27, "unsupported instruction 'SMOVL'" },
+    { "rpiRobotics__dx200_motion_progam_exec__TEST_FIRST_LAYER_ARC.JBI", "DX200", 0, 7,
       "///POSTYPE USER is not modelled by nx100emu (PULSE, ROBOT or BASE only)", 238,
       "unsupported instruction 'SMOVL'" },
-    { "rpiRobotics__dx200_motion_progam_exec__WIRE-CUT_R1.JBI", "DX100", 0, 25,
-      "OT#(4095) is outside 1..2048 (DX100)", 0, NULL },
-    { "tshikina__YaskawaInformSupport__TEST1.JBI", "DX100", 0, 13,
+    /* OT#(4095): in range from the DX200 on */
+    { "rpiRobotics__dx200_motion_progam_exec__WIRE-CUT_R1.JBI", "DX200", 1, 0, NULL, 0, NULL },
+    { "tshikina__YaskawaInformSupport__TEST1.JBI", "YRC1000", 0, 13,
       "unsupported section '//ARGINFO'", 32, "unsupported instruction 'IMOV'" },
-    { "modified/andyprv__yaskawa-inform__947334-U.JBI", "DX100", 0, 2,
-      "job name '947334-U' must not start with a digit", 295, "unsupported instruction 'TSYNC'" },
+    /* a leading digit is allowed from the DX100 on: the junk lines remain */
+    { "modified/andyprv__yaskawa-inform__947334-U.JBI", "DX100", 0, 280,
+      "non-ASCII byte 0xEF; the job must be plain ASCII", 0, NULL },
 };
+
+/* The first error of d (warnings skipped): its line and text. */
+static int first_error(const diag_t *d, const char **m)
+{
+    for (int k = 0; k < d->n; k++)
+        if (strstr(d->msg[k], ": error: "))
+            return diag_line(d, k, m);
+    *m = "";
+    return -1;
+}
 
 /* Load a corpus file converted to CRLF with its profile. */
 static int load_corpus(const corpus_case_t *c, diag_t *d, emu_prog_t **p)
@@ -429,9 +443,9 @@ static int test_corpus_table(void)
         int ok;
         const char *m0 = "";
         if (c->loads) {
-            ok = r == 0 && d.n == 0 && p != NULL;
+            ok = r == 0 && d.nerr == 0 && p != NULL;
         } else {
-            ok = r == -1 && p == NULL && d.n > 0 && diag_line(&d, 0, &m0) == c->line &&
+            ok = r == -1 && p == NULL && d.n > 0 && first_error(&d, &m0) == c->line &&
                  strcmp(m0, c->msg) == 0;
             if (ok && c->unsup_line) {
                 /* the first unsupported instruction: no earlier line has one */

@@ -20,7 +20,20 @@ static int test_profiles(void)
     CHECK(x != NULL && x != p);
     CHECK(x->name_max == 32 && x->rconf_fields == 24 && x->angle_decimals == 4);
     CHECK(x->pos_p_digits == 5);
-    CHECK(jbi_profile("YRC1000") == NULL);
+    /* every row named in the table, narrowest first; NX100 stays the strict one */
+    static const char *const names[] = { "NX100", "DX100", "DX200", "YRC1000", "FS100",
+                                         "YRC1000micro" };
+    CHECK(jbi_profile_count() == 6);
+    for (int k = 0; k < 6; k++)
+        CHECK(jbi_profile_at(k) == jbi_profile(names[k]));
+    CHECK(jbi_profile_at(6) == NULL && jbi_profile_at(-1) == NULL);
+    CHECK(!p->expanded && !p->folder && !p->arginfo && !p->name_digit);
+    CHECK(x->expanded && x->folder && !x->arginfo && x->name_digit);
+    const jbi_profile_t *y = jbi_profile("YRC1000"), *m = jbi_profile("yrc1000micro");
+    CHECK(y->arginfo && y->io_max == 4096 && y->timer_decimals == 2);
+    CHECK(m->timer_decimals == 3 && m->timer_max < 65.6);       /* tshikina: <= 65.535 */
+    CHECK(jbi_profile("FS100")->timer_decimals == 3);          /* MotoROS2: T=0.050 */
+    CHECK(jbi_profile("YRC") == NULL);
     CHECK(jbi_profile("") == NULL);
     CHECK(jbi_profile(NULL) == NULL);
     return 0;
@@ -35,6 +48,8 @@ static int test_names(void)
     CHECK(jbi_name_ok(p, "A-B_C9"));
     CHECK(!jbi_name_ok(p, ""));
     CHECK(!jbi_name_ok(p, "9ABC"));                   /* leading digit */
+    CHECK(jbi_name_ok(x, "947334-U"));                /* a real DX100 job name */
+    CHECK(!jbi_name_ok(x, "A&B") && !jbi_name_ok(x, "A!B"));   /* no source allows them */
     CHECK(!jbi_name_ok(p, "bendjob"));                /* lower case */
     CHECK(!jbi_name_ok(p, "BEND JOB"));
     CHECK(!jbi_name_ok(p, "BEND.JBI"));
