@@ -166,7 +166,7 @@ int emu_lex_tokens(const char *s, int len, emu_tok_t *t, int max, int *bad_col)
             k->len = j - i;
             i = j;
         } else if (c == '(' || c == ')' || c == ',' || c == '*' || c == ':' || c == '[' ||
-                   c == ']' || c == '\'') {
+                   c == ']' || c == '\'' || c == '/') {
             k->kind = EMU_TOK_PUNCT;
             k->s = s + i;
             k->len = 1;

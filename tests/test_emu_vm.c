@@ -200,6 +200,35 @@ static emu_prog_t *load(const char *body)
     return p;
 }
 
+/* The same under a named profile, with the messages into *d (may be NULL). */
+static emu_prog_t *load_prof(const char *body, const char *prof, diag_t *dout)
+{
+    size_t hl = strlen(header), bl = strlen(body);
+    char *b = malloc(2 * (hl + bl) + 8);
+    if (!b)
+        return NULL;
+    size_t n = 0;
+    for (const char *s = header; *s; s++) {
+        if (*s == '\n')
+            b[n++] = '\r';
+        b[n++] = *s;
+    }
+    for (const char *s = body; *s; s++) {
+        if (*s == '\n')
+            b[n++] = '\r';
+        b[n++] = *s;
+    }
+    diag_t d;
+    diag_init(&d);
+    emu_prog_t *p;
+    if (emu_job_load_buf(&p, "vm.jbi", b, n, NULL, jbi_profile(prof), &d) != 0 && !dout)
+        diag_print(&d, stderr);
+    if (dout)
+        *dout = d;
+    free(b);
+    return p;
+}
+
 /* ==== tests ==== */
 
 static int test_jump_loop(void)
@@ -599,6 +628,145 @@ static int test_corpus_run(void)
     return 0;
 }
 
+
+/* Structured blocks as the DX100 exports write them (andyprv MASTER and
+ * STEUERN, tshikina TEST1: a TAB and a space before each body line, a
+ * TAB before comments): the first true branch runs, then its ENDIF. */
+static int test_blocks(void)
+{
+    emu_prog_t *p = load_prof(
+        "NOP\n"
+        "SET I000 2\n"
+        "IFTHEN I000=1\n\t SET B001 1\nELSEIF I000=2\n\t'second\n\t SET B001 2\n"
+        "ELSE\n\t SET B001 3\nENDIF\n"
+        "IFTHENEXP I000>5 OREXP IN#(5)=ON\n\t SET B002 1\nELSE\n\t SET B002 2\nENDIF\n"
+        "IFTHEN I000=2 ANDIF IN#(6)=ON\n\t SET B003 1\nENDIF\n"
+        "SET D000 0\n"
+        "WHILEEXP D000<4\n\t INC D000\n\t IFTHENEXP D000=2\n\t\t SET B004 D000\n\t ENDIF\n"
+        "ENDWHILE\n"
+        "SET R000 0\n"
+        "FOR I001 START= 1 TO 10 STEP=3\n\t ADD R000 I001\nNEXT I001\n"
+        "FOR I002 START= 5 TO 1\n\t SET B005 1\nNEXT I002\n"
+        "SET I003  EXPRESS I000 * (3 + 4) - 10 / 4\n"
+        "SET B006 1\nJUMP *SKIP IFEXPRESS I003>=11 ANDEXP (I000+1)=3\nSET B006 0\n*SKIP\n"
+        "END\n", "DX100", NULL);
+    CHECK(p != NULL);
+    emu_cell_t c;
+    emu_vm_t vm;
+    cell_reset(&c);
+    c.in[5] = 1;
+    emu_vm_init(&vm, p, NULL);
+    CHECK(run(&vm, &c, 1.0) == EMU_VM_END);
+    CHECK(vm.b[1] == 2);            /* ELSEIF taken, not the ELSE */
+    CHECK(vm.b[2] == 1);            /* OREXP */
+    CHECK(vm.b[3] == 0);            /* ANDIF with IN#(6) off */
+    CHECK(vm.d[0] == 4 && vm.b[4] == 2);
+    CHECK(vm.i[1] == 13);           /* 1, 4, 7, 10, then 13 ends the loop */
+    CHECK_NEAR((double)vm.r[0], 22.0, 1e-6);
+    CHECK(vm.b[5] == 0);            /* FOR 5 TO 1 with step 1: no pass */
+    CHECK(vm.i[3] == 11);           /* 2 * 7 - 2.5 = 11.5, truncated into an I */
+    CHECK(vm.b[6] == 1);
+    emu_job_free(p);
+    return 0;
+}
+
+/* Local variables (///LVARS; andyprv HANDLING-TOOL-CALIBRATION uses LB,
+ * LD, LP and LP[LD000]); SETE/GETE in um and 0.0001 deg (the same job:
+ * GETE LD000 P0123 (1), ADD LD000 5000 moves 5 mm); SETREG/GETREG. */
+static int test_locals_elements(void)
+{
+    emu_prog_t *p = load_prof(
+        "///LVARS 2,1,3,0,1,4,0,0\n"
+        "NOP\n"
+        "SET LB001 7\nSET LD002 2\nSET LP002 P0010\n"
+        "GETE LD000 LP[LD002] (1)\nADD LD000 5000\nSETE LP002 (1) LD000\n"
+        "GETE D001 P0010 (4)\nSETE LP002 (6) -900000\n"
+        "SET P0013 LP002\nSET LS000 \"LOCAL\"\nSET S001 LS000\n"
+        "SETREG MREG#(12) LB001\nGETREG I004 MREG#(12)\n"
+        "MOVL LP002 V=100.0\n"
+        "END\n", "DX100", NULL);
+    CHECK(p != NULL);
+    emu_cell_t c;
+    emu_vm_t vm;
+    cell_reset(&c);
+    emu_vm_init(&vm, p, NULL);
+    CHECK(run(&vm, &c, 1.0) == EMU_VM_END);
+    CHECK(vm.loc[0].b[1] == 7 && vm.b[1] == 0);      /* local, not global */
+    CHECK(vm.loc[0].d[0] == 805000);                  /* 800 mm + 5 mm in um */
+    CHECK(vm.d[1] == 1800000);                        /* 180.00 deg in 0.0001 deg */
+    CHECK_NEAR(vm.p[13].t.v[0], 805.0, 1e-9);
+    CHECK_NEAR(vm.p[13].t.v[5], -90.0, 1e-9);
+    CHECK_NEAR(vm.p[10].t.v[0], 800.0, 1e-9);         /* P0010 untouched */
+    CHECK(strcmp(vm.s[1].s, "LOCAL") == 0 && vm.i[4] == 7);
+    CHECK(c.nmv == 1 && c.mv[0].kind == 'L');
+    CHECK_NEAR(c.mv[0].t.v[0], 805.0, 1e-9);
+    emu_job_free(p);
+    /* a local index beyond the ///LVARS count is a load error */
+    diag_t d;
+    p = load_prof("///LVARS 2,0,0,0,0,0,0,0\nNOP\nSET LB002 1\nEND\n", "DX100", &d);
+    CHECK(p == NULL && d.nerr == 1);
+    CHECK(strstr(d.msg[0], "vm.jbi:24:5: error: LB002 is outside the ///LVARS count "
+                           "(2 LB variables)") != NULL);
+    return 0;
+}
+
+/* SETUALM is an alarm (the job stops there, A_USER with code and text). */
+static int test_user_alarm(void)
+{
+    emu_prog_t *p = load_prof("NOP\nSET B000 3\nSETUALM 8100 \"CYL FAULT\" B000\nSET B001 1\n"
+                              "END\n", "DX100", NULL);
+    CHECK(p != NULL);
+    emu_cell_t c;
+    emu_vm_t vm;
+    cell_reset(&c);
+    emu_vm_init(&vm, p, NULL);
+    CHECK(run(&vm, &c, 1.0) == EMU_VM_ALARM);
+    CHECK(strcmp(c.alarm_code, "A_USER") == 0 && c.alarm_line == HDR + 3);
+    CHECK(strcmp(c.alarm_msg, "user alarm 8100: CYL FAULT (3)") == 0);
+    CHECK(vm.b[1] == 0);
+    emu_job_free(p);
+    return 0;
+}
+
+/* Block structure and profile errors, with their lines. */
+static int test_block_errors(void)
+{
+    diag_t d;
+    emu_prog_t *p;
+    p = load_prof("NOP\nENDIF\nIFTHEN B000=1\nELSE\nELSE\nENDIF\nWHILEEXP B000=0\n"
+                  "FOR I000 START= 1 TO 3\nNEXT I001\nEND\n", "DX100", &d);
+    CHECK(p == NULL);
+    CHECK(strstr(d.msg[0], "vm.jbi:23:1: error: ENDIF without IFTHEN") != NULL);
+    CHECK(strstr(d.msg[1], "vm.jbi:26:1: error: ELSE after the ELSE of line 25") != NULL);
+    CHECK(strstr(d.msg[2], "vm.jbi:30:6: error: NEXT names another variable than the FOR of "
+                           "line 29") != NULL);
+    CHECK(strstr(d.msg[3], "vm.jbi:29:1: error: FOR has no NEXT") != NULL);
+    CHECK(strstr(d.msg[4], "vm.jbi:28:1: error: WHILEEXP has no ENDWHILE") != NULL);
+    CHECK(d.nerr == 5);
+    /* the NX100 stays strict: no expanded language level */
+    p = load_prof("NOP\nIFTHEN B000=1\nENDIF\nSET I000  EXPRESS I001 * 2\nEND\n", "NX100", &d);
+    CHECK(p == NULL);
+    CHECK(strstr(d.msg[0], "vm.jbi:23:1: error: IFTHEN needs the expanded language level "
+                           "(DX100 and later, not NX100)") != NULL);
+    CHECK(strstr(d.msg[2], "vm.jbi:25:11: error: EXPRESS arithmetic in SET needs the expanded "
+                           "language level (DX100 and later, not NX100)") != NULL);
+    /* expression errors name the construct and the column */
+    p = load_prof("NOP\nSET I000 EXPRESS (I001 + 2\nSET I000 EXPRESS I001 +\nEND\n", "DX100",
+                  &d);
+    CHECK(p == NULL && d.nerr == 2);
+    CHECK(strstr(d.msg[0], "vm.jbi:23:18: error: '(' without ')' in the expression") != NULL);
+    CHECK(strstr(d.msg[1], "vm.jbi:24:24: error: expression ends where an operand is "
+                           "expected") != NULL);
+    /* TIMER decimals by profile: 3 on the FS100 (MotoROS2 writes T=0.050) */
+    p = load_prof("NOP\nTIMER T=0.050\nEND\n", "DX100", &d);
+    CHECK(p == NULL && strstr(d.msg[0], "vm.jbi:23:9: error: T=0.050 has 3 decimals (DX100 "
+                                        "stores 2)") != NULL);
+    p = load_prof("NOP\nTIMER T=0.050\nEND\n", "FS100", &d);
+    CHECK(p != NULL);
+    emu_job_free(p);
+    return 0;
+}
+
 int main(void)
 {
     RUN(test_jump_loop);
@@ -614,5 +782,9 @@ int main(void)
     RUN(test_movc);
     RUN(test_runtime_alarms);
     RUN(test_corpus_run);
+    RUN(test_blocks);
+    RUN(test_locals_elements);
+    RUN(test_user_alarm);
+    RUN(test_block_errors);
     return TEST_END();
 }
