@@ -239,7 +239,7 @@ static int is_other_var(const char *s, int len)
 
 /* Variable prefix s[0..len): B I D R S P (and PX, the expanded form of
  * P: only the robot part is modelled) are global, LB LI LD LR LS LP LPX
- * local (NOTES 4.5). Returns 1 with *vt and *loc, 0 for anything else. */
+ * local (doc/jbi-format.md#variables). Returns 1 with *vt and *loc, 0 otherwise. */
 static int var_kind(const char *s, int len, int *vt, int *loc)
 {
     *loc = 0;
@@ -1314,7 +1314,7 @@ static int parse_insn(pctx_t *c, const emu_lex_line_t *ln, const char *s, int le
     case EMU_OP_GETE: {
         /* sete -> SETE Pn (e) value ; gete -> GETE dst Pn (e). Element e is
          * 1..6 (X,Y,Z,Rx,Ry,Rz or axes); integer units um and 0.0001 deg
-         * (NOTES 4.4, DX100 and later). The NX100's units are not known. */
+         * (doc/emulator-jobs.md#running). The NX100's units are not known. */
         if (!c->prof->expanded) {
             err(c, line, t[0].col, "%s: the element units of the %s are not known (DX100 and "
                 "later: um and 0.0001 deg)", op == EMU_OP_SETE ? "SETE" : "GETE", c->prof->name);
