@@ -435,6 +435,7 @@ static int in_area(vec3_t p, double x0, double x1, double y0, double y1, double 
  * below), dist = the 3-D distance sqrt(beside^2 + gap^2). */
 typedef struct {
     double dist, beside, gap;
+    vec3_t normal;             /* the support's z axis in A */
 } miss_t;
 
 /* Fill m from the horizontal miss (dx, dy) and the height gap. */
@@ -463,6 +464,7 @@ static int rest_on_plane(emu_part_t *pt, const xform_t *s, double h,
     vec3_t low = part_lowest(pt, &sinv);
     double e = fmax(pt->cell->blank[0], pt->cell->blank[1]);
     set_miss(m, outside(low.x, x0 - e, x1 + e), outside(low.y, y0 - e, y1 + e), low.z - h);
+    m->normal = col(&s->r, 2);
     if (!in_area(low, x0, x1, y0, y1, e) || fabs(low.z - h) > EMU_PART_REST_TOL)
         return 0;
     part_shift(pt, vm_scale(col(&s->r, 2), h - low.z));
@@ -502,6 +504,7 @@ static void die_miss(const emu_part_t *pt, miss_t *m)
         }
         miss_t mi;
         set_miss(&mi, dx, outside(0.0, b[1], b[4]), b[2]);
+        mi.normal = col(&d.r, 2);
         if (mi.dist < m->dist)
             *m = mi;
     }
@@ -617,7 +620,7 @@ static int settle(emu_part_t *pt, emu_fault_t *f)
 {
     const cell_t *c = pt->cell;
     double gap;
-    miss_t m, best = { INFINITY, INFINITY, INFINITY };
+    miss_t m, best = { INFINITY, INFINITY, INFINITY, { 0.0, 0.0, 1.0 } };
     const char *near = NULL;
     int fault = 0;
     pt->attached = 0;
@@ -661,6 +664,10 @@ static int settle(emu_part_t *pt, emu_fault_t *f)
     }
     keep_nearest(&best, &near, &m, "stack");
     pt->state = EMU_PART_FREE;
+    pt->miss_name = near;                    /* for the verifier's hint */
+    pt->miss_gap = best.gap;
+    pt->miss_normal = best.normal;
+    pt->miss_inside = best.beside <= 0.0;
     xform_t id = vm_xf_identity();
     vec3_t low = part_lowest(pt, &id);
     return emu_fault_set(f, "A_RELEASE_MIDAIR",

@@ -178,6 +178,13 @@ typedef struct {
     int pallet_no[EMU_PART_PALLET_MAX];     /* part_no of each, for messages */
     int pallet_layer[EMU_PART_PALLET_MAX];  /* 1: on the pallet top, 2: on a
                             part of layer 1, ... */
+
+    /* the nearest support a release in mid-air missed (A_RELEASE_MIDAIR),
+     * for the message and the verifier's hint */
+    const char *miss_name;   /* "re-grasp station", "pallet", "stack"; NULL none */
+    double miss_gap;         /* lowest point above (+) or below (-) its plane, mm */
+    vec3_t miss_normal;      /* the plane's normal (support z) in A */
+    int miss_inside;         /* the part was over its footprint */
 } emu_part_t;
 
 /* ---------- API ---------- */
