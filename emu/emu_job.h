@@ -50,6 +50,7 @@
 #define EMU_NLVAR         64     /* local variables per type and job (///LVARS counts) */
 #define EMU_NREG          1000   /* M registers MREG#(0..999) */
 #define EMU_XSTACK        32     /* expression evaluation depth */
+#define EMU_NARGS         8      /* CALL arguments */
 
 /* ---------- instructions ---------- */
 typedef enum {
@@ -67,6 +68,10 @@ typedef enum {
     EMU_OP_SETREG, EMU_OP_GETREG, /* M registers MREG#(n) */
     EMU_OP_SETUALM,         /* user alarm: raises alarm A_USER */
     EMU_OP_NOTMOD,          /* loaded, effect not modelled (listed as a warning) */
+    EMU_OP_SPEED,           /* SPEED VJ= V= VR=: the speed of moves without a tag */
+    EMU_OP_JUMPJOB,         /* JUMP JOB:name: go on in another job, no return */
+    EMU_OP_JUMPLBL,         /* JUMP LABEL: var: to the label named by a number */
+    EMU_OP_GETARG,          /* GETARG dst IARG#(n): argument n of the CALL */
     EMU_OP_COUNT
 } emu_op_t;
 
@@ -82,7 +87,10 @@ typedef enum {
 } emu_argkind_t;
 
 typedef enum { EMU_V_B = 0, EMU_V_I, EMU_V_D, EMU_V_R, EMU_V_S, EMU_V_P, EMU_V_COUNT } emu_vtype_t;
-typedef enum { EMU_IO_IN = 0, EMU_IO_OT } emu_iokind_t;
+/* IN#/OT# single signals; IG#/OG# groups of 8 (IG#(n) is IN#(8n-7) ..
+ * IN#(8n), the lowest number the lowest bit); SIN#/SOUT# system signals
+ * (not modelled: they read OFF). */
+typedef enum { EMU_IO_IN = 0, EMU_IO_OT, EMU_IO_IG, EMU_IO_OG, EMU_IO_SIN, EMU_IO_SOUT } emu_iokind_t;
 
 typedef struct {
     unsigned char kind;     /* emu_argkind_t */
@@ -118,7 +126,8 @@ typedef struct {
     int line;               /* 1-based line in the job file */
     emu_arg_t a[2];         /* op operands: destination/source, position, IO... */
     emu_cond_t cond;        /* IF of JUMP/CALL/RET; the condition of WAIT */
-    double speed;           /* VJ= (MOVJ, %) or V=/VR= (MOVL/MOVC) */
+    double speed;           /* VJ= (MOVJ, %) or V=/VR= (MOVL/MOVC); < 0: none
+                               given, the last SPEED applies */
     int speed_vr;           /* 1 when the speed is VR= (deg/s) */
     int pl, acc, dec;       /* -1 when absent */
     int fpt;                /* MOVC ... FPT */
@@ -129,7 +138,8 @@ typedef struct {
     int text;               /* COMMENT/MSG/LABEL: offset in the job's string pool */
     int x, nx;              /* expression: first node in the job's xn[], count (0 none) */
     int target2;            /* ELSEIF/ELSE: the ENDIF; FOR: the NEXT */
-    int elem;               /* SETE/GETE element 1..6 */
+    int elem;               /* SETE/GETE element 1..6; GETARG argument 1..8 */
+    int argx, nargs;        /* CALL (a, b, ...): argument nodes in the job's xn[] */
 } emu_insn_t;
 
 /* ---------- one job ---------- */
@@ -289,7 +299,10 @@ typedef struct {
     emu_pos_t p[EMU_NPVAR];
     int reg[EMU_NREG];      /* M registers (SETREG / GETREG) */
     int branch;             /* internal: a structured-block test jumped here */
+    double speed_vj, speed_v, speed_vr;     /* SPEED values, 0 none */
     emu_locals_t loc[EMU_CALL_DEPTH + 1];   /* per call depth */
+    double args[EMU_CALL_DEPTH + 1][EMU_NARGS];  /* CALL arguments per depth */
+    int nargs[EMU_CALL_DEPTH + 1];
 } emu_vm_t;
 
 /* Default options: alarm on WAIT timeout, PULSE 0.3 s. */

@@ -371,6 +371,18 @@ static int operand(pctx_t *c, int line, const emu_tok_t *t, int n, int *ip, int 
             io = EMU_IO_IN;
         else if (plen == k->len && plen == 3 && memcmp(k->s, "OT#", 3) == 0)
             io = EMU_IO_OT;
+        else if (c->prof->expanded && plen == k->len && plen == 3 && memcmp(k->s, "IG#", 3) == 0)
+            io = EMU_IO_IG;
+        else if (c->prof->expanded && plen == k->len && plen == 3 && memcmp(k->s, "OG#", 3) == 0)
+            io = EMU_IO_OG;
+        else if (c->prof->expanded && plen == k->len && plen == 4 && memcmp(k->s, "SIN#", 4) == 0)
+            io = EMU_IO_SIN;
+        else if (c->prof->expanded && plen == k->len && plen == 5 &&
+                 memcmp(k->s, "SOUT#", 5) == 0)
+            io = EMU_IO_SOUT;
+        if (io == EMU_IO_SIN || io == EMU_IO_SOUT)
+            notmod(c, line, k->col, "system-io", "system signals (%.*s): they read OFF", k->len,
+                   k->s);
         if (io < 0) {
             unsup(c, line, k->col, "signal", k->s, plen);
             return -1;
@@ -392,9 +404,10 @@ static int operand(pctx_t *c, int line, const emu_tok_t *t, int n, int *ip, int 
         a->kind = EMU_ARG_IO;
         a->vtype = (unsigned char)io;
         if (parse_int(num->s, num->len, &ix) == 0) {
-            if (ix < 1 || ix > c->prof->io_max) {
+            int max = io == EMU_IO_IG || io == EMU_IO_OG ? c->prof->io_max / 8 : c->prof->io_max;
+            if (ix < 1 || ix > max) {
                 err(c, line, num->col, "%.*s(%ld) is outside 1..%d (%s)", k->len, k->s, ix,
-                    c->prof->io_max, c->prof->name);
+                    max, c->prof->name);
                 return -1;
             }
             a->index = (int)ix;
@@ -589,10 +602,12 @@ static int condition(pctx_t *c, int line, const emu_tok_t *t, int n, int *ip, em
     cd->cmp = t[i].cmp;
     int opcol = t[i].col;
     i++;
-    int rhs_ok = cd->lhs.kind == EMU_ARG_IO ? A_ONOFF : A_NUM | A_VAR | A_STR;
+    int lbit = cd->lhs.kind == EMU_ARG_IO && cd->lhs.vtype != EMU_IO_IG &&
+               cd->lhs.vtype != EMU_IO_OG;
+    int rhs_ok = lbit ? A_ONOFF : A_NUM | A_VAR | A_STR;
     if (operand(c, line, t, n, &i, rhs_ok, &cd->rhs))
         return -1;
-    if (cd->lhs.kind == EMU_ARG_IO && cd->cmp != EMU_CMP_EQ && cd->cmp != EMU_CMP_NE) {
+    if (lbit && cd->cmp != EMU_CMP_EQ && cd->cmp != EMU_CMP_NE) {
         err(c, line, opcol, "a signal compares only with = or <>");
         return -1;
     }
@@ -960,7 +975,8 @@ static const opname_t opnames[] = {
     { "WHILEEXP", EMU_OP_WHILE }, { "ENDWHILE", EMU_OP_ENDWHILE }, { "FOR", EMU_OP_FOR },
     { "NEXT", EMU_OP_NEXT }, { "SETE", EMU_OP_SETE }, { "GETE", EMU_OP_GETE },
     { "SETREG", EMU_OP_SETREG }, { "GETREG", EMU_OP_GETREG }, { "SETUALM", EMU_OP_SETUALM },
-    { "TSYNC", EMU_OP_NOTMOD }, { "SKILLSND", EMU_OP_NOTMOD },
+    { "TSYNC", EMU_OP_NOTMOD }, { "SKILLSND", EMU_OP_NOTMOD }, { "SPEED", EMU_OP_SPEED },
+    { "GETARG", EMU_OP_GETARG },
 };
 
 const char *emu_job_op_name(int op)
@@ -1075,6 +1091,10 @@ static int parse_move(pctx_t *c, int line, const emu_tok_t *t, int n, emu_insn_t
         } else {
             return trailing(c, line, t, n, i);
         }
+    }
+    if (!have_speed && c->prof->expanded) {
+        in->speed = -1.0;                           /* [the last SPEED applies] */
+        return 0;
     }
     if (!have_speed) {
         err(c, line, t[0].col, "%s needs a speed (%s)", emu_job_op_name(in->op),
@@ -1402,6 +1422,67 @@ static int parse_insn(pctx_t *c, const emu_lex_line_t *ln, const char *s, int le
         if (i < n && operand(c, line, t, n, &i, A_NUM | A_VAR, &in->cond.lhs))
             return -1;
         return trailing(c, line, t, n, i);
+    case EMU_OP_GETARG: {
+        /* getarg -> GETARG dst (IARG|BARG|DARG|RARG)#(n): argument n of the
+         * CALL that started this job (STEUERN, a DX100 macro job) */
+        if (!c->prof->expanded) {
+            unsup(c, line, t[0].col, "instruction", t[0].s, t[0].len);
+            return -1;
+        }
+        if (operand(c, line, t, n, &i, A_VAR, &in->a[0]))
+            return -1;
+        if (in->a[0].vtype > EMU_V_R) {
+            err(c, line, t[1].col, "GETARG needs a B, I, D or R variable");
+            return -1;
+        }
+        long r;
+        int okk = i + 3 < n && t[i].kind == EMU_TOK_WORD && t[i].len == 5 &&
+                  memcmp(t[i].s + 1, "ARG#", 4) == 0 && strchr("IBDR", t[i].s[0]) &&
+                  t[i + 1].s[0] == '(' && parse_int(t[i + 2].s, t[i + 2].len, &r) == 0 &&
+                  t[i + 3].s[0] == ')' && r >= 1 && r <= EMU_NARGS;
+        if (!okk) {
+            err(c, line, i < n ? t[i].col : t[0].col, "expected IARG#(n), BARG#(n), DARG#(n) or "
+                "RARG#(n) with n 1..%d", EMU_NARGS);
+            return -1;
+        }
+        in->elem = (int)r;
+        i += 4;
+        return trailing(c, line, t, n, i);
+    }
+    case EMU_OP_SPEED: {
+        /* speed -> SPEED [VJ=f] [V=f] [VR=f]: the speeds of later moves
+         * that give none (DX100 and later) */
+        if (!c->prof->expanded) {
+            unsup(c, line, t[0].col, "instruction", t[0].s, t[0].len);
+            return -1;
+        }
+        double v;
+        int any = 0;
+        while (i < n && tag_at(t, n, i)) {
+            if (emu_lex_is(&t[i], "VJ")) {
+                if (tag_value(c, line, t, i, 0.01, 100.0, 0, &v))
+                    return -1;
+                in->a[0].num = v;
+            } else if (emu_lex_is(&t[i], "V")) {
+                if (tag_value(c, line, t, i, 0.1, 1500.0, 0, &v))
+                    return -1;
+                in->a[1].num = v;
+            } else if (emu_lex_is(&t[i], "VR")) {
+                if (tag_value(c, line, t, i, 0.1, 180.0, 0, &v))
+                    return -1;
+                in->cond.lhs.num = v;
+            } else {
+                break;
+            }
+            any = 1;
+            i += 3;
+        }
+        if (!any) {
+            err(c, line, t[0].col, "SPEED needs VJ=, V= or VR=");
+            return -1;
+        }
+        return trailing(c, line, t, n, i);
+    }
     case EMU_OP_NOTMOD:
         if (!c->prof->expanded) {
             unsup(c, line, t[0].col, "instruction", t[0].s, t[0].len);   /* [NX100 strict] */
@@ -1427,8 +1508,21 @@ static int parse_insn(pctx_t *c, const emu_lex_line_t *ln, const char *s, int le
         /* dout -> DOUT OT#(n) ON|OFF */
         if (operand(c, line, t, n, &i, A_IO, &in->a[0]))
             return -1;
+        if (in->a[0].vtype == EMU_IO_OG) {
+            /* DOUT OG#(n) value: the 8 outputs of the group at once */
+            int vcol = i < n ? t[i].col : t[0].col;
+            if (operand(c, line, t, n, &i, A_NUM | A_VAR, &in->a[1]))
+                return -1;
+            if ((in->a[1].kind == EMU_ARG_NUM && (in->a[1].num < 0 || in->a[1].num > 255 ||
+                                                   in->a[1].num != (int)in->a[1].num)) ||
+                (in->a[1].kind == EMU_ARG_VAR && in->a[1].vtype > EMU_V_D)) {
+                err(c, line, vcol, "DOUT OG#(n) takes 0..255 or a B/I/D variable");
+                return -1;
+            }
+            return trailing(c, line, t, n, i);
+        }
         if (in->a[0].vtype != EMU_IO_OT) {
-            err(c, line, t[1].col, "DOUT drives OT#(n) only");
+            err(c, line, t[1].col, "DOUT drives OT#(n) or OG#(n) only");
             return -1;
         }
         if (operand(c, line, t, n, &i, A_ONOFF, &in->a[1]))
@@ -1451,17 +1545,31 @@ static int parse_insn(pctx_t *c, const emu_lex_line_t *ln, const char *s, int le
             unsup(c, line, t[i].col, "form", "WAIT T=", 7);
             return -1;
         }
-        if (operand(c, line, t, n, &i, A_IO, &in->cond.lhs))
+        if (operand(c, line, t, n, &i, c->prof->expanded ? A_IO | A_VAR : A_IO, &in->cond.lhs))
             return -1;
-        if (i >= n || t[i].kind != EMU_TOK_CMP || t[i].cmp != EMU_CMP_EQ) {
-            err(c, line, i < n ? t[i].col : t[n - 1].col + t[n - 1].len,
-                "WAIT needs =ON or =OFF");
-            return -1;
+        {
+            /* a single signal waits for ON/OFF; a group or a variable
+             * (DX100 and later, STEUERN: WAIT IG#(75)=LB000) for a number */
+            const emu_arg_t *l = &in->cond.lhs;
+            int bit = l->kind == EMU_ARG_IO && l->vtype != EMU_IO_IG && l->vtype != EMU_IO_OG;
+            if (l->kind == EMU_ARG_VAR && l->vtype > EMU_V_R) {
+                err(c, line, t[1].col, "WAIT compares a number variable");
+                return -1;
+            }
+            if (i >= n || t[i].kind != EMU_TOK_CMP || (bit && t[i].cmp != EMU_CMP_EQ)) {
+                err(c, line, i < n ? t[i].col : t[n - 1].col + t[n - 1].len,
+                    bit ? "WAIT needs =ON or =OFF" : "WAIT needs a comparison");
+                return -1;
+            }
+            in->cond.cmp = t[i].cmp;
+            i++;
+            if (operand(c, line, t, n, &i, bit ? A_ONOFF : A_NUM | A_VAR, &in->cond.rhs))
+                return -1;
+            if (!bit && in->cond.rhs.kind == EMU_ARG_VAR && in->cond.rhs.vtype > EMU_V_R) {
+                err(c, line, t[i - 1].col, "WAIT compares with a number");
+                return -1;
+            }
         }
-        i++;
-        if (operand(c, line, t, n, &i, A_ONOFF, &in->cond.rhs))
-            return -1;
-        in->cond.cmp = EMU_CMP_EQ;
         if (opt_time(c, line, t, n, &i, in))
             return -1;
         return trailing(c, line, t, n, i);
@@ -1481,10 +1589,39 @@ static int parse_insn(pctx_t *c, const emu_lex_line_t *ln, const char *s, int le
             in->text = pool_add(c->job, t[i + 1].s, t[i + 1].len);
             in->a[0].index = t[i + 1].col;          /* column for the label error */
             i += 2;
-        } else if (i < n && (emu_lex_is(&t[i], "JOB") || emu_lex_is(&t[i], "LABEL"))) {
+        } else if (i < n && (emu_lex_is(&t[i], "JOB") || emu_lex_is(&t[i], "LABEL")) &&
+                   !c->prof->expanded) {
             unsup(c, line, t[i].col, "form", emu_lex_is(&t[i], "JOB") ? "JUMP JOB:" :
                   "JUMP LABEL:", emu_lex_is(&t[i], "JOB") ? 9 : 11);
             return -1;
+        } else if (i + 2 < n && emu_lex_is(&t[i], "LABEL") && t[i + 1].s[0] == ':') {
+            /* JUMP LABEL: LB000 (HANDLING-TOOL-CALIBRATION): the label whose
+             * name is the variable's value (*1, *2, ...) */
+            in->op = EMU_OP_JUMPLBL;
+            i += 2;
+            int vcol = t[i].col;
+            if (operand(c, line, t, n, &i, A_VAR, &in->a[0]))
+                return -1;
+            if (in->a[0].vtype > EMU_V_D) {
+                err(c, line, vcol, "JUMP LABEL: takes a B, I or D variable");
+                return -1;
+            }
+        } else if (i + 2 < n && emu_lex_is(&t[i], "JOB") && t[i + 1].s[0] == ':' &&
+                   t[i + 2].kind == EMU_TOK_WORD) {
+            /* JUMP JOB:name (MASTER): the job goes on in name, no return */
+            char nm[64];
+            const emu_tok_t *k = &t[i + 2];
+            int l = k->len < (int)sizeof nm - 1 ? k->len : (int)sizeof nm - 1;
+            memcpy(nm, k->s, (size_t)l);
+            nm[l] = '\0';
+            if (!jbi_name_ok(c->prof, nm)) {
+                err(c, line, k->col, "job name '%s' is not valid for %s", nm, c->prof->name);
+                return -1;
+            }
+            in->op = EMU_OP_JUMPJOB;
+            in->text = pool_add(c->job, k->s, k->len);
+            in->a[0].index = k->col;
+            i += 3;
         } else {
             err(c, line, i < n ? t[i].col : t[0].col, "JUMP needs *label");
             return -1;
@@ -1515,8 +1652,43 @@ static int parse_insn(pctx_t *c, const emu_lex_line_t *ln, const char *s, int le
         }
         i += 3;
         if (i < n && t[i].kind == EMU_TOK_PUNCT && t[i].s[0] == '(') {
-            unsup(c, line, t[i].col, "form", "CALL arguments", 14);
-            return -1;
+            /* CALL JOB:NAME (1, 5, B003): DX200 and later; numbers only */
+            if (!c->prof->arginfo) {
+                err(c, line, t[i].col, "CALL arguments are DX200 and later, not %s",
+                    c->prof->name);
+                return -1;
+            }
+            i++;
+            xparse_t x = { c, line, t, n, i, 0, 0, 0 };
+            in->argx = c->job->nxn;
+            for (;;) {
+                emu_arg_t a;
+                int acol = i < n ? t[i].col : t[n - 1].col;
+                if (operand(c, line, t, n, &i, A_NUM | A_VAR, &a))
+                    return -1;
+                if (a.kind == EMU_ARG_VAR && a.vtype > EMU_V_R) {
+                    err(c, line, acol, "CALL arguments are numbers here (S and P arguments are "
+                        "not modelled)");
+                    return -1;
+                }
+                if (in->nargs >= EMU_NARGS) {
+                    err(c, line, acol, "more than %d CALL arguments", EMU_NARGS);
+                    return -1;
+                }
+                if (xemit(&x, EMU_X_ARG, 0, &a))
+                    return -1;
+                in->nargs++;
+                if (i < n && t[i].kind == EMU_TOK_PUNCT && t[i].s[0] == ',') {
+                    i++;
+                    continue;
+                }
+                if (i < n && t[i].kind == EMU_TOK_PUNCT && t[i].s[0] == ')') {
+                    i++;
+                    break;
+                }
+                err(c, line, i < n ? t[i].col : acol, "expected ',' or ')' in the CALL arguments");
+                return -1;
+            }
         }
         if (condition(c, line, t, n, &i, in))
             return -1;
@@ -1528,7 +1700,16 @@ static int parse_insn(pctx_t *c, const emu_lex_line_t *ln, const char *s, int le
             return -1;
         return trailing(c, line, t, n, i);
     case EMU_OP_MSG:
-        /* msg -> MSG "text" */
+        /* msg -> MSG "text" | MSG Sn (DX100 and later) */
+        if (i < n && t[i].kind == EMU_TOK_WORD && c->prof->expanded) {
+            if (operand(c, line, t, n, &i, A_VAR, &in->a[0]))
+                return -1;
+            if (in->a[0].vtype != EMU_V_S) {
+                err(c, line, t[1].col, "MSG shows a string or an S variable");
+                return -1;
+            }
+            return trailing(c, line, t, n, i);
+        }
         if (i >= n || t[i].kind != EMU_TOK_STR) {
             err(c, line, i < n ? t[i].col : t[0].col, "MSG needs \"text\"");
             return -1;
@@ -2397,6 +2578,36 @@ static int find_job_file(const char *dir, const char *name, char *out, size_t ca
         }
     }
     closedir(dp);
+    if (found == 0)
+        return 0;
+    /* the controller knows jobs by //NAME: a file named otherwise that
+     * holds the job (a backup's file names need not match) */
+    dp = opendir(dir && dir[0] ? dir : ".");
+    if (!dp)
+        return -1;
+    while (found != 0 && (e = readdir(dp)) != NULL) {
+        size_t nl = strlen(e->d_name);
+        if (nl < 5 || strcasecmp(e->d_name + nl - 4, ".JBI") != 0)
+            continue;
+        char p[600], head[160];
+        snprintf(p, sizeof p, "%s/%s", dir && dir[0] ? dir : ".", e->d_name);
+        FILE *f = fopen(p, "rb");
+        if (!f)
+            continue;
+        size_t got = fread(head, 1, sizeof head - 1, f);
+        fclose(f);
+        head[got] = '\0';
+        const char *nm = strstr(head, "//NAME ");
+        if (!nm)
+            continue;
+        nm += 7;
+        size_t ln = strlen(name);
+        if (strncmp(nm, name, ln) == 0 && (nm[ln] == '\r' || nm[ln] == '\n')) {
+            int k = snprintf(out, cap, "%s", p);
+            found = k > 0 && (size_t)k < cap ? 0 : -1;
+        }
+    }
+    closedir(dp);
     return found;
 }
 
@@ -2491,7 +2702,7 @@ int emu_job_load_buf(emu_prog_t **out, const char *file, const char *buf, size_t
         emu_job_t *j = p->jobs[ji];
         for (int k = 0; k < j->ninsn; k++) {
             emu_insn_t *in = &j->insn[k];
-            if (in->op != EMU_OP_CALL)
+            if (in->op != EMU_OP_CALL && in->op != EMU_OP_JUMPJOB)
                 continue;
             const char *name = j->pool + in->text;
             int t = job_index(p, name);
@@ -2501,8 +2712,16 @@ int emu_job_load_buf(emu_prog_t **out, const char *file, const char *buf, size_t
             }
             char path[512];
             if (!dir || find_job_file(dir, name, path, sizeof path) != 0) {
-                diag_error(d, j->file, in->line, in->a[0].index, "called job '%s' not found "
-                           "(no %s.JBI next to %s)", name, name, p->jobs[0]->file);
+                /* DX100 and later: an alarm when the line runs (the job
+                 * may never get there); NX100: refused, as before */
+                if (prof->expanded)
+                    diag_warn(d, j->file, in->line, in->a[0].index, "called job '%s' not found "
+                              "(no job of that //NAME next to %s); the %s raises alarm "
+                              "A_NO_JOB when it runs", name, p->jobs[0]->file,
+                              in->op == EMU_OP_CALL ? "CALL" : "JUMP");
+                else
+                    diag_error(d, j->file, in->line, in->a[0].index, "called job '%s' not found "
+                               "(no %s.JBI next to %s)", name, name, p->jobs[0]->file);
                 continue;
             }
             if (p->njobs >= EMU_MAX_JOBS) {

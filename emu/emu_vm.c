@@ -153,7 +153,9 @@ static int io_number(const emu_vm_t *vm, const emu_arg_t *a)
     int n = a->index;
     if (a->ixtype)
         n = (int)index_value(vm, a->ixtype - 1, a->ixloc, a->index);
-    return n >= 1 && n <= vm->prog->prof->io_max ? n : -1;
+    int max = a->vtype == EMU_IO_IG || a->vtype == EMU_IO_OG ? vm->prog->prof->io_max / 8
+              : vm->prog->prof->io_max;
+    return n >= 1 && n <= max ? n : -1;
 }
 
 /* Numeric value of an operand into *v; 0, or -1 (alarm raised). */
@@ -167,7 +169,20 @@ static int num_value(emu_vm_t *vm, emu_cell_t *cell, const emu_arg_t *a, double 
         int n = io_number(vm, a);
         if (n < 0)
             return raise_alarm(vm, cell, "A_INDEX", "signal number out of range (indirect)"), -1;
-        *v = a->vtype == EMU_IO_IN ? emu_cell_in(cell, n) : emu_cell_out_get(cell, n);
+        switch (a->vtype) {
+        case EMU_IO_IN: *v = emu_cell_in(cell, n); break;
+        case EMU_IO_OT: *v = emu_cell_out_get(cell, n); break;
+        case EMU_IO_IG:
+        case EMU_IO_OG: {
+            int g = 0;                  /* IG#(n): IN#(8n-7) is bit 0 */
+            for (int k = 0; k < 8; k++)
+                g |= (a->vtype == EMU_IO_IG ? emu_cell_in(cell, 8 * (n - 1) + 1 + k)
+                                            : emu_cell_out_get(cell, 8 * (n - 1) + 1 + k)) << k;
+            *v = g;
+            break;
+        }
+        default: *v = 0; break;         /* system signals are not modelled */
+        }
         return 0;
     }
     int ix = var_index(vm, a, a->vtype);
@@ -321,11 +336,21 @@ static int start_move(emu_vm_t *vm, emu_cell_t *cell, const emu_insn_t *in)
     emu_target_t t;
     int acc = in->acc > 0 ? in->acc : 100, dec = in->dec > 0 ? in->dec : 100;
     double v = in->speed_vr ? -in->speed : in->speed;   /* v < 0: VR= deg/s */
+    double vj = in->speed;
+    if (in->speed < 0) {
+        /* no speed tag: the last SPEED (DX100 and later) */
+        vj = vm->speed_vj;
+        v = vm->speed_v > 0 ? vm->speed_v : -vm->speed_vr;
+        if (in->op == EMU_OP_MOVJ ? !(vj > 0) : v == 0)
+            return raise_alarm(vm, cell, "A_SPEED", in->op == EMU_OP_MOVJ ?
+                               "MOVJ without VJ= and no SPEED VJ= before it" :
+                               "a path move without V= and no SPEED V= or VR= before it"), -1;
+    }
     if (target(vm, cell, &in->a[0], &t))
         return -1;
     int r;
     if (in->op == EMU_OP_MOVJ) {
-        r = emu_cell_movj(cell, &t, in->speed, acc, dec, in->line);
+        r = emu_cell_movj(cell, &t, vj, acc, dec, in->line);
     } else if (in->op == EMU_OP_MOVL || in->movc != 2) {
         r = emu_cell_movl(cell, &t, v, acc, dec, in->line);
     } else {
@@ -575,6 +600,8 @@ static int blocked(emu_vm_t *vm, emu_cell_t *cell, emu_act_t act, int arg)
 /* Activity argument of a WAIT: IN#(n) gives n, OT#(n) gives -n. */
 static int wait_arg(const emu_vm_t *vm, const emu_insn_t *in)
 {
+    if (in->cond.lhs.kind != EMU_ARG_IO || in->cond.lhs.vtype > EMU_IO_OT)
+        return 0;                   /* a variable or a group */
     int n = io_number(vm, &in->cond.lhs);
     return in->cond.lhs.vtype == EMU_IO_OT ? -n : n;
 }
@@ -607,9 +634,14 @@ static int check_block(emu_vm_t *vm, emu_cell_t *cell, const emu_insn_t *in)
             if (vm->opt.wait_mode == EMU_WAIT_TIMEOUT_CONTINUE)
                 return 0;
             char msg[96];
-            snprintf(msg, sizeof msg, "WAIT %s#(%d)=%s timed out after %.2f s",
-                     in->cond.lhs.vtype == EMU_IO_IN ? "IN" : "OT", io_number(vm, &in->cond.lhs),
-                     in->cond.rhs.num != 0 ? "ON" : "OFF", in->t);
+            if (in->cond.lhs.kind == EMU_ARG_IO && in->cond.lhs.vtype <= EMU_IO_OT)
+                snprintf(msg, sizeof msg, "WAIT %s#(%d)=%s timed out after %.2f s",
+                         in->cond.lhs.vtype == EMU_IO_IN ? "IN" : "OT",
+                         io_number(vm, &in->cond.lhs), in->cond.rhs.num != 0 ? "ON" : "OFF",
+                         in->t);
+            else
+                snprintf(msg, sizeof msg, "WAIT on line %d timed out after %.2f s", in->line,
+                         in->t);
             raise_alarm(vm, cell, "A_WAIT_TIMEOUT", msg);
             return -1;
         }
@@ -675,7 +707,24 @@ int emu_vm_step(emu_vm_t *vm, emu_cell_t *cell)
             vm->pc++;
             break;
         case EMU_OP_MSG:
-            emu_cell_msg(cell, j->pool + in->text, in->line);
+            if (in->a[0].kind == EMU_ARG_VAR) {
+                emu_str_t *sv = svar(vm, &in->a[0]);
+                if (!sv)
+                    return raise_alarm(vm, cell, "A_INDEX", "S variable index out of range "
+                                       "(indirect)");
+                emu_cell_msg(cell, sv->s, in->line);
+            } else {
+                emu_cell_msg(cell, j->pool + in->text, in->line);
+            }
+            vm->pc++;
+            break;
+        case EMU_OP_SPEED:
+            if (in->a[0].num > 0)
+                vm->speed_vj = in->a[0].num;
+            if (in->a[1].num > 0)
+                vm->speed_v = in->a[1].num;
+            if (in->cond.lhs.num > 0)
+                vm->speed_vr = in->cond.lhs.num;
             vm->pc++;
             break;
         /* END of a called job returns like RET; of the main job it ends */
@@ -707,8 +756,19 @@ int emu_vm_step(emu_vm_t *vm, emu_cell_t *cell)
                 vm->pc++;
                 break;
             }
+            if (in->target < 0)
+                return raise_alarm(vm, cell, "A_NO_JOB", "CALL of a job that is not in the job "
+                                   "folder");
             if (vm->depth >= EMU_CALL_DEPTH)
                 return raise_alarm(vm, cell, "A_CALL_DEPTH", "CALL nesting deeper than 8 jobs");
+            {
+                double av[EMU_NARGS];
+                for (int k = 0; k < in->nargs; k++)
+                    if (num_value(vm, cell, &j->xn[in->argx + k].a, &av[k]))
+                        return EMU_VM_ALARM;
+                memcpy(vm->args[vm->depth + 1], av, sizeof av[0] * (size_t)in->nargs);
+                vm->nargs[vm->depth + 1] = in->nargs;
+            }
             vm->stack[vm->depth].job = vm->job;
             vm->stack[vm->depth].pc = vm->pc + 1;
             vm->depth++;
@@ -727,6 +787,51 @@ int emu_vm_step(emu_vm_t *vm, emu_cell_t *cell)
             }
             vm->pc = c ? in->target : vm->pc + 1;
             break;
+        case EMU_OP_JUMPJOB:
+            c = insn_cond(vm, cell, in);
+            if (c < 0)
+                return EMU_VM_ALARM;
+            if (!c) {
+                vm->pc++;
+                break;
+            }
+            if (in->target < 0)
+                return raise_alarm(vm, cell, "A_NO_JOB", "JUMP to a job that is not in the job "
+                                   "folder");
+            jpc = vm->pc;
+            jjob = vm->job;
+            vm->job = in->target;               /* no return: the frame is replaced */
+            vm->pc = 0;
+            memset(locals(vm), 0, sizeof *locals(vm));
+            emu_cell_job(cell, vm->depth > 0 || vm->job != 0 ? cur_job(vm)->file : NULL);
+            break;
+        case EMU_OP_JUMPLBL: {
+            c = insn_cond(vm, cell, in);
+            if (c < 0)
+                return EMU_VM_ALARM;
+            if (!c) {
+                vm->pc++;
+                break;
+            }
+            double v;
+            if (num_value(vm, cell, &in->a[0], &v))
+                return EMU_VM_ALARM;
+            char want[16];
+            snprintf(want, sizeof want, "%d", (int)v);
+            int to = -1;
+            for (int k = 0; k < j->ninsn && to < 0; k++)
+                if (j->insn[k].op == EMU_OP_LABEL && strcmp(j->pool + j->insn[k].text, want) == 0)
+                    to = k;
+            if (to < 0) {
+                char msg[64];
+                snprintf(msg, sizeof msg, "JUMP LABEL: no label *%s in the job", want);
+                return raise_alarm(vm, cell, "A_INDEX", msg);
+            }
+            jpc = vm->pc;
+            jjob = vm->job;
+            vm->pc = to;
+            break;
+        }
         case EMU_OP_PAUSE:
             c = insn_cond(vm, cell, in);
             if (c < 0)
@@ -741,6 +846,19 @@ int emu_vm_step(emu_vm_t *vm, emu_cell_t *cell)
             int n = io_number(vm, &in->a[0]);
             if (n < 0)
                 return raise_alarm(vm, cell, "A_INDEX", "signal number out of range (indirect)");
+            if (in->a[0].vtype == EMU_IO_OG) {
+                double g;
+                if (num_value(vm, cell, &in->a[1], &g))
+                    return EMU_VM_ALARM;
+                if (g < 0 || g > 255 || g != (int)g)
+                    return raise_alarm(vm, cell, "A_RANGE", "DOUT OG#(n) value outside 0..255");
+                for (int k = 0; k < 8; k++) {
+                    cancel_pulse(vm, 8 * (n - 1) + 1 + k);
+                    emu_cell_out(cell, 8 * (n - 1) + 1 + k, ((int)g >> k) & 1, in->line);
+                }
+                vm->pc++;
+                break;
+            }
             cancel_pulse(vm, n);
             emu_cell_out(cell, n, in->a[1].num != 0, in->line);
             vm->pc++;
@@ -887,6 +1005,17 @@ int emu_vm_step(emu_vm_t *vm, emu_cell_t *cell)
         case EMU_OP_SETE:
         case EMU_OP_GETE:
             if (element(vm, cell, in))
+                return EMU_VM_ALARM;
+            vm->pc++;
+            break;
+        case EMU_OP_GETARG:
+            if (in->elem > vm->nargs[vm->depth]) {
+                char msg[96];
+                snprintf(msg, sizeof msg, "GETARG of argument %d: the job was started with %d",
+                         in->elem, vm->nargs[vm->depth]);
+                return raise_alarm(vm, cell, "A_INDEX", msg);
+            }
+            if (num_store(vm, cell, &in->a[0], vm->args[vm->depth][in->elem - 1]))
                 return EMU_VM_ALARM;
             vm->pc++;
             break;

@@ -370,9 +370,9 @@ static const corpus_case_t corpus[] = {
     { "ros-industrial__motoman__ROS_S1.JBI", "DX100", 1, 0, NULL, 0, NULL },
     { "rpiRobotics__dx200_motion_progam_exec__BACK34IN.JBI", "DX200", 0, 7,
       "///POSTYPE USER is not modelled by nx100emu (PULSE, ROBOT or BASE only)", 0, NULL },
-    /* IFTHEN loads; JUMP JOB: and the called jobs (not in the corpus) do not */
-    { "andyprv__yaskawa-inform__MASTER.JBI", "DX100", 0, 33, "unsupported form 'JUMP JOB:'",
-      0, NULL },
+    /* IFTHEN and JUMP JOB: load; the called jobs are not in the corpus:
+     * warnings at load, alarm A_NO_JOB when a CALL or the JUMP runs */
+    { "andyprv__yaskawa-inform__MASTER.JBI", "DX100", 1, 0, NULL, 0, NULL },
     { "RoboDK__Industrial-Robots-VSCode__PROGRAM.JBI", "DX200", 0, 2,
       "job name 'Program' may contain only A-Z 0-9 _ -", 38, "unsupported instruction 'SETTOOL'" },
     /* SETREG loads and runs */
@@ -380,10 +380,11 @@ static const corpus_case_t corpus[] = {
     { "andyprv__yaskawa-inform__HANDLING-TOOL-CALIBRATION.JBI", "DX100", 0, 13,
       "///POSTYPE TOOL is not modelled by nx100emu (PULSE, ROBOT or BASE only)", 72,
       "unsupported instruction 'GETS'" },
-    { "andyprv__yaskawa-inform__HOME-POSITION-ROBOT.JBI", "DX100", 0, 15,
-      "unsupported signal 'SOUT#'", 0, NULL },
-    { "andyprv__yaskawa-inform__STEUERN.JBI", "DX100", 0, 13, "unsupported signal 'OG#'", 18,
-      "unsupported instruction 'GETARG'" },
+    /* SOUT# loads (system signals read OFF: a warning) */
+    { "andyprv__yaskawa-inform__HOME-POSITION-ROBOT.JBI", "DX100", 1, 0, NULL, 0, NULL },
+    /* OG#/IG#, GETARG, IFTHENEXP nested, SETUALM: loads (GETARG alarms
+     * when the macro job runs without a caller) */
+    { "andyprv__yaskawa-inform__STEUERN.JBI", "DX100", 1, 0, NULL, 0, NULL },
     { "rpiRobotics__dx200_motion_progam_exec__PSTART-SAMPLE.JBI", "DX200", 0, 9,
       "unsupported instruction 'PSTART'", 9, "unsupported instruction 'PSTART'" },
     /* EC operands and +MOVJ load (not modelled: warnings) */

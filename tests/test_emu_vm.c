@@ -767,6 +767,80 @@ static int test_block_errors(void)
     return 0;
 }
 
+/* A called job found by its //NAME (file grip_sub_v2.jbi holds GRIPSUB),
+ * CALL arguments read with GETARG, OG#/IG# groups of 8, WAIT on a group,
+ * locals per activation, JUMP JOB: without return
+ * (tests/fixtures/jbi/dx, DX200). */
+static int test_call_args_groups(void)
+{
+    diag_t d;
+    diag_init(&d);
+    emu_prog_t *p;
+    CHECK(emu_job_load(&p, "tests/fixtures/jbi/dx/MACMAIN.JBI", jbi_profile("DX200"), &d) == 0);
+    CHECK(p->njobs == 3 && strstr(p->jobs[1]->file, "grip_sub_v2.jbi") != NULL);
+    emu_cell_t c;
+    emu_vm_t vm;
+    cell_reset(&c);
+    c.in[1] = 1;
+    c.in[2] = 1;                                 /* IG#(1) = 3 */
+    emu_vm_init(&vm, p, NULL);
+    CHECK(run(&vm, &c, 2.0) == EMU_VM_END);
+    CHECK(vm.b[0] == 3);                         /* GETARG IARG#(1) */
+    CHECK(vm.b[2] == 9);                         /* the caller's LB000 survived the CALL */
+    CHECK(vm.b[3] == 0 && vm.b[4] == 1);         /* JUMP JOB: does not return */
+    /* DOUT OG#(2) 250: OT#(9) is bit 0 of the group */
+    static const int bits[8] = { 0, 1, 0, 1, 1, 1, 1, 1 };
+    for (int k = 0; k < 8; k++)
+        CHECK(c.out[9 + k] == bits[k]);
+    CHECK(c.out[8] == 0 && c.out[17] == 0);
+    CHECK(c.t < 0.01);                           /* the WAIT on IG#(1) held at once */
+    emu_job_free(p);
+    /* under DX100 the CALL arguments are refused by name */
+    diag_init(&d);
+    CHECK(emu_job_load(&p, "tests/fixtures/jbi/dx/MACMAIN.JBI", jbi_profile("DX100"), &d) == -1);
+    CHECK(strstr(d.msg[0], "MACMAIN.JBI:13:18: error: CALL arguments are DX200 and later, not "
+                           "DX100") != NULL);
+    return 0;
+}
+
+/* A missing job: a warning at load (DX100 and later), alarm A_NO_JOB when
+ * the CALL runs; JUMP LABEL: to the label named by a variable; SPEED for
+ * moves without a speed tag; MSG of an S variable; WAIT on a variable. */
+static int test_jumps_speed(void)
+{
+    diag_t d;
+    emu_prog_t *p = load_prof("NOP\nSET B000 2\nJUMP LABEL: B000\n*1\nSET B001 1\n*2\n"
+                              "SET S000 \"HELLO\"\nMSG S000\nSPEED VJ=12.50 V=80.0\n"
+                              "MOVJ C00001\nMOVL P0010\nWAIT B000=2\n"
+                              "CALL JOB:NOSUCH IF B000=3\nCALL JOB:NOSUCH\nEND\n", "DX100", &d);
+    CHECK(p != NULL && d.nerr == 0);
+    CHECK(d.n == 2 && strstr(d.msg[0], "vm.jbi:34:10: warning: called job 'NOSUCH' not found") !=
+          NULL && strstr(d.msg[1], "vm.jbi:35:10: warning:") != NULL);
+    emu_cell_t c;
+    emu_vm_t vm;
+    cell_reset(&c);
+    emu_vm_init(&vm, p, NULL);
+    CHECK(run(&vm, &c, 2.0) == EMU_VM_ALARM);
+    CHECK(strcmp(c.alarm_code, "A_NO_JOB") == 0 && c.alarm_line == HDR + 14);
+    CHECK(vm.b[1] == 0);                         /* *1 skipped */
+    CHECK(c.nmsgs == 1 && strcmp(c.msgs[0], "HELLO") == 0);
+    CHECK(c.nmv == 2 && c.mv[0].kind == 'J' && c.mv[1].kind == 'L');
+    CHECK_NEAR(c.mv[0].v, 12.5, 1e-9);
+    CHECK_NEAR(c.mv[1].v, 80.0, 1e-9);
+    emu_job_free(p);
+    /* a move without a speed and no SPEED before it: alarm A_SPEED */
+    p = load_prof("NOP\nMOVJ C00001\nEND\n", "DX100", NULL);
+    CHECK(p != NULL);
+    cell_reset(&c);
+    emu_vm_init(&vm, p, NULL);
+    CHECK(run(&vm, &c, 1.0) == EMU_VM_ALARM && strcmp(c.alarm_code, "A_SPEED") == 0);
+    emu_job_free(p);
+    /* NX100 keeps the speed tag and the call target mandatory */
+    p = load_prof("NOP\nMOVJ C00001\nCALL JOB:NOSUCH\nEND\n", "NX100", &d);
+    CHECK(p == NULL && d.nerr == 2);
+    return 0;
+}
+
 int main(void)
 {
     RUN(test_jump_loop);
@@ -786,5 +860,7 @@ int main(void)
     RUN(test_locals_elements);
     RUN(test_user_alarm);
     RUN(test_block_errors);
+    RUN(test_call_args_groups);
+    RUN(test_jumps_speed);
     return TEST_END();
 }
