@@ -5,7 +5,7 @@
 #include "cell_src.h"  /* cell_has_press, cell_has_part */
 #include "emu_alarm.h" /* emu_alarm_def */
 
-#include <math.h>     /* INFINITY, fabs */
+#include <math.h>     /* INFINITY, fabs, isnan */
 #include <stdarg.h>   /* va_list */
 #include <stdio.h>    /* vsnprintf */
 #include <stdlib.h>   /* calloc, free */
@@ -335,13 +335,31 @@ void emu_cell_finish(emu_cell_t *c)
 
 /* ==== motion commands ==== */
 
+/* Joints (deg) of a pulse position from the cell's pulse data
+ * (robot.pulse_per_deg, robot.pulse_zero), or -1 after an alarm. */
+static int pulse_joints(emu_cell_t *c, const emu_target_t *t, int line, double q[6])
+{
+    if (isnan(c->cell->pulse_per_deg[0])) {
+        emu_cell_alarm(c, line, "A_PULSE_POS", "pulse positions need the robot's pulses per "
+                       "degree: give robot.pulse_per_deg (and robot.pulse_zero) in the cell");
+        return -1;                              /* [no pulse data] */
+    }
+    for (int j = 0; j < 6; j++) {
+        double z = isnan(c->cell->pulse_zero[j]) ? 0.0 : c->cell->pulse_zero[j];
+        q[j] = (t->v[j] - z) / c->cell->pulse_per_deg[j];
+    }
+    return 0;
+}
+
 /* TCP pose in the ROBOT frame of a target, or -1 after an alarm. */
 static int target_xf(emu_cell_t *c, const emu_target_t *t, int line, xform_t *x)
 {
     if (!t->rectan || t->type == EMU_POS_PULSE) {
-        emu_cell_alarm(c, line, "A_PULSE_POS",
-                       "pulse positions need the robot's pulses per degree (not supported)");
-        return -1;                              /* [joint-space position] */
+        double q[6];
+        if (pulse_joints(c, t, line, q) != 0)
+            return -1;                          /* [joint-space position] */
+        robot_fk_tcp(c->mo.m, q, &c->mo.tool, x);
+        return 0;
     }
     if (t->type != EMU_POS_ROBOT && t->type != EMU_POS_BASE) {
         emu_cell_alarm(c, line, "A_POSTYPE", "%s frame positions are not supported "
@@ -380,6 +398,15 @@ int emu_cell_movj(emu_cell_t *c, const emu_target_t *t, double vj, int acc, int 
     xform_t x;
     emu_mo_err_t e;
     move_started(c, line);
+    if (!t->rectan || t->type == EMU_POS_PULSE) {
+        /* a pulse position is the joints themselves: no IK, no RCONF */
+        double q[6];
+        if (pulse_joints(c, t, line, q) != 0)
+            return -1;
+        if (emu_motion_movj_q(&c->mo, q, vj, acc, dec, &e) != 0)
+            return move_fail(c, line, &e);
+        return 0;
+    }
     if (target_xf(c, t, line, &x) != 0)
         return -1;
     if (emu_motion_movj(&c->mo, &x, &t->conf, vj, acc, dec, &e) != 0)

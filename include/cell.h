@@ -69,6 +69,9 @@ typedef struct {
     double tool[6];            /* TCP in the flange frame */
     int tool_no;
     double home[6];            /* joints, deg */
+    double pulse_per_deg[6];   /* encoder pulses per degree of each axis, sign = sense
+                                  (NAN: not given; pulse positions then cannot run) */
+    double pulse_zero[6];      /* pulses at joint 0 (NAN: not given, 0) */
     double link_radius[8];     /* capsule radii for collisions, mm */
 
     /* press brake */

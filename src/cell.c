@@ -40,6 +40,8 @@ static const ckey_t keys[] = {
     KF("robot.tool", K_VEC, 6, tool),
     KF("robot.tool_no", K_INT, 0, tool_no),
     KF("robot.home", K_VEC, 6, home),
+    KF("robot.pulse_per_deg", K_VEC, 6, pulse_per_deg),
+    KF("robot.pulse_zero", K_VEC, 6, pulse_zero),
     KO("robot.limits"),
     KF("robot.limits.lo", K_VEC, 6, model.lim_lo),
     KF("robot.limits.hi", K_VEC, 6, model.lim_hi),
@@ -196,6 +198,8 @@ void cell_defaults(cell_t *c)
         c->tool[i] = NAN;
     c->tool_no = 1;
     memcpy(c->home, home, sizeof home);
+    for (int i = 0; i < 6; i++)
+        c->pulse_per_deg[i] = c->pulse_zero[i] = NAN;   /* no public HP6 figures */
     memcpy(c->link_radius, radius, sizeof radius);
 
     pose_name(&c->press_frame, "press_brake");
@@ -765,6 +769,14 @@ static void check_robot(val_t *v, const cell_t *c)
             verr(v, "robot.home", "joint %d (%s) = %s is outside the limits [%s, %s]", j + 1,
                  jname[j], hv, hl, hh);
         }
+    /* pulse data: all six per-degree factors non-zero, or none given */
+    if (!isnan(c->pulse_per_deg[0]))
+        for (int j = 0; j < 6; j++)
+            if (!(fabs(c->pulse_per_deg[j]) > 1e-9))
+                verr(v, "robot.pulse_per_deg", "axis %d (%s): pulses per degree must be non-zero "
+                     "(got %g)", j + 1, jname[j], c->pulse_per_deg[j]);
+    if (!isnan(c->pulse_zero[0]) && isnan(c->pulse_per_deg[0]))
+        verr(v, "robot.pulse_zero", "needs robot.pulse_per_deg (the pulses per degree)");
     for (int j = 0; j < 8; j++)
         if (!(c->link_radius[j] >= 0.0))
             verr(v, "robot.link_radius", "radius %d must be >= 0 (got %g)", j + 1,
