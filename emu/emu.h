@@ -53,6 +53,8 @@ int  emu_cell_movl(emu_cell_t *c, const emu_target_t *t, double v, int acc, int 
 int  emu_cell_movc(emu_cell_t *c, const emu_target_t *mid, const emu_target_t *end,
                    double v, int line);
 int  emu_cell_busy(const emu_cell_t *c);                /* a move is still running */
+/* The TCP now, [x,y,z,rx,ry,rz] in the ROBOT frame (IMOV starts from it). */
+void emu_cell_pose(const emu_cell_t *c, double pose[6]);
 void emu_cell_activity(emu_cell_t *c, emu_act_t a, int arg, int line);
 void emu_cell_comment(emu_cell_t *c, const char *text, int line);   /* step banners */
 void emu_cell_msg(emu_cell_t *c, const char *text, int line);       /* MSG */

@@ -441,6 +441,12 @@ int emu_cell_movc(emu_cell_t *c, const emu_target_t *mid, const emu_target_t *en
     return 0;
 }
 
+/* The TCP now in the ROBOT frame, as a pose. */
+void emu_cell_pose(const emu_cell_t *c, double pose[6])
+{
+    vm_pose_from_xf(&c->mo.tcp, pose);
+}
+
 /* 1 while a move runs. */
 int emu_cell_busy(const emu_cell_t *c)
 {

@@ -72,6 +72,7 @@ typedef enum {
     EMU_OP_JUMPJOB,         /* JUMP JOB:name: go on in another job, no return */
     EMU_OP_JUMPLBL,         /* JUMP LABEL: var: to the label named by a number */
     EMU_OP_GETARG,          /* GETARG dst IARG#(n): argument n of the CALL */
+    EMU_OP_IMOV,            /* IMOV Pn V=f [BF|RF|TF]: a line by the offset Pn */
     EMU_OP_COUNT
 } emu_op_t;
 

@@ -976,7 +976,14 @@ static const opname_t opnames[] = {
     { "NEXT", EMU_OP_NEXT }, { "SETE", EMU_OP_SETE }, { "GETE", EMU_OP_GETE },
     { "SETREG", EMU_OP_SETREG }, { "GETREG", EMU_OP_GETREG }, { "SETUALM", EMU_OP_SETUALM },
     { "TSYNC", EMU_OP_NOTMOD }, { "SKILLSND", EMU_OP_NOTMOD }, { "SPEED", EMU_OP_SPEED },
-    { "GETARG", EMU_OP_GETARG },
+    { "GETARG", EMU_OP_GETARG }, { "IMOV", EMU_OP_IMOV },
+    { "SMOVJ", EMU_OP_MOVJ }, { "SMOVL", EMU_OP_MOVL }, { "SMOVC", EMU_OP_MOVC },
+    /* application instructions: loaded, not modelled (arc welding, weaving,
+     * arc tracking, cutting, tool on/off) */
+    { "ARCON", EMU_OP_NOTMOD }, { "ARCOF", EMU_OP_NOTMOD }, { "ARCSET", EMU_OP_NOTMOD },
+    { "WVON", EMU_OP_NOTMOD }, { "WVOF", EMU_OP_NOTMOD }, { "COMARCON", EMU_OP_NOTMOD },
+    { "COMARCOF", EMU_OP_NOTMOD }, { "FORMCUT", EMU_OP_NOTMOD }, { "TOOLON", EMU_OP_NOTMOD },
+    { "TOOLOF", EMU_OP_NOTMOD }, { "MRESET", EMU_OP_NOTMOD },
 };
 
 const char *emu_job_op_name(int op)
@@ -1027,6 +1034,16 @@ static int trailing(pctx_t *c, int line, const emu_tok_t *t, int n, int i)
 static int parse_move(pctx_t *c, int line, const emu_tok_t *t, int n, emu_insn_t *in)
 {
     int i = 1;
+    if (t[0].s[0] == 'S') {
+        /* SMOVL: the robot's move synchronised with a station's (twin
+         * synchronous control) */
+        if (!c->prof->expanded) {
+            unsup(c, line, t[0].col, "instruction", t[0].s, t[0].len);
+            return -1;
+        }
+        notmod(c, line, t[0].col, "SMOV", "%.*s (synchronisation with a station); it runs as "
+               "%.*s", t[0].len, t[0].s, t[0].len - 1, t[0].s + 1);
+    }
     if (operand(c, line, t, n, &i, A_POS, &in->a[0]))
         return -1;
     int have_speed = 0;
@@ -1422,6 +1439,64 @@ static int parse_insn(pctx_t *c, const emu_lex_line_t *ln, const char *s, int le
         if (i < n && operand(c, line, t, n, &i, A_NUM | A_VAR, &in->cond.lhs))
             return -1;
         return trailing(c, line, t, n, i);
+    case EMU_OP_IMOV: {
+        /* imov -> IMOV Pn (V=f|VR=f) [PL=n] [ACC=n] [DEC=n] [BF|RF|TF] [SRCH ...]:
+         * a straight line by the offset held in Pn, in the base/robot frame
+         * or the tool frame (HANDLING-TOOL-CALIBRATION, TEST1) */
+        if (!c->prof->expanded) {
+            unsup(c, line, t[0].col, "instruction", t[0].s, t[0].len);
+            return -1;
+        }
+        if (operand(c, line, t, n, &i, A_VAR, &in->a[0]))
+            return -1;
+        if (in->a[0].vtype != EMU_V_P) {
+            err(c, line, t[1].col, "IMOV needs a P variable (the offset)");
+            return -1;
+        }
+        int have = 0;
+        while (i < n) {
+            double v;
+            if (tag_at(t, n, i) && (emu_lex_is(&t[i], "V") || emu_lex_is(&t[i], "VR"))) {
+                int vr = emu_lex_is(&t[i], "VR");
+                if (tag_value(c, line, t, i, 0.1, vr ? 180.0 : 1500.0, 0, &in->speed))
+                    return -1;
+                in->speed_vr = vr;
+                have = 1;
+                i += 3;
+            } else if (tag_at(t, n, i) && (emu_lex_is(&t[i], "PL") || emu_lex_is(&t[i], "ACC") ||
+                                           emu_lex_is(&t[i], "DEC"))) {
+                int pl = emu_lex_is(&t[i], "PL");
+                if (tag_value(c, line, t, i, pl ? 0 : 20, pl ? 8 : 100, 1, &v))
+                    return -1;
+                if (pl)
+                    in->pl = (int)v;
+                else if (emu_lex_is(&t[i], "ACC"))
+                    in->acc = (int)v;
+                else
+                    in->dec = (int)v;
+                i += 3;
+            } else if (emu_lex_is(&t[i], "BF") || emu_lex_is(&t[i], "RF")) {
+                in->elem = 0;
+                i++;
+            } else if (emu_lex_is(&t[i], "TF")) {
+                in->elem = 1;
+                i++;
+            } else if (emu_lex_is(&t[i], "UF#")) {
+                err(c, line, t[i].col, "IMOV in a user frame: user frames are not modelled");
+                return -1;
+            } else if (emu_lex_is(&t[i], "SRCH")) {
+                notmod(c, line, t[i].col, "SRCH", "SRCH (a search that stops the move on an "
+                       "input); the move runs to its end");
+                i = n;
+            } else {
+                return trailing(c, line, t, n, i);
+            }
+        }
+        if (!have) {
+            in->speed = -1.0;                       /* [the last SPEED applies] */
+        }
+        return 0;
+    }
     case EMU_OP_GETARG: {
         /* getarg -> GETARG dst (IARG|BARG|DARG|RARG)#(n): argument n of the
          * CALL that started this job (STEUERN, a DX100 macro job) */
@@ -1491,9 +1566,15 @@ static int parse_insn(pctx_t *c, const emu_lex_line_t *ln, const char *s, int le
         if (emu_lex_is(&t[0], "TSYNC"))
             notmod(c, line, t[0].col, "TSYNC", "TSYNC (synchronisation of independent tasks); "
                    "it runs as a no-op");
-        else
+        else if (emu_lex_is(&t[0], "SKILLSND"))
             notmod(c, line, t[0].col, "SKILLSND", "SKILLSND (a message to a MotoPlus "
                    "application); it runs as a no-op");
+        else {
+            char key[16];
+            snprintf(key, sizeof key, "%.*s", t[0].len > 12 ? 12 : t[0].len, t[0].s);
+            notmod(c, line, t[0].col, key, "%s (an application instruction: welding, weaving, "
+                   "tracking, cutting or a tool); it runs as a no-op, in no time", key);
+        }
         return 0;
     /* no operands */
     case EMU_OP_NOP:
@@ -1578,6 +1659,17 @@ static int parse_insn(pctx_t *c, const emu_lex_line_t *ln, const char *s, int le
         if (!(i < n && tag_at(t, n, i) && emu_lex_is(&t[i], "T"))) {
             err(c, line, t[0].col, "TIMER needs T=");
             return -1;
+        }
+        if (c->prof->expanded && alpha_len(t[i + 2].s, t[i + 2].len) > 0) {
+            /* TIMER T=LI005 (tshikina TEST1): the time in a variable, s */
+            int j = i + 2;
+            if (operand(c, line, t, n, &j, A_VAR, &in->a[1]))
+                return -1;
+            if (in->a[1].vtype > EMU_V_R) {
+                err(c, line, t[i + 2].col, "TIMER T= takes a number variable");
+                return -1;
+            }
+            return trailing(c, line, t, n, j);
         }
         if (opt_time(c, line, t, n, &i, in))
             return -1;
@@ -2046,7 +2138,8 @@ static void inst_head(pctx_t *c, const emu_lex_line_t *ln)
             err(c, line, 9 + c->prof->comment_max, "///COMM has %d characters (%s allows %d)",
                 alen, c->prof->name, c->prof->comment_max);
     } else if (head_is(s, len, "///ATTR")) {
-        static const char attrs[][3] = { "JD", "DD", "SC", "RO", "WO", "RW", "RJ", "CJ", "MC" };
+        static const char attrs[][3] = { "JD", "DD", "SC", "RO", "WO", "RW", "RJ", "CJ", "MC",
+                                         "SY" };
         arg = head_arg(s, len, "///ATTR", &alen);
         int i = 0;
         c->have_attr = 1;
@@ -2449,7 +2542,10 @@ static void parse_job(pctx_t *c, const char *buf, size_t len)
             c->have_pos = 1;
             c->phase = PH_POS;
         } else if (head_is(s, n, "//ARGINFO")) {
-            unsup(c, ln.line, 1, "section", "//ARGINFO", 9);
+            /* the argument types and names of the job (DX200 and later):
+             * documentation for the pendant, nothing to check against */
+            if (!c->prof->arginfo)
+                err(c, ln.line, 1, "//ARGINFO is DX200 and later, not %s", c->prof->name);
             c->phase = PH_ARGINFO;
         } else if (head_is(s, n, "//INST")) {
             if (c->phase != PH_POS && c->phase != PH_ARGINFO)

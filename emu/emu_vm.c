@@ -6,6 +6,7 @@
  * the VM reads it through emu_cell_time() and never reads the wall clock.
  */
 #include "emu_job.h"
+#include "vmath.h"    /* vm_xf_from_pose, vm_xf_mul, vm_pose_from_xf */
 
 #include <math.h>     /* floor */
 #include <stdio.h>    /* snprintf */
@@ -361,6 +362,50 @@ static int start_move(emu_vm_t *vm, emu_cell_t *cell, const emu_insn_t *in)
             return -1;
         r = emu_cell_movc(cell, &t, &e, v, in->line);
     }
+    if (r != 0 || emu_cell_alarmed(cell)) {
+        vm->state = ST_ALARM;
+        return -1;
+    }
+    return 0;
+}
+
+/* IMOV: a MOVL to the current TCP moved by the P offset, in the robot
+ * frame (position added, rotation applied before the current one) or in
+ * the tool frame (the offset composed after the current pose). */
+static int start_imov(emu_vm_t *vm, emu_cell_t *cell, const emu_insn_t *in)
+{
+    emu_pos_t *p = pvar(vm, cell, &in->a[0]);
+    if (!p)
+        return -1;
+    if (!p->defined)
+        return raise_alarm(vm, cell, "A_UNDEF_POS", "IMOV by a P variable with no value"), -1;
+    if (!p->t.rectan)
+        return raise_alarm(vm, cell, "A_POS_TYPE", "IMOV needs a Cartesian offset"), -1;
+    double cur[6];
+    emu_cell_pose(cell, cur);
+    xform_t xc = vm_xf_from_pose(cur), xo = vm_xf_from_pose(p->t.v), xt;
+    if (in->elem == 1) {
+        xt = vm_xf_mul(&xc, &xo);
+    } else {
+        xt.r = vm_mat3_mul(&xo.r, &xc.r);
+        xt.p = vm_add(xc.p, xo.p);
+    }
+    emu_target_t t;
+    memset(&t, 0, sizeof t);
+    t.type = EMU_POS_ROBOT;
+    t.rectan = 1;
+    t.tool = p->t.tool;
+    t.conf = p->t.conf;
+    vm_pose_from_xf(&xt, t.v);
+    double v = in->speed_vr ? -in->speed : in->speed;
+    if (in->speed < 0) {
+        v = vm->speed_v > 0 ? vm->speed_v : -vm->speed_vr;
+        if (v == 0)
+            return raise_alarm(vm, cell, "A_SPEED", "IMOV without V= and no SPEED V= or VR= "
+                               "before it"), -1;
+    }
+    int r = emu_cell_movl(cell, &t, v, in->acc > 0 ? in->acc : 100, in->dec > 0 ? in->dec : 100,
+                          in->line);
     if (r != 0 || emu_cell_alarmed(cell)) {
         vm->state = ST_ALARM;
         return -1;
@@ -880,6 +925,17 @@ int emu_vm_step(emu_vm_t *vm, emu_cell_t *cell)
             break;
         }
         case EMU_OP_TIMER:
+            if (in->a[1].kind == EMU_ARG_VAR) {
+                double tv;
+                if (num_value(vm, cell, &in->a[1], &tv))
+                    return EMU_VM_ALARM;
+                if (!(tv >= 0.0 && tv <= vm->prog->prof->timer_max))
+                    return raise_alarm(vm, cell, "A_RANGE", "TIMER T= from a variable outside "
+                                       "0..655.35 s");
+                vm->until = now + tv;
+                vm->state = ST_TIMER;
+                return blocked(vm, cell, EMU_ACT_TIMER, 0);
+            }
             vm->until = now + in->t;
             vm->state = ST_TIMER;
             return blocked(vm, cell, EMU_ACT_TIMER, 0);
@@ -904,7 +960,8 @@ int emu_vm_step(emu_vm_t *vm, emu_cell_t *cell)
         case EMU_OP_MOVJ:
         case EMU_OP_MOVL:
         case EMU_OP_MOVC:
-            if (start_move(vm, cell, in))
+        case EMU_OP_IMOV:
+            if (in->op == EMU_OP_IMOV ? start_imov(vm, cell, in) : start_move(vm, cell, in))
                 return EMU_VM_ALARM;
             vm->state = ST_MOTION;
             if (emu_cell_busy(cell))

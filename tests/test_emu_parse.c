@@ -336,6 +336,46 @@ static int test_limits(void)
     return 0;
 }
 
+
+/* //ARGINFO (argument types and names, DX200 and later) is skipped under
+ * DX200 and refused by name under DX100; --profile auto picks DX200. */
+static int test_arginfo_auto(void)
+{
+    static const char job[] =
+        "/JOB\n//NAME ARGJOB\n//POS\n///NPOS 0,0,0,0,0,0\n//ARGINFO\n///ARGTYPE B,I,,,,,,\n"
+        "///COMMENT\nCount\nSpeed\n//INST\n///DATE 2026/12/17 11:00\n///ATTR SC,RW\n"
+        "NOP\nTIMER T=0.10\nEND\n";
+    size_t m;
+    char *b = to_crlf(job, strlen(job), &m);
+    CHECK(b != NULL);
+    diag_t d;
+    emu_prog_t *p;
+    diag_init(&d);
+    CHECK(emu_job_load_buf(&p, "a.jbi", b, m, NULL, jbi_profile("DX200"), &d) == 0 && d.n == 0);
+    emu_job_free(p);
+    diag_init(&d);
+    CHECK(emu_job_load_buf(&p, "a.jbi", b, m, NULL, jbi_profile("DX100"), &d) == -1);
+    CHECK(d.n == 1 && strcmp(d.msg[0], "a.jbi:5:1: error: //ARGINFO is DX200 and later, not "
+                                       "DX100") == 0);
+    const jbi_profile_t *pk;
+    diag_init(&d);
+    CHECK(emu_job_load_auto(&p, "a.jbi", b, m, NULL, &pk, &d) == 0);
+    CHECK(pk == jbi_profile("DX200"));
+    emu_job_free(p);
+    /* a plain NX100 job picks NX100; one no profile loads reports under YRC1000 */
+    static const char bad[] = "/JOB\n//NAME X\n//POS\n///NPOS 0,0,0,0,0,0\n//INST\n"
+                              "///DATE 2026/12/17 11:00\n///ATTR SC,RW\nNOP\nFROB 1\nEND\n";
+    char *b2 = to_crlf(bad, strlen(bad), &m);
+    CHECK(b2 != NULL);
+    diag_init(&d);
+    CHECK(emu_job_load_auto(&p, "b.jbi", b2, m, NULL, &pk, &d) == -1);
+    CHECK(pk == jbi_profile("YRC1000") && d.nerr == 1);
+    CHECK(strcmp(d.msg[0], "b.jbi:9:1: error: unsupported instruction 'FROB'") == 0);
+    free(b2);
+    free(b);
+    return 0;
+}
+
 /* ==== the corpus ==== */
 
 typedef struct {
@@ -389,15 +429,17 @@ static const corpus_case_t corpus[] = {
       "unsupported instruction 'PSTART'", 9, "unsupported instruction 'PSTART'" },
     /* EC operands and +MOVJ load (not modelled: warnings) */
     { "rpiRobotics__dx200_motion_progam_exec__R1-R2-S1.JBI", "DX200", 1, 0, NULL, 0, NULL },
-    { "rpiRobotics__dx200_motion_progam_exec__R1-S1-SAMPLE.JBI", "DX200", 0, 27,
-      "unsupported instruction 'SMOVL'", 27, "unsupported instruction 'SMOVL'" },
+    /* SMOVL runs as MOVL (a warning) */
+    { "rpiRobotics__dx200_motion_progam_exec__R1-S1-SAMPLE.JBI", "DX200", 1, 0, NULL, 0, NULL },
+    /* SMOVL, ARCON/ARCOF load; user frames remain */
     { "rpiRobotics__dx200_motion_progam_exec__TEST_FIRST_LAYER_ARC.JBI", "DX200", 0, 7,
-      "///POSTYPE USER is not modelled by nx100emu (PULSE, ROBOT or BASE only)", 238,
-      "unsupported instruction 'SMOVL'" },
+      "///POSTYPE USER is not modelled by nx100emu (PULSE, ROBOT or BASE only)", 0, NULL },
     /* OT#(4095): in range from the DX200 on */
     { "rpiRobotics__dx200_motion_progam_exec__WIRE-CUT_R1.JBI", "DX200", 1, 0, NULL, 0, NULL },
-    { "tshikina__YaskawaInformSupport__TEST1.JBI", "YRC1000", 0, 13,
-      "unsupported section '//ARGINFO'", 32, "unsupported instruction 'IMOV'" },
+    /* //ARGINFO, IMOV, IFTHENEXP/ELSEIFEXP load; TIMER T=LI005 names a
+     * local the job's ///LVARS does not declare (0 LI) */
+    { "tshikina__YaskawaInformSupport__TEST1.JBI", "YRC1000", 0, 40,
+      "LI005 is outside the ///LVARS count (0 LI variables)", 0, NULL },
     /* a leading digit is allowed from the DX100 on: the junk lines remain */
     { "modified/andyprv__yaskawa-inform__947334-U.JBI", "DX100", 0, 280,
       "non-ASCII byte 0xEF; the job must be plain ASCII", 0, NULL },
@@ -597,6 +639,7 @@ int main(void)
     RUN(test_call_errors);
     RUN(test_profiles);
     RUN(test_limits);
+    RUN(test_arginfo_auto);
     RUN(test_corpus_table);
     RUN(test_corpus_lf);
     RUN(test_corpus_junk);

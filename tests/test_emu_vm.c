@@ -3,7 +3,9 @@
  * call), so that no motion, press or gripper model is involved. */
 #include "emu_job.h"
 #include "test.h"
+#include "vmath.h"    /* vm_xf_from_pose, vm_xf_apply */
 
+#include <math.h>     /* fabs */
 #include <stdarg.h>   /* va_list */
 #include <stdlib.h>   /* malloc, free */
 #include <string.h>   /* strcmp, strstr */
@@ -39,6 +41,7 @@ struct emu_cell {
     emu_act_t act;
     int act_arg, act_line, nact[4];
     const char *job_file;       /* emu_cell_job: the called job running */
+    double pose[6];             /* TCP: the last Cartesian target */
 };
 
 /* Reset the cell: t = 0, period 4 ms, moves of 0.2 s. */
@@ -82,7 +85,14 @@ static int move(emu_cell_t *c, int kind, const emu_target_t *t, const emu_target
         m->t0 = c->t;
     }
     c->busy_until = c->t + c->move_time;
+    if (t->rectan)
+        memcpy(c->pose, (e ? e : t)->v, sizeof c->pose);
     return 0;
+}
+
+void emu_cell_pose(const emu_cell_t *c, double pose[6])
+{
+    memcpy(pose, c->pose, sizeof c->pose);
 }
 
 int emu_cell_movj(emu_cell_t *c, const emu_target_t *t, double vj, int acc, int dec, int line)
@@ -841,6 +851,50 @@ static int test_jumps_speed(void)
     return 0;
 }
 
+/* IMOV by an offset in the robot frame and in the tool frame (the DX100
+ * export HANDLING-TOOL-CALIBRATION probes with IMOV LP001 ... TF SRCH);
+ * SMOVL runs as MOVL; ARCON/ARCOF load as no-ops; TIMER T= from a
+ * variable. P0010 is x 800, rz -30; P0011 the offset (1.5, 2, -3, ...). */
+static int test_imov_app(void)
+{
+    diag_t d;
+    emu_prog_t *p = load_prof(
+        "///LVARS 0,0,0,1,0,1,0,0\n"
+        "NOP\nMOVL P0010 V=100.0\nSET LP000 P0012\nSETE LP000 (1) 10000\n"
+        "IMOV LP000 V=50.0 BF\nIMOV LP000 V=50.0 TF SRCH RIN#(1)=ON T=0.30 DIS=5.0\n"
+        "ARCON ASF#(5)\nSMOVL P0010 V=25.0 +MOVJ EC00003\nARCOF AEF#(1)\n"
+        "SET LR000 0.75\nTIMER T=LR000\nEND\n", "DX200", &d);
+    CHECK(p != NULL && d.nerr == 0);
+    int arc = 0, smov = 0, srch = 0;
+    for (int k = 0; k < d.n; k++) {
+        arc += strstr(d.msg[k], "warning: not modelled: ARCON") != NULL;
+        smov += strstr(d.msg[k], "warning: not modelled: SMOVL") != NULL;
+        srch += strstr(d.msg[k], "warning: not modelled: SRCH") != NULL;
+    }
+    CHECK(arc == 1 && smov == 1 && srch == 1);
+    emu_cell_t c;
+    emu_vm_t vm;
+    cell_reset(&c);
+    emu_vm_init(&vm, p, NULL);
+    CHECK(run(&vm, &c, 5.0) == EMU_VM_END);
+    CHECK(c.nmv == 4);
+    /* BF: +10 mm along the robot's x */
+    CHECK_NEAR(c.mv[1].t.v[0], 810.0, 1e-6);
+    CHECK_NEAR(c.mv[1].t.v[1], -20.0, 1e-6);
+    CHECK_NEAR(c.mv[1].t.v[2], 500.0, 1e-6);
+    /* TF: +10 mm along the tool's x, turned by rx 180, ry 10, rz -30 */
+    xform_t x = vm_xf_from_pose(c.mv[1].t.v);
+    vec3_t want = vm_xf_apply(&x, vm_v3(10.0, 0.0, 0.0));
+    CHECK_NEAR(c.mv[2].t.v[0], want.x, 1e-6);
+    CHECK_NEAR(c.mv[2].t.v[1], want.y, 1e-6);
+    CHECK_NEAR(c.mv[2].t.v[2], want.z, 1e-6);
+    CHECK(fabs(c.mv[2].t.v[0] - 810.0) > 1.0);     /* not the robot-frame offset */
+    CHECK(c.mv[3].kind == 'L' && c.mv[3].v == 25.0);   /* SMOVL as MOVL */
+    CHECK_NEAR(c.t, 4 * 0.2 + 0.75, 0.02);
+    emu_job_free(p);
+    return 0;
+}
+
 int main(void)
 {
     RUN(test_jump_loop);
@@ -862,5 +916,6 @@ int main(void)
     RUN(test_block_errors);
     RUN(test_call_args_groups);
     RUN(test_jumps_speed);
+    RUN(test_imov_app);
     return TEST_END();
 }
