@@ -28,6 +28,7 @@ typedef struct {
     double v[6];
     robot_conf_t conf;      /* RCONF of the position (rectan only) */
     int tool;               /* ///TOOL number of the position */
+    int user;               /* ///USER number (type USER) */
 } emu_target_t;
 
 /* ---------- what the VM is blocked on (for the time breakdown) ---------- */

@@ -361,18 +361,27 @@ static int target_xf(emu_cell_t *c, const emu_target_t *t, int line, xform_t *x)
         robot_fk_tcp(c->mo.m, q, &c->mo.tool, x);
         return 0;
     }
-    if (t->type != EMU_POS_ROBOT && t->type != EMU_POS_BASE) {
-        emu_cell_alarm(c, line, "A_POSTYPE", "%s frame positions are not supported "
-                       "(the cell defines the ROBOT frame only)",
-                       t->type == EMU_POS_USER ? "USER" : "TOOL");
-        return -1;                              /* [user/tool frame] */
+    xform_t uf = vm_xf_from_pose((const double[6]){ 0, 0, 0, 0, 0, 0 });
+    if (t->type == EMU_POS_USER) {
+        /* a user-frame position: the cell's robot.user_frames.n */
+        if (t->user < 1 || t->user > CELL_MAX_UFRAMES || isnan(c->cell->uframe[t->user - 1][0])) {
+            emu_cell_alarm(c, line, "A_POSTYPE", "a USER %d position needs robot.user_frames.%d "
+                           "in the cell (the frame in the ROBOT frame)", t->user, t->user);
+            return -1;                          /* [user frame not given] */
+        }
+        uf = vm_xf_from_pose(c->cell->uframe[t->user - 1]);
+    } else if (t->type != EMU_POS_ROBOT && t->type != EMU_POS_BASE) {
+        emu_cell_alarm(c, line, "A_POSTYPE", "TOOL frame positions are offsets, not targets "
+                       "(IMOV or arithmetic)");
+        return -1;                              /* [tool frame] */
     }
     if (t->tool != c->cell->tool_no) {
         emu_cell_alarm(c, line, "A_TOOL", "position uses TOOL %d but the cell defines "
                        "TOOL %d only", t->tool, c->cell->tool_no);
         return -1;                              /* [unknown tool] */
     }
-    *x = vm_xf_from_pose(t->v);
+    xform_t p = vm_xf_from_pose(t->v);
+    *x = vm_xf_mul(&uf, &p);
     return 0;
 }
 

@@ -60,6 +60,7 @@ typedef struct {
     int rconf_set;
     robot_conf_t conf;
     int tool;
+    int user;                   /* ///USER n in force */
     int loc_pending;            /* the next check_index is of a local variable */
     const char *ls;             /* the instruction line being parsed */
     int llen;
@@ -1930,6 +1931,8 @@ static void pos_line(pctx_t *c, const emu_lex_line_t *ln)
         }
         if (tool)
             c->tool = (int)f[0];
+        else
+            c->user = (int)f[0];
         return;
     }
     if (head_is(s, len, "///POSTYPE")) {
@@ -1949,6 +1952,10 @@ static void pos_line(pctx_t *c, const emu_lex_line_t *ln)
             return;
         }
         c->postype_ok = 1;
+        /* USER positions run through the cell's user frames, TOOL ones
+         * are offsets (IMOV, arithmetic): DX100 and later */
+        if (c->prof->expanded && (c->postype == EMU_POS_USER || c->postype == EMU_POS_TOOL))
+            return;
         if (c->postype == EMU_POS_USER || c->postype == EMU_POS_TOOL || c->postype == -2) {
             err(c, line, 12, "///POSTYPE %.*s is not modelled by nx100emu (PULSE, ROBOT or "
                 "BASE only)", alen, arg);
@@ -2100,6 +2107,7 @@ static void pos_line(pctx_t *c, const emu_lex_line_t *ln)
         p->t.v[k] = v[k];
     p->t.conf = c->conf;
     p->t.tool = c->tool;
+    p->t.user = c->user;
 }
 
 /* NOTES 2.2: "The counts equal the number of data lines of each kind
@@ -2164,8 +2172,10 @@ static void inst_head(pctx_t *c, const emu_lex_line_t *ln)
         arg = head_arg(s, len, "////FRAME", &alen);
         if (!c->attr_rj)
             err(c, line, 1, "////FRAME belongs to relative jobs (///ATTR ...,RJ)");
-        if (alen >= 4 && memcmp(arg, "USER", 4) == 0)
+        if (alen >= 4 && memcmp(arg, "USER", 4) == 0 && !c->prof->expanded)
             err(c, line, 11, "////FRAME USER is not modelled by nx100emu (BASE or ROBOT only)");
+        else if (alen >= 4 && memcmp(arg, "USER", 4) == 0)
+            ;                                       /* [positions carry their own ///USER] */
         else if (!(alen == 4 && memcmp(arg, "BASE", 4) == 0) &&
                  !(alen == 5 && memcmp(arg, "ROBOT", 5) == 0))
             err(c, line, 11, "////FRAME needs BASE, ROBOT or USER n");
@@ -2810,6 +2820,12 @@ int emu_job_load_buf(emu_prog_t **out, const char *file, const char *buf, size_t
             if (!dir || find_job_file(dir, name, path, sizeof path) != 0) {
                 /* DX100 and later: an alarm when the line runs (the job
                  * may never get there); NX100: refused, as before */
+                int again = 0;      /* one warning per job and name */
+                for (int m = 0; m < k; m++)
+                    again |= (j->insn[m].op == EMU_OP_CALL || j->insn[m].op == EMU_OP_JUMPJOB) &&
+                             j->insn[m].target < 0 && strcmp(j->pool + j->insn[m].text, name) == 0;
+                if (prof->expanded && again)
+                    continue;
                 if (prof->expanded)
                     diag_warn(d, j->file, in->line, in->a[0].index, "called job '%s' not found "
                               "(no job of that //NAME next to %s); the %s raises alarm "

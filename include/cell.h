@@ -24,6 +24,8 @@
 #ifndef CADOLP_CELL_H
 #define CADOLP_CELL_H
 
+#define CELL_MAX_UFRAMES 24    /* robot.user_frames.1 .. .24 */
+
 #include <stddef.h>   /* size_t */
 #include "config.h"   /* NAME_MAX_LEN, CELL_MAX_* */
 #include "diag.h"     /* diag_t */
@@ -73,6 +75,9 @@ typedef struct {
                                   (NAN: not given; pulse positions then cannot run) */
     double pulse_zero[6];      /* pulses at joint 0 (NAN: not given, 0) */
     double link_radius[8];     /* capsule radii for collisions, mm */
+    /* user frames 1..CELL_MAX_UFRAMES: [x,y,z,rx,ry,rz] in the ROBOT frame
+     * (mm, Yaskawa deg), NAN when not given (robot.user_frames.n) */
+    double uframe[CELL_MAX_UFRAMES][6];
 
     /* press brake */
     cell_pose_t press_frame;   /* "press_brake" */

@@ -42,6 +42,31 @@ static const ckey_t keys[] = {
     KF("robot.home", K_VEC, 6, home),
     KF("robot.pulse_per_deg", K_VEC, 6, pulse_per_deg),
     KF("robot.pulse_zero", K_VEC, 6, pulse_zero),
+    KO("robot.user_frames"),
+    KF("robot.user_frames.1", K_VEC, 6, uframe[0]),
+    KF("robot.user_frames.2", K_VEC, 6, uframe[1]),
+    KF("robot.user_frames.3", K_VEC, 6, uframe[2]),
+    KF("robot.user_frames.4", K_VEC, 6, uframe[3]),
+    KF("robot.user_frames.5", K_VEC, 6, uframe[4]),
+    KF("robot.user_frames.6", K_VEC, 6, uframe[5]),
+    KF("robot.user_frames.7", K_VEC, 6, uframe[6]),
+    KF("robot.user_frames.8", K_VEC, 6, uframe[7]),
+    KF("robot.user_frames.9", K_VEC, 6, uframe[8]),
+    KF("robot.user_frames.10", K_VEC, 6, uframe[9]),
+    KF("robot.user_frames.11", K_VEC, 6, uframe[10]),
+    KF("robot.user_frames.12", K_VEC, 6, uframe[11]),
+    KF("robot.user_frames.13", K_VEC, 6, uframe[12]),
+    KF("robot.user_frames.14", K_VEC, 6, uframe[13]),
+    KF("robot.user_frames.15", K_VEC, 6, uframe[14]),
+    KF("robot.user_frames.16", K_VEC, 6, uframe[15]),
+    KF("robot.user_frames.17", K_VEC, 6, uframe[16]),
+    KF("robot.user_frames.18", K_VEC, 6, uframe[17]),
+    KF("robot.user_frames.19", K_VEC, 6, uframe[18]),
+    KF("robot.user_frames.20", K_VEC, 6, uframe[19]),
+    KF("robot.user_frames.21", K_VEC, 6, uframe[20]),
+    KF("robot.user_frames.22", K_VEC, 6, uframe[21]),
+    KF("robot.user_frames.23", K_VEC, 6, uframe[22]),
+    KF("robot.user_frames.24", K_VEC, 6, uframe[23]),
     KO("robot.limits"),
     KF("robot.limits.lo", K_VEC, 6, model.lim_lo),
     KF("robot.limits.hi", K_VEC, 6, model.lim_hi),
@@ -200,6 +225,9 @@ void cell_defaults(cell_t *c)
     memcpy(c->home, home, sizeof home);
     for (int i = 0; i < 6; i++)
         c->pulse_per_deg[i] = c->pulse_zero[i] = NAN;   /* no public HP6 figures */
+    for (int f = 0; f < CELL_MAX_UFRAMES; f++)
+        for (int i = 0; i < 6; i++)
+            c->uframe[f][i] = NAN;                      /* no user frames */
     memcpy(c->link_radius, radius, sizeof radius);
 
     pose_name(&c->press_frame, "press_brake");

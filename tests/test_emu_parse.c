@@ -408,8 +408,9 @@ static const corpus_case_t corpus[] = {
     { "ros-industrial__motoman__INIT_ROS__DX100_single_arm.JBI", "DX100", 1, 0, NULL, 0, NULL },
     { "ros-industrial__motoman__ROS_R1B1.JBI", "DX100", 1, 0, NULL, 0, NULL },
     { "ros-industrial__motoman__ROS_S1.JBI", "DX100", 1, 0, NULL, 0, NULL },
-    { "rpiRobotics__dx200_motion_progam_exec__BACK34IN.JBI", "DX200", 0, 7,
-      "///POSTYPE USER is not modelled by nx100emu (PULSE, ROBOT or BASE only)", 0, NULL },
+    /* POSTYPE USER loads from the DX100 on; the file's END\r\r\n remains */
+    { "rpiRobotics__dx200_motion_progam_exec__BACK34IN.JBI", "DX200", 0, 72,
+      "stray CR (carriage return without line feed); lines must end with CRLF", 0, NULL },
     /* IFTHEN and JUMP JOB: load; the called jobs are not in the corpus:
      * warnings at load, alarm A_NO_JOB when a CALL or the JUMP runs */
     { "andyprv__yaskawa-inform__MASTER.JBI", "DX100", 1, 0, NULL, 0, NULL },
@@ -417,9 +418,9 @@ static const corpus_case_t corpus[] = {
       "job name 'Program' may contain only A-Z 0-9 _ -", 38, "unsupported instruction 'SETTOOL'" },
     /* SETREG loads and runs */
     { "andyprv__yaskawa-inform__GO-TO-STATION-1-FRONT.JBI", "DX100", 1, 0, NULL, 0, NULL },
-    { "andyprv__yaskawa-inform__HANDLING-TOOL-CALIBRATION.JBI", "DX100", 0, 13,
-      "///POSTYPE TOOL is not modelled by nx100emu (PULSE, ROBOT or BASE only)", 72,
-      "unsupported instruction 'GETS'" },
+    /* POSTYPE TOOL, JUMP LABEL:, IFTHEN ORIF, IMOV ... SRCH, SETUALM load */
+    { "andyprv__yaskawa-inform__HANDLING-TOOL-CALIBRATION.JBI", "DX100", 0, 72,
+      "unsupported instruction 'GETS'", 72, "unsupported instruction 'GETS'" },
     /* SOUT# loads (system signals read OFF: a warning) */
     { "andyprv__yaskawa-inform__HOME-POSITION-ROBOT.JBI", "DX100", 1, 0, NULL, 0, NULL },
     /* OG#/IG#, GETARG, IFTHENEXP nested, SETUALM: loads (GETARG alarms
@@ -431,9 +432,9 @@ static const corpus_case_t corpus[] = {
     { "rpiRobotics__dx200_motion_progam_exec__R1-R2-S1.JBI", "DX200", 1, 0, NULL, 0, NULL },
     /* SMOVL runs as MOVL (a warning) */
     { "rpiRobotics__dx200_motion_progam_exec__R1-S1-SAMPLE.JBI", "DX200", 1, 0, NULL, 0, NULL },
-    /* SMOVL, ARCON/ARCOF load; user frames remain */
-    { "rpiRobotics__dx200_motion_progam_exec__TEST_FIRST_LAYER_ARC.JBI", "DX200", 0, 7,
-      "///POSTYPE USER is not modelled by nx100emu (PULSE, ROBOT or BASE only)", 0, NULL },
+    /* POSTYPE USER, ////FRAME USER, SMOVL, ARCON/ARCOF load */
+    { "rpiRobotics__dx200_motion_progam_exec__TEST_FIRST_LAYER_ARC.JBI", "DX200", 1, 0, NULL, 0,
+      NULL },
     /* OT#(4095): in range from the DX200 on */
     { "rpiRobotics__dx200_motion_progam_exec__WIRE-CUT_R1.JBI", "DX200", 1, 0, NULL, 0, NULL },
     /* //ARGINFO, IMOV, IFTHENEXP/ELSEIFEXP load; TIMER T=LI005 names a

@@ -3,7 +3,8 @@
  * robot.pulse_zero; no public figures exist for the HP6, so a cell
  * without them refuses pulse moves with A_PULSE_POS naming the keys),
  * and a pulse target is the joints themselves: MOVJ runs in joint space
- * with the model's speeds, MOVL goes to the forward kinematics of them. */
+ * with the model's speeds, MOVL goes to the forward kinematics of them.
+ * User frames come from the cell the same way (robot.user_frames.n). */
 #include <math.h>
 #include <string.h>
 
@@ -115,10 +116,54 @@ static int test_pulse_keys(void)
     return 0;
 }
 
+/* User frames from the cell (robot.user_frames.n, in the ROBOT frame): a
+ * USER position is the frame times the pose; a frame the cell does not
+ * give is A_POSTYPE naming the key. The keys read back from JSON. */
+static int test_user_frames(void)
+{
+    cell_t k;
+    emu_cell_t *c = make(&k, 0);
+    CHECK(c != NULL);
+    emu_target_t t;
+    memset(&t, 0, sizeof t);
+    t.type = EMU_POS_USER;
+    t.rectan = 1;
+    t.user = 3;
+    t.tool = k.tool_no;
+    static const double pose[6] = { 50.0, 20.0, 100.0, 180.0, 0.0, 0.0 };
+    memcpy(t.v, pose, sizeof pose);
+    CHECK(emu_cell_movl(c, &t, 100.0, 100, 100, 9) == -1);
+    CHECK(strcmp(c->alarms[0].code, "A_POSTYPE") == 0);
+    CHECK(strstr(c->alarms[0].msg, "robot.user_frames.3") != NULL);
+    emu_cell_destroy(c);
+    /* frame 3 at (600, -100, 150), turned 90 deg about z */
+    static const char js[] = "{\"robot\": {\"user_frames\": {\"3\": [600, -100, 150, 0, 0, 90]}}}";
+    diag_t d;
+    diag_init(&d);
+    CHECK(cell_load_file(&k, "samples/minimal/frames.json", &d) == 0);
+    CHECK(cell_load_json(&k, js, 0, sizeof js - 1, "uf.json", &d) == 0);
+    CHECK_NEAR(k.uframe[2][5], 90.0, 1e-12);
+    CHECK(isnan(k.uframe[0][0]) && isnan(k.uframe[3][0]));
+    c = emu_cell_create(&k, NULL, &d, NULL);
+    CHECK(c != NULL);
+    CHECK(emu_cell_movj(c, &t, 30.0, 100, 100, 10) == 0);
+    settle(c);
+    CHECK(!emu_cell_alarmed(c));
+    double now[6];
+    emu_cell_pose(c, now);
+    /* x' = 600 - 20, y' = -100 + 50, z' = 150 + 100 */
+    CHECK_NEAR(now[0], 580.0, 1e-3);
+    CHECK_NEAR(now[1], -50.0, 1e-3);
+    CHECK_NEAR(now[2], 250.0, 1e-3);
+    emu_cell_destroy(c);
+    return 0;
+}
+
 int main(void)
 {
     RUN(test_pulse_movj);
     RUN(test_no_pulse_data);
     RUN(test_pulse_keys);
+    RUN(test_user_frames);
     return TEST_END();
 }

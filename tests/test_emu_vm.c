@@ -824,8 +824,8 @@ static int test_jumps_speed(void)
                               "MOVJ C00001\nMOVL P0010\nWAIT B000=2\n"
                               "CALL JOB:NOSUCH IF B000=3\nCALL JOB:NOSUCH\nEND\n", "DX100", &d);
     CHECK(p != NULL && d.nerr == 0);
-    CHECK(d.n == 2 && strstr(d.msg[0], "vm.jbi:34:10: warning: called job 'NOSUCH' not found") !=
-          NULL && strstr(d.msg[1], "vm.jbi:35:10: warning:") != NULL);
+    CHECK(d.n == 1 && strstr(d.msg[0], "vm.jbi:34:10: warning: called job 'NOSUCH' not found") !=
+          NULL);                                 /* once per name */
     emu_cell_t c;
     emu_vm_t vm;
     cell_reset(&c);
