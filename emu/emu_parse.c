@@ -978,6 +978,7 @@ static const opname_t opnames[] = {
     { "SETREG", EMU_OP_SETREG }, { "GETREG", EMU_OP_GETREG }, { "SETUALM", EMU_OP_SETUALM },
     { "TSYNC", EMU_OP_NOTMOD }, { "SKILLSND", EMU_OP_NOTMOD }, { "SPEED", EMU_OP_SPEED },
     { "GETARG", EMU_OP_GETARG }, { "IMOV", EMU_OP_IMOV },
+    { "PSTART", EMU_OP_CALL }, { "PWAIT", EMU_OP_NOTMOD },
     { "SMOVJ", EMU_OP_MOVJ }, { "SMOVL", EMU_OP_MOVL }, { "SMOVC", EMU_OP_MOVC },
     /* application instructions: loaded, not modelled (arc welding, weaving,
      * arc tracking, cutting, tool on/off) */
@@ -1567,6 +1568,8 @@ static int parse_insn(pctx_t *c, const emu_lex_line_t *ln, const char *s, int le
         if (emu_lex_is(&t[0], "TSYNC"))
             notmod(c, line, t[0].col, "TSYNC", "TSYNC (synchronisation of independent tasks); "
                    "it runs as a no-op");
+        else if (emu_lex_is(&t[0], "PWAIT"))
+            ;                                       /* [PSTART already ran the task] */
         else if (emu_lex_is(&t[0], "SKILLSND"))
             notmod(c, line, t[0].col, "SKILLSND", "SKILLSND (a message to a MotoPlus "
                    "application); it runs as a no-op");
@@ -1723,6 +1726,17 @@ static int parse_insn(pctx_t *c, const emu_lex_line_t *ln, const char *s, int le
             return -1;
         return trailing(c, line, t, n, i);
     case EMU_OP_CALL:
+        /* pstart -> PSTART JOB:name SUBn [IF cond] (independent control,
+         * DX200 PSTART-SAMPLE): run as a CALL, before the job goes on */
+        if (t[0].s[0] == 'P') {
+            if (!c->prof->expanded) {
+                unsup(c, line, t[0].col, "instruction", t[0].s, t[0].len);
+                return -1;
+            }
+            notmod(c, line, t[0].col, "PSTART", "PSTART (independent control): the sub task "
+                   "runs to its end as a CALL before the job goes on, not beside it; the cycle "
+                   "time is an upper bound");
+        }
         /* call -> CALL JOB:name [IF cond] */
         if (!(i + 2 < n && emu_lex_is(&t[i], "JOB") && t[i + 1].kind == EMU_TOK_PUNCT &&
               t[i + 1].s[0] == ':' && t[i + 2].kind == EMU_TOK_WORD)) {
@@ -1783,6 +1797,9 @@ static int parse_insn(pctx_t *c, const emu_lex_line_t *ln, const char *s, int le
                 return -1;
             }
         }
+        if (t[0].s[0] == 'P' && i < n && t[i].kind == EMU_TOK_WORD && t[i].len == 4 &&
+            memcmp(t[i].s, "SUB", 3) == 0 && t[i].s[3] >= '1' && t[i].s[3] <= '7')
+            i++;                                    /* [the task: SUB1 .. SUB7] */
         if (condition(c, line, t, n, &i, in))
             return -1;
         return trailing(c, line, t, n, i);

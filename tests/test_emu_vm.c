@@ -805,6 +805,16 @@ static int test_call_args_groups(void)
     CHECK(c.out[8] == 0 && c.out[17] == 0);
     CHECK(c.t < 0.01);                           /* the WAIT on IG#(1) held at once */
     emu_job_free(p);
+    /* PSTART runs the sub task as a CALL (a warning says so); PWAIT then
+     * finds it done */
+    diag_init(&d);
+    CHECK(emu_job_load(&p, "tests/fixtures/jbi/dx/PSTMAIN.JBI", jbi_profile("DX200"), &d) == 0);
+    CHECK(d.n == 1 && strstr(d.msg[0], "PSTMAIN.JBI:9:1: warning: not modelled: PSTART") != NULL);
+    cell_reset(&c);
+    emu_vm_init(&vm, p, NULL);
+    CHECK(run(&vm, &c, 1.0) == EMU_VM_END);
+    CHECK(vm.b[4] == 1 && vm.b[5] == 1);
+    emu_job_free(p);
     /* under DX100 the CALL arguments are refused by name */
     diag_init(&d);
     CHECK(emu_job_load(&p, "tests/fixtures/jbi/dx/MACMAIN.JBI", jbi_profile("DX100"), &d) == -1);
