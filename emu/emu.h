@@ -56,6 +56,15 @@ int  emu_cell_movc(emu_cell_t *c, const emu_target_t *mid, const emu_target_t *e
 int  emu_cell_busy(const emu_cell_t *c);                /* a move is still running */
 /* The TCP now, [x,y,z,rx,ry,rz] in the ROBOT frame (IMOV starts from it). */
 void emu_cell_pose(const emu_cell_t *c, double pose[6]);
+/* Express position in (NULL: the robot now) as type to: EMU_POS_PULSE
+ * (needs the cell's pulse data), ROBOT, BASE or USER frame user (GETS
+ * $PX000/$PX001, CNVRT). 0, or -1 after an alarm. */
+int  emu_cell_convert(emu_cell_t *c, const emu_target_t *in, int to, int user,
+                      emu_target_t *out, int line);
+/* Tool n's data [x,y,z,rx,ry,rz] (GETTOOL, set 0) or a new one (SETTOOL,
+ * set 1; not while a move runs). The cell has one tool, robot.tool_no:
+ * another n is alarm A_TOOL. 0, or -1 after an alarm. */
+int  emu_cell_tool(emu_cell_t *c, int n, double v[6], int set, int line);
 void emu_cell_activity(emu_cell_t *c, emu_act_t a, int arg, int line);
 void emu_cell_comment(emu_cell_t *c, const char *text, int line);   /* step banners */
 void emu_cell_msg(emu_cell_t *c, const char *text, int line);       /* MSG */

@@ -456,6 +456,82 @@ void emu_cell_pose(const emu_cell_t *c, double pose[6])
     vm_pose_from_xf(&c->mo.tcp, pose);
 }
 
+/* A position (or the robot now) in another frame or as pulses. */
+int emu_cell_convert(emu_cell_t *c, const emu_target_t *in, int to, int user,
+                     emu_target_t *out, int line)
+{
+    xform_t x;
+    double q[6];
+    memset(out, 0, sizeof *out);
+    out->tool = in ? in->tool : c->cell->tool_no;
+    if (in) {
+        if (target_xf(c, in, line, &x) != 0)
+            return -1;
+        memcpy(q, c->mo.q, sizeof q);           /* the configuration: the robot's now */
+        if (!in->rectan) {
+            if (pulse_joints(c, in, line, q) != 0)
+                return -1;
+        }
+    } else {
+        x = c->mo.tcp;
+        memcpy(q, c->mo.q, sizeof q);
+    }
+    out->type = (emu_postype_t)to;
+    if (to == EMU_POS_PULSE) {
+        if (in && !in->rectan) {
+            *out = *in;
+            return 0;
+        }
+        if (in) {
+            emu_cell_alarm(c, line, "A_POSTYPE", "a Cartesian position converts to pulses only "
+                           "as the robot's position now");
+            return -1;                          /* [would need IK and a configuration] */
+        }
+        if (isnan(c->cell->pulse_per_deg[0])) {
+            emu_cell_alarm(c, line, "A_PULSE_POS", "the position in pulses needs "
+                           "robot.pulse_per_deg (and robot.pulse_zero) in the cell");
+            return -1;                          /* [no pulse data] */
+        }
+        for (int j = 0; j < 6; j++)
+            out->v[j] = q[j] * c->cell->pulse_per_deg[j] +
+                        (isnan(c->cell->pulse_zero[j]) ? 0.0 : c->cell->pulse_zero[j]);
+        return 0;
+    }
+    if (to == EMU_POS_USER) {
+        if (user < 1 || user > CELL_MAX_UFRAMES || isnan(c->cell->uframe[user - 1][0])) {
+            emu_cell_alarm(c, line, "A_POSTYPE", "UF#(%d) needs robot.user_frames.%d in the "
+                           "cell", user, user);
+            return -1;                          /* [user frame not given] */
+        }
+        xform_t uf = vm_xf_from_pose(c->cell->uframe[user - 1]), ui = vm_xf_inv(&uf);
+        x = vm_xf_mul(&ui, &x);
+        out->user = user;
+    }
+    out->rectan = 1;
+    robot_conf(c->mo.m, q, &out->conf);
+    vm_pose_from_xf(&x, out->v);
+    return 0;
+}
+
+/* GETTOOL / SETTOOL on the cell's one tool. */
+int emu_cell_tool(emu_cell_t *c, int n, double v[6], int set, int line)
+{
+    if (n != c->cell->tool_no) {
+        emu_cell_alarm(c, line, "A_TOOL", "TL#(%d): the cell defines TOOL %d only", n,
+                       c->cell->tool_no);
+        return -1;                              /* [unknown tool] */
+    }
+    if (!set) {
+        vm_pose_from_xf(&c->mo.tool, v);
+        return 0;
+    }
+    c->mo.tool = vm_xf_from_pose(v);
+    c->mo.tool_inv = vm_xf_inv(&c->mo.tool);
+    robot_fk_tcp(c->mo.m, c->mo.q, &c->mo.tool, &c->mo.tcp);
+    memcpy(c->cellv.tool, v, sizeof c->cellv.tool);
+    return 0;
+}
+
 /* 1 while a move runs. */
 int emu_cell_busy(const emu_cell_t *c)
 {

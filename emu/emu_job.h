@@ -73,6 +73,10 @@ typedef enum {
     EMU_OP_JUMPLBL,         /* JUMP LABEL: var: to the label named by a number */
     EMU_OP_GETARG,          /* GETARG dst IARG#(n): argument n of the CALL */
     EMU_OP_IMOV,            /* IMOV Pn V=f [BF|RF|TF]: a line by the offset Pn */
+    EMU_OP_GETS,            /* GETS Pn $PX000|$PX001: the robot now (pulses / base) */
+    EMU_OP_CNVRT,           /* CNVRT dst src BF|RF|UF#(n) [TL#(n)] */
+    EMU_OP_GETTOOL, EMU_OP_SETTOOL, /* tool data TL#(n) <-> a P variable */
+    EMU_OP_MSHIFT,          /* MSHIFT dst BF|RF|TF p1 p2: the shift from p1 to p2 */
     EMU_OP_COUNT
 } emu_op_t;
 

@@ -978,7 +978,9 @@ static const opname_t opnames[] = {
     { "SETREG", EMU_OP_SETREG }, { "GETREG", EMU_OP_GETREG }, { "SETUALM", EMU_OP_SETUALM },
     { "TSYNC", EMU_OP_NOTMOD }, { "SKILLSND", EMU_OP_NOTMOD }, { "SPEED", EMU_OP_SPEED },
     { "GETARG", EMU_OP_GETARG }, { "IMOV", EMU_OP_IMOV },
-    { "PSTART", EMU_OP_CALL }, { "PWAIT", EMU_OP_NOTMOD },
+    { "PSTART", EMU_OP_CALL }, { "PWAIT", EMU_OP_NOTMOD }, { "GETS", EMU_OP_GETS },
+    { "CNVRT", EMU_OP_CNVRT }, { "GETTOOL", EMU_OP_GETTOOL }, { "SETTOOL", EMU_OP_SETTOOL },
+    { "MSHIFT", EMU_OP_MSHIFT },
     { "SMOVJ", EMU_OP_MOVJ }, { "SMOVL", EMU_OP_MOVL }, { "SMOVC", EMU_OP_MOVC },
     /* application instructions: loaded, not modelled (arc welding, weaving,
      * arc tracking, cutting, tool on/off) */
@@ -1230,6 +1232,121 @@ static int parse_arith(pctx_t *c, int line, const emu_tok_t *t, int n, emu_insn_
                 vletters[vt]);
             return -1;
         }
+    }
+    return trailing(c, line, t, n, i);
+}
+
+/* "TL#(n)" or "UF#(n)" at t[*ip] with n in 0..max; the number or -1. */
+static int frame_no(pctx_t *c, int line, const emu_tok_t *t, int n, int *ip, const char *kw,
+                    int max)
+{
+    int i = *ip;
+    long r;
+    if (!(i + 3 < n && emu_lex_is(&t[i], kw) && t[i + 1].s[0] == '(' &&
+          parse_int(t[i + 2].s, t[i + 2].len, &r) == 0 && t[i + 3].s[0] == ')' && r >= 0 &&
+          r <= max)) {
+        err(c, line, i < n ? t[i].col : t[n - 1].col, "expected %s(n) with n 0..%d", kw, max);
+        return -1;
+    }
+    *ip = i + 4;
+    return (int)r;
+}
+
+/* The position-data instructions (HANDLING-TOOL-CALIBRATION, RoboDK):
+ *   gets    -> GETS Pn $PX000 | $PX001      the robot now: pulses / base frame
+ *   cnvrt   -> CNVRT dst src BF|RF|UF#(n) [TL#(n)]
+ *   gettool -> GETTOOL Pn TL#(n) ; settool -> SETTOOL TL#(n) Pn
+ *   mshift  -> MSHIFT dst BF|RF|TF p1 p2 */
+static int parse_posdata(pctx_t *c, int line, const emu_tok_t *t, int n, emu_insn_t *in)
+{
+    int i = 1, op = in->op;
+    in->target2 = -1;
+    if (op == EMU_OP_SETTOOL) {
+        int r = frame_no(c, line, t, n, &i, "TL#", c->prof->tool_max);
+        if (r < 0)
+            return -1;
+        in->elem = r;
+    }
+    int pcol = i < n ? t[i].col : t[0].col;
+    if (operand(c, line, t, n, &i, A_VAR, &in->a[0]))
+        return -1;
+    if (in->a[0].vtype != EMU_V_P) {
+        err(c, line, pcol, "%s needs a P variable", emu_job_op_name(op));
+        return -1;
+    }
+    if (op == EMU_OP_GETS) {
+        if (i < n && (emu_lex_is(&t[i], "$PX000") || emu_lex_is(&t[i], "$PX001"))) {
+            in->elem = emu_lex_is(&t[i], "$PX001");
+            return trailing(c, line, t, n, i + 1);
+        }
+        err(c, line, i < n ? t[i].col : t[0].col, "system variable '%.*s' is not modelled "
+            "(GETS reads $PX000, the pulses now, and $PX001, the base-frame position now)",
+            i < n ? t[i].len : 0, i < n ? t[i].s : "");
+        return -1;
+    }
+    if (op == EMU_OP_GETTOOL) {
+        int r = frame_no(c, line, t, n, &i, "TL#", c->prof->tool_max);
+        if (r < 0)
+            return -1;
+        in->elem = r;
+        return trailing(c, line, t, n, i);
+    }
+    if (op == EMU_OP_SETTOOL)
+        return trailing(c, line, t, n, i);
+    if (op == EMU_OP_MSHIFT) {
+        /* MSHIFT dst BF|RF|TF p1 p2: the shift amount from p1 to p2 */
+        if (i < n && (emu_lex_is(&t[i], "BF") || emu_lex_is(&t[i], "RF")))
+            in->elem = 0;
+        else if (i < n && emu_lex_is(&t[i], "TF"))
+            in->elem = 1;
+        else {
+            err(c, line, i < n ? t[i].col : t[0].col, "MSHIFT computes in BF, RF or TF (user "
+                "frames are not modelled here)");
+            return -1;
+        }
+        i++;
+        for (int k = 1; k <= 2; k++) {
+            int col = i < n ? t[i].col : t[0].col;
+            emu_arg_t *a = k == 1 ? &in->a[1] : &in->cond.lhs;
+            if (operand(c, line, t, n, &i, A_VAR, a))
+                return -1;
+            if (a->vtype != EMU_V_P) {
+                err(c, line, col, "MSHIFT needs P variables");
+                return -1;
+            }
+        }
+        return trailing(c, line, t, n, i);
+    }
+    /* CNVRT dst src frame [TL#(n)] */
+    int scol = i < n ? t[i].col : t[0].col;
+    if (operand(c, line, t, n, &i, A_VAR, &in->a[1]))
+        return -1;
+    if (in->a[1].vtype != EMU_V_P) {
+        err(c, line, scol, "CNVRT needs a P variable");
+        return -1;
+    }
+    if (i < n && (emu_lex_is(&t[i], "BF") || emu_lex_is(&t[i], "RF"))) {
+        in->elem = emu_lex_is(&t[i], "BF") ? EMU_POS_BASE : EMU_POS_ROBOT;
+        i++;
+    } else if (i < n && emu_lex_is(&t[i], "UF#")) {
+        int r = frame_no(c, line, t, n, &i, "UF#", CELL_MAX_UFRAMES);
+        if (r < 1) {
+            if (r == 0)
+                err(c, line, t[i - 2].col, "UF#(0): user frames are 1..%d", CELL_MAX_UFRAMES);
+            return -1;
+        }
+        in->elem = EMU_POS_USER;
+        in->cond.lhs.index = r;
+    } else {
+        err(c, line, i < n ? t[i].col : t[0].col, "CNVRT converts to BF, RF or UF#(n) (the tool "
+            "frame is not modelled)");
+        return -1;
+    }
+    if (i < n && emu_lex_is(&t[i], "TL#")) {
+        int r = frame_no(c, line, t, n, &i, "TL#", c->prof->tool_max);
+        if (r < 0)
+            return -1;
+        in->target2 = r;
     }
     return trailing(c, line, t, n, i);
 }
@@ -1499,6 +1616,16 @@ static int parse_insn(pctx_t *c, const emu_lex_line_t *ln, const char *s, int le
         }
         return 0;
     }
+    case EMU_OP_GETS:
+    case EMU_OP_CNVRT:
+    case EMU_OP_GETTOOL:
+    case EMU_OP_SETTOOL:
+    case EMU_OP_MSHIFT:
+        if (!c->prof->expanded) {
+            unsup(c, line, t[0].col, "instruction", t[0].s, t[0].len);
+            return -1;
+        }
+        return parse_posdata(c, line, t, n, in);
     case EMU_OP_GETARG: {
         /* getarg -> GETARG dst (IARG|BARG|DARG|RARG)#(n): argument n of the
          * CALL that started this job (STEUERN, a DX100 macro job) */
@@ -1750,8 +1877,9 @@ static int parse_insn(pctx_t *c, const emu_lex_line_t *ln, const char *s, int le
             memcpy(nm, k->s, (size_t)l);
             nm[l] = '\0';
             if (!jbi_name_ok(c->prof, nm)) {
-                err(c, line, k->col, "job name '%s' is not valid for %s (up to %d of A-Z 0-9 _ -, "
-                    "not starting with a digit)", nm, c->prof->name, c->prof->name_max);
+                err(c, line, k->col, "job name '%s' is not valid for %s (up to %d of A-Z 0-9 _ -%s)",
+                    nm, c->prof->name, c->prof->name_max,
+                    c->prof->name_digit ? "" : ", not starting with a digit");
                 return -1;
             }
             in->text = pool_add(c->job, k->s, k->len);
@@ -2747,7 +2875,14 @@ static int job_index(const emu_prog_t *p, const char *name)
  * job may be given by another job's //POS or set at run time. A P that
  * nothing can ever give a value is a load error; whether a SET runs
  * before the read is the VM's business (alarm A_UNDEF_POS). */
-/* Is P index ix given a value anywhere: //POS of a job or SET destination. */
+/* Is P index ix given a value anywhere: //POS of a job or the destination
+ * of SET, GETS, CNVRT, GETTOOL or MSHIFT. */
+static int writes_p(const emu_insn_t *in)
+{
+    return in->op == EMU_OP_SET || in->op == EMU_OP_GETS || in->op == EMU_OP_CNVRT ||
+           in->op == EMU_OP_GETTOOL || in->op == EMU_OP_MSHIFT;
+}
+
 static int p_known(const emu_prog_t *p, int ix)
 {
     for (int i = 0; i < p->njobs; i++) {
@@ -2756,7 +2891,7 @@ static int p_known(const emu_prog_t *p, int ix)
             return 1;
         for (int k = 0; k < j->ninsn; k++) {
             const emu_insn_t *in = &j->insn[k];
-            if (in->op == EMU_OP_SET && in->a[0].kind == EMU_ARG_VAR &&
+            if (writes_p(in) && in->a[0].kind == EMU_ARG_VAR && !in->a[0].loc &&
                 in->a[0].vtype == EMU_V_P && in->a[0].ixtype == 0 && in->a[0].index == ix)
                 return 1;
         }
@@ -2773,9 +2908,9 @@ static void check_pvars(const emu_prog_t *p, diag_t *d)
             const emu_insn_t *in = &j->insn[k];
             for (int a = 0; a < 2; a++) {
                 const emu_arg_t *g = &in->a[a];
-                if (g->kind != EMU_ARG_VAR || g->vtype != EMU_V_P || g->ixtype)
-                    continue;
-                if (in->op == EMU_OP_SET && a == 0)
+                if (g->kind != EMU_ARG_VAR || g->vtype != EMU_V_P || g->ixtype || g->loc)
+                    continue;                       /* [locals: per activation, checked when run] */
+                if (writes_p(in) && a == 0)
                     continue;                       /* [written, not read] */
                 if (!p_known(p, g->index))
                     diag_error(d, j->file, in->line, 1, "P%03d is not defined in //POS and "

@@ -413,6 +413,79 @@ static int start_imov(emu_vm_t *vm, emu_cell_t *cell, const emu_insn_t *in)
     return 0;
 }
 
+/* GETS $PX000/$PX001, CNVRT, GETTOOL, SETTOOL: position data through the
+ * cell (its pulse data, user frames and tool); 0 or -1 (alarm raised). */
+static int posdata(emu_vm_t *vm, emu_cell_t *cell, const emu_insn_t *in)
+{
+    emu_pos_t *p = pvar(vm, cell, &in->a[0]);
+    if (!p)
+        return -1;
+    emu_target_t out;
+    switch (in->op) {
+    case EMU_OP_GETS:
+        if (emu_cell_convert(cell, NULL, in->elem ? EMU_POS_BASE : EMU_POS_PULSE, 0, &out,
+                             in->line))
+            return vm->state = ST_ALARM, -1;
+        break;
+    case EMU_OP_CNVRT: {
+        emu_pos_t *q = pvar(vm, cell, &in->a[1]);
+        if (!q)
+            return -1;
+        if (!q->defined)
+            return raise_alarm(vm, cell, "A_UNDEF_POS", "CNVRT of a P variable with no value"), -1;
+        emu_target_t src = q->t;
+        if (in->target2 >= 0)
+            src.tool = in->target2;
+        if (emu_cell_convert(cell, &src, in->elem, in->cond.lhs.index, &out, in->line))
+            return vm->state = ST_ALARM, -1;
+        break;
+    }
+    case EMU_OP_MSHIFT: {
+        /* BF/RF: element-wise p2 - p1; TF: inv(p1) * p2, in p1's tool frame */
+        emu_pos_t *p1 = pvar(vm, cell, &in->a[1]), *p2 = p1 ? pvar(vm, cell, &in->cond.lhs) : NULL;
+        if (!p1 || !p2)
+            return -1;
+        if (!p1->defined || !p2->defined)
+            return raise_alarm(vm, cell, "A_UNDEF_POS", "MSHIFT of a P variable with no value"),
+                   -1;
+        if (!p1->t.rectan || !p2->t.rectan)
+            return raise_alarm(vm, cell, "A_POS_TYPE", "MSHIFT needs Cartesian positions "
+                               "(CNVRT pulses first)"), -1;
+        out = p1->t;
+        if (in->elem == 0) {
+            for (int k = 0; k < 6; k++)
+                out.v[k] = p2->t.v[k] - p1->t.v[k];
+        } else {
+            xform_t a = vm_xf_from_pose(p1->t.v), b = vm_xf_from_pose(p2->t.v);
+            xform_t ai = vm_xf_inv(&a), r = vm_xf_mul(&ai, &b);
+            vm_pose_from_xf(&r, out.v);
+            out.type = EMU_POS_TOOL;
+        }
+        break;
+    }
+    case EMU_OP_GETTOOL:
+        memset(&out, 0, sizeof out);
+        if (emu_cell_tool(cell, in->elem, out.v, 0, in->line))
+            return vm->state = ST_ALARM, -1;
+        out.type = EMU_POS_ROBOT;
+        out.rectan = 1;
+        out.tool = in->elem;
+        break;
+    default:
+        if (!p->defined)
+            return raise_alarm(vm, cell, "A_UNDEF_POS", "SETTOOL from a P variable with no "
+                               "value"), -1;
+        if (!p->t.rectan)
+            return raise_alarm(vm, cell, "A_POS_TYPE", "SETTOOL needs a Cartesian P variable"), -1;
+        if (emu_cell_tool(cell, in->elem, p->t.v, 1, in->line))
+            return vm->state = ST_ALARM, -1;
+        return 0;
+    }
+    p->defined = 1;
+    p->t = out;
+    return 0;
+}
+
 /* ==== PULSE outputs ==== */
 
 /* PULSE does not block the job (the controller goes on at once); the OFF
@@ -1062,6 +1135,15 @@ int emu_vm_step(emu_vm_t *vm, emu_cell_t *cell)
         case EMU_OP_SETE:
         case EMU_OP_GETE:
             if (element(vm, cell, in))
+                return EMU_VM_ALARM;
+            vm->pc++;
+            break;
+        case EMU_OP_GETS:
+        case EMU_OP_CNVRT:
+        case EMU_OP_GETTOOL:
+        case EMU_OP_SETTOOL:
+        case EMU_OP_MSHIFT:
+            if (posdata(vm, cell, in))
                 return EMU_VM_ALARM;
             vm->pc++;
             break;

@@ -414,13 +414,14 @@ static const corpus_case_t corpus[] = {
     /* IFTHEN and JUMP JOB: load; the called jobs are not in the corpus:
      * warnings at load, alarm A_NO_JOB when a CALL or the JUMP runs */
     { "andyprv__yaskawa-inform__MASTER.JBI", "DX100", 1, 0, NULL, 0, NULL },
+    /* lower-case names (Program, Subprog) and SETE on a P no //POS gives */
     { "RoboDK__Industrial-Robots-VSCode__PROGRAM.JBI", "DX200", 0, 2,
-      "job name 'Program' may contain only A-Z 0-9 _ -", 38, "unsupported instruction 'SETTOOL'" },
+      "job name 'Program' may contain only A-Z 0-9 _ -", 0, NULL },
     /* SETREG loads and runs */
     { "andyprv__yaskawa-inform__GO-TO-STATION-1-FRONT.JBI", "DX100", 1, 0, NULL, 0, NULL },
-    /* POSTYPE TOOL, JUMP LABEL:, IFTHEN ORIF, IMOV ... SRCH, SETUALM load */
-    { "andyprv__yaskawa-inform__HANDLING-TOOL-CALIBRATION.JBI", "DX100", 0, 72,
-      "unsupported instruction 'GETS'", 72, "unsupported instruction 'GETS'" },
+    /* POSTYPE TOOL, JUMP LABEL:, IFTHEN ORIF, IMOV ... SRCH, SETUALM, GETS,
+     * CNVRT, MSHIFT, GETTOOL, SETTOOL: loads */
+    { "andyprv__yaskawa-inform__HANDLING-TOOL-CALIBRATION.JBI", "DX100", 1, 0, NULL, 0, NULL },
     /* SOUT# loads (system signals read OFF: a warning) */
     { "andyprv__yaskawa-inform__HOME-POSITION-ROBOT.JBI", "DX100", 1, 0, NULL, 0, NULL },
     /* OG#/IG#, GETARG, IFTHENEXP nested, SETUALM: loads (GETARG alarms

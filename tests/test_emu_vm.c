@@ -5,7 +5,7 @@
 #include "test.h"
 #include "vmath.h"    /* vm_xf_from_pose, vm_xf_apply */
 
-#include <math.h>     /* fabs */
+#include <math.h>     /* fabs, sqrt */
 #include <stdarg.h>   /* va_list */
 #include <stdlib.h>   /* malloc, free */
 #include <string.h>   /* strcmp, strstr */
@@ -93,6 +93,35 @@ static int move(emu_cell_t *c, int kind, const emu_target_t *t, const emu_target
 void emu_cell_pose(const emu_cell_t *c, double pose[6])
 {
     memcpy(pose, c->pose, sizeof c->pose);
+}
+
+/* The fake cell: positions keep their values; the robot now is c->pose;
+ * tool 1 is [0,0,200,0,0,0]. */
+int emu_cell_convert(emu_cell_t *c, const emu_target_t *in, int to, int user,
+                     emu_target_t *out, int line)
+{
+    (void)line;
+    memset(out, 0, sizeof *out);
+    if (in)
+        *out = *in;
+    else
+        memcpy(out->v, c->pose, sizeof c->pose);
+    out->type = (emu_postype_t)to;
+    out->rectan = to != EMU_POS_PULSE;
+    out->user = user;
+    return 0;
+}
+
+int emu_cell_tool(emu_cell_t *c, int n, double v[6], int set, int line)
+{
+    static const double tool[6] = { 0, 0, 200, 0, 0, 0 };
+    if (n != 1) {
+        emu_cell_alarm(c, line, "A_TOOL", "TL#(%d)", n);
+        return -1;
+    }
+    if (!set)
+        memcpy(v, tool, sizeof tool);
+    return 0;
 }
 
 int emu_cell_movj(emu_cell_t *c, const emu_target_t *t, double vj, int acc, int dec, int line)
@@ -905,6 +934,45 @@ static int test_imov_app(void)
     return 0;
 }
 
+/* Position data through the cell (the fake cell: the robot now is its
+ * last Cartesian target, tool 1 is 200 mm along z): GETS $PX001, CNVRT,
+ * GETTOOL/SETTOOL, MSHIFT in BF and TF (HANDLING-TOOL-CALIBRATION). */
+static int test_posdata(void)
+{
+    emu_prog_t *p = load_prof(
+        "NOP\nMOVL P0010 V=100.0\nGETS P0020 $PX001\nCNVRT P0021 P0010 UF#(2)\n"
+        "GETTOOL P0022 TL#(1)\nSETTOOL TL#(1) P0022\n"
+        "SET P0023 P0010\nSETE P0023 (1) 830000\nMSHIFT P0024 BF P0010 P0023\n"
+        "MSHIFT P0025 TF P0010 P0023\nGETTOOL P0026 TL#(4)\nEND\n", "DX100", NULL);
+    CHECK(p != NULL);
+    emu_cell_t c;
+    emu_vm_t vm;
+    cell_reset(&c);
+    emu_vm_init(&vm, p, NULL);
+    CHECK(run(&vm, &c, 2.0) == EMU_VM_ALARM);
+    CHECK(strcmp(c.alarm_code, "A_TOOL") == 0 && c.alarm_line == HDR + 11);
+    CHECK(vm.p[20].defined && vm.p[20].t.type == EMU_POS_BASE);
+    CHECK_NEAR(vm.p[20].t.v[0], 800.0, 1e-9);
+    CHECK(vm.p[21].t.type == EMU_POS_USER && vm.p[21].t.user == 2);
+    CHECK_NEAR(vm.p[22].t.v[2], 200.0, 1e-9);
+    CHECK_NEAR(vm.p[24].t.v[0], 30.0, 1e-9);            /* 830 - 800 mm */
+    CHECK_NEAR(vm.p[24].t.v[1], 0.0, 1e-9);
+    /* TF: the same 30 mm seen from P0010's tool frame */
+    xform_t a = vm_xf_from_pose(vm.p[10].t.v), r = vm_xf_from_pose(vm.p[25].t.v);
+    xform_t b = vm_xf_mul(&a, &r);
+    CHECK_NEAR(b.p.x, 830.0, 1e-6);
+    CHECK_NEAR(b.p.y, -20.0, 1e-6);
+    CHECK_NEAR(sqrt(r.p.x * r.p.x + r.p.y * r.p.y + r.p.z * r.p.z), 30.0, 1e-6);
+    CHECK(vm.p[25].t.type == EMU_POS_TOOL);
+    emu_job_free(p);
+    /* system variables other than $PX000/$PX001 are refused by name */
+    diag_t d;
+    p = load_prof("NOP\nGETS P0020 $B002\nEND\n", "DX100", &d);
+    CHECK(p == NULL && strstr(d.msg[0], "vm.jbi:23:12: error: system variable '$B002' is not "
+                                        "modelled") != NULL);
+    return 0;
+}
+
 int main(void)
 {
     RUN(test_jump_loop);
@@ -927,5 +995,6 @@ int main(void)
     RUN(test_call_args_groups);
     RUN(test_jumps_speed);
     RUN(test_imov_app);
+    RUN(test_posdata);
     return TEST_END();
 }
