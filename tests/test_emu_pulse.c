@@ -159,11 +159,47 @@ static int test_user_frames(void)
     return 0;
 }
 
+/* emu_cell_convert (GETS, CNVRT) on the real cell: the robot now in
+ * pulses and back, and a base-frame position into a user frame. */
+static int test_convert(void)
+{
+    cell_t k;
+    emu_cell_t *c = make(&k, 1);
+    CHECK(c != NULL);
+    k.uframe[1][0] = 500.0;
+    k.uframe[1][1] = 100.0;
+    k.uframe[1][2] = 50.0;
+    for (int i = 3; i < 6; i++)
+        k.uframe[1][i] = 0.0;
+    k.uframe[1][5] = 90.0;
+    memcpy(c->cellv.uframe, k.uframe, sizeof k.uframe);
+    emu_target_t now, back, u;
+    CHECK(emu_cell_convert(c, NULL, EMU_POS_PULSE, 0, &now, 5) == 0);
+    for (int j = 0; j < 6; j++)
+        CHECK_NEAR(now.v[j], c->mo.q[j] * k.pulse_per_deg[j] + k.pulse_zero[j], 1e-9);
+    CHECK(emu_cell_convert(c, &now, EMU_POS_BASE, 0, &back, 5) == 0);
+    double tcp[6];
+    emu_cell_pose(c, tcp);
+    for (int j = 0; j < 3; j++)
+        CHECK_NEAR(back.v[j], tcp[j], 1e-6);
+    CHECK(emu_cell_convert(c, &back, EMU_POS_USER, 2, &u, 5) == 0);
+    /* frame 2 turned 90 deg about z: x_u = y - 100, y_u = -(x - 500) */
+    CHECK_NEAR(u.v[0], tcp[1] - 100.0, 1e-6);
+    CHECK_NEAR(u.v[1], -(tcp[0] - 500.0), 1e-6);
+    CHECK_NEAR(u.v[2], tcp[2] - 50.0, 1e-6);
+    CHECK(u.type == EMU_POS_USER && u.user == 2);
+    CHECK(emu_cell_convert(c, &back, EMU_POS_USER, 5, &u, 6) == -1);
+    CHECK(strcmp(c->alarms[0].code, "A_POSTYPE") == 0);
+    emu_cell_destroy(c);
+    return 0;
+}
+
 int main(void)
 {
     RUN(test_pulse_movj);
     RUN(test_no_pulse_data);
     RUN(test_pulse_keys);
     RUN(test_user_frames);
+    RUN(test_convert);
     return TEST_END();
 }
