@@ -3,26 +3,21 @@
  *
  * The whole job is read; every problem is reported as
  * "file:line:col: error: ..." (capped at EMU_MAX_ERRORS per job), and a
- * job with any error is not run. The jobs reached by CALL JOB: are found
- * next to the first one and loaded with the same checks.
+ * job with any error is not run. This file turns one job's text into an
+ * emu_job_t (emu_parse_one); emu/emu_load.c reads the files, finds the
+ * jobs reached by CALL/JUMP JOB:/PSTART and loads them with the same checks.
  */
 #include "emu_job.h"
 
 #include <ctype.h>    /* toupper */
-#include <dirent.h>   /* opendir, readdir */
-#include <errno.h>    /* errno */
 #include <math.h>     /* isfinite */
 #include <stdarg.h>   /* va_list */
 #include <stdio.h>    /* vsnprintf */
 #include <stdlib.h>   /* malloc, calloc, free, strtod */
 #include <string.h>   /* memcpy, strlen, strcmp */
-#include <strings.h>  /* strcasecmp */
 
-#include "fileio.h"   /* fileio_read */
+#include "emu_parse_int.h" /* emu_parse_one, emu_parse_job_free */
 
-/* A job of JBI_MAX_LINES lines of JBI_LINE_MAX bytes is about 1 MB; a
- * larger file is refused before it is parsed. */
-#define MAX_FILE_BYTES (4L * 1024 * 1024)
 /* Distinct unsupported names reported per job: a welding job repeats the
  * same few instructions a hundred times, and one message per name is
  * what the user needs to decide whether the job can be emulated at all. */
@@ -2732,21 +2727,10 @@ static void parse_job(pctx_t *c, const char *buf, size_t len)
     finish_job(c);
 }
 
-/* ==== files and the call tree ==== */
+/* ==== one job from its text ==== */
 
-/* Read a whole job file; 0, -1 cannot open/read (errno set), -2 memory. */
-static int read_file(const char *path, char **out, size_t *len)
-{
-    int err;
-    *out = fileio_read(path, (size_t)MAX_FILE_BYTES, len, &err);
-    if (*out)
-        return 0;
-    errno = err;
-    return err == ENOMEM ? -2 : -1;
-}
-
-/* Free one job. */
-static void job_free(emu_job_t *j)
+/* Free one job (emu_parse_int.h). */
+void emu_parse_job_free(emu_job_t *j)
 {
     if (!j)
         return;
@@ -2757,22 +2741,13 @@ static void job_free(emu_job_t *j)
     free(j);
 }
 
-void emu_job_free(emu_prog_t *prog)
-{
-    if (!prog)
-        return;
-    for (int i = 0; i < prog->njobs; i++)
-        job_free(prog->jobs[i]);
-    free(prog);
-}
-
 /* The instruction table is sized from the number of line ends (every
  * instruction is one line), capped at JBI_MAX_LINES + 1 so that the
  * overflow line itself can be reported; the string pool holds at most
  * the text of every line plus a NUL per string, which len + lines bounds. */
 /* Parse one job from buf into a new emu_job_t; NULL on memory. */
-static emu_job_t *load_one(const char *file, const char *buf, size_t len,
-                           const jbi_profile_t *prof, diag_t *d)
+emu_job_t *emu_parse_one(const char *file, const char *buf, size_t len,
+                         const jbi_profile_t *prof, diag_t *d)
 {
     emu_job_t *j = calloc(1, sizeof *j);
     if (!j)
@@ -2786,7 +2761,7 @@ static emu_job_t *load_one(const char *file, const char *buf, size_t len,
     j->cappool = len + nl + 16;
     j->pool = malloc(j->cappool);
     if (!j->cpos || !j->insn || !j->pool) {
-        job_free(j);
+        emu_parse_job_free(j);
         return NULL;
     }
     j->pool[0] = '\0';
@@ -2794,7 +2769,7 @@ static emu_job_t *load_one(const char *file, const char *buf, size_t len,
     snprintf(j->file, sizeof j->file, "%s", file);
     pctx_t *c = calloc(1, sizeof *c);
     if (!c) {
-        job_free(j);
+        emu_parse_job_free(j);
         return NULL;
     }
     c->job = j;
@@ -2808,273 +2783,3 @@ static emu_job_t *load_one(const char *file, const char *buf, size_t len,
     return j;
 }
 
-/* The controller looks jobs up by //NAME; on disk the file is
- * <NAME>.JBI (MotoROS2 builds "%s.JBI"), but copies from Windows or FAT
- * media often come in lower case, so the match ignores case. */
-/* Look for <name>.JBI in dir, case-insensitively; path into out. */
-static int find_job_file(const char *dir, const char *name, char *out, size_t cap)
-{
-    char want[80];
-    snprintf(want, sizeof want, "%s.JBI", name);
-    DIR *dp = opendir(dir && dir[0] ? dir : ".");
-    if (!dp)
-        return -1;
-    struct dirent *e;
-    int found = -1;
-    while ((e = readdir(dp)) != NULL) {
-        if (strcasecmp(e->d_name, want) == 0) {
-            int k = snprintf(out, cap, "%s/%s", dir && dir[0] ? dir : ".", e->d_name);
-            found = k > 0 && (size_t)k < cap ? 0 : -1;
-            break;
-        }
-    }
-    closedir(dp);
-    if (found == 0)
-        return 0;
-    /* the controller knows jobs by //NAME: a file named otherwise that
-     * holds the job (a backup's file names need not match) */
-    dp = opendir(dir && dir[0] ? dir : ".");
-    if (!dp)
-        return -1;
-    while (found != 0 && (e = readdir(dp)) != NULL) {
-        size_t nl = strlen(e->d_name);
-        if (nl < 5 || strcasecmp(e->d_name + nl - 4, ".JBI") != 0)
-            continue;
-        char p[600], head[160];
-        snprintf(p, sizeof p, "%s/%s", dir && dir[0] ? dir : ".", e->d_name);
-        FILE *f = fopen(p, "rb");
-        if (!f)
-            continue;
-        size_t got = fread(head, 1, sizeof head - 1, f);
-        fclose(f);
-        head[got] = '\0';
-        const char *nm = strstr(head, "//NAME ");
-        if (!nm)
-            continue;
-        nm += 7;
-        size_t ln = strlen(name);
-        if (strncmp(nm, name, ln) == 0 && (nm[ln] == '\r' || nm[ln] == '\n')) {
-            int k = snprintf(out, cap, "%s", p);
-            found = k > 0 && (size_t)k < cap ? 0 : -1;
-        }
-    }
-    closedir(dp);
-    return found;
-}
-
-/* Index of the loaded job called name, or -1. */
-static int job_index(const emu_prog_t *p, const char *name)
-{
-    for (int i = 0; i < p->njobs; i++)
-        if (strcmp(p->jobs[i]->name, name) == 0)
-            return i;
-    return -1;
-}
-
-/* P variables are global on the controller (NOTES 2.4): a P used by one
- * job may be given by another job's //POS or set at run time. A P that
- * nothing can ever give a value is a load error; whether a SET runs
- * before the read is the VM's business (alarm A_UNDEF_POS). */
-/* Is P index ix given a value anywhere: //POS of a job or the destination
- * of SET, GETS, CNVRT, GETTOOL or MSHIFT. */
-static int writes_p(const emu_insn_t *in)
-{
-    return in->op == EMU_OP_SET || in->op == EMU_OP_GETS || in->op == EMU_OP_CNVRT ||
-           in->op == EMU_OP_GETTOOL || in->op == EMU_OP_MSHIFT;
-}
-
-static int p_known(const emu_prog_t *p, int ix)
-{
-    for (int i = 0; i < p->njobs; i++) {
-        const emu_job_t *j = p->jobs[i];
-        if (j->ppos[ix].defined)
-            return 1;
-        for (int k = 0; k < j->ninsn; k++) {
-            const emu_insn_t *in = &j->insn[k];
-            if (writes_p(in) && in->a[0].kind == EMU_ARG_VAR && !in->a[0].loc &&
-                in->a[0].vtype == EMU_V_P && in->a[0].ixtype == 0 && in->a[0].index == ix)
-                return 1;
-        }
-    }
-    return 0;
-}
-
-/* Every P variable read by a job must get a value somewhere. */
-static void check_pvars(const emu_prog_t *p, diag_t *d)
-{
-    for (int i = 0; i < p->njobs; i++) {
-        const emu_job_t *j = p->jobs[i];
-        for (int k = 0; k < j->ninsn; k++) {
-            const emu_insn_t *in = &j->insn[k];
-            for (int a = 0; a < 2; a++) {
-                const emu_arg_t *g = &in->a[a];
-                if (g->kind != EMU_ARG_VAR || g->vtype != EMU_V_P || g->ixtype || g->loc)
-                    continue;                       /* [locals: per activation, checked when run] */
-                if (writes_p(in) && a == 0)
-                    continue;                       /* [written, not read] */
-                if (!p_known(p, g->index))
-                    diag_error(d, j->file, in->line, 1, "P%03d is not defined in //POS and "
-                               "never SET", g->index);
-            }
-        }
-    }
-}
-
-/* Directory part of path ("." when none) into out. */
-static void dir_of(const char *path, char *out, size_t cap)
-{
-    const char *sl = strrchr(path, '/');
-    if (!sl)
-        snprintf(out, cap, ".");
-    else if (sl == path)
-        snprintf(out, cap, "/");
-    else
-        snprintf(out, cap, "%.*s", (int)(sl - path), path);
-}
-
-/* Load the first job, then walk its CALLs breadth first: each called job
- * is found, read and parsed once (by name), so recursion and cycles load
- * and the walk ends after at most EMU_MAX_JOBS jobs. The run-time depth
- * is bounded separately by EMU_CALL_DEPTH. */
-int emu_job_load_buf(emu_prog_t **out, const char *file, const char *buf, size_t len,
-                     const char *dir, const jbi_profile_t *prof, diag_t *d)
-{
-    *out = NULL;
-    if (!prof)
-        prof = jbi_profile("NX100");
-    if (!prof)
-        return diag_error(d, file, 0, 0, "no NX100 profile"), -2;
-    emu_prog_t *p = calloc(1, sizeof *p);
-    if (!p)
-        return diag_error(d, file, 0, 0, "out of memory"), -2;
-    p->prof = prof;
-    int nerr0 = d->nerr;
-    p->jobs[0] = load_one(file, buf, len, prof, d);
-    if (!p->jobs[0]) {
-        emu_job_free(p);
-        return diag_error(d, file, 0, 0, "out of memory"), -2;
-    }
-    p->njobs = 1;
-    /* resolve CALL JOB: breadth first; each job is loaded once */
-    for (int ji = 0; ji < p->njobs; ji++) {
-        emu_job_t *j = p->jobs[ji];
-        for (int k = 0; k < j->ninsn; k++) {
-            emu_insn_t *in = &j->insn[k];
-            if (in->op != EMU_OP_CALL && in->op != EMU_OP_JUMPJOB)
-                continue;
-            const char *name = j->pool + in->text;
-            int t = job_index(p, name);
-            if (t >= 0) {
-                in->target = t;
-                continue;
-            }
-            char path[512];
-            if (!dir || find_job_file(dir, name, path, sizeof path) != 0) {
-                /* DX100 and later: an alarm when the line runs (the job
-                 * may never get there); NX100: refused, as before */
-                int again = 0;      /* one warning per job and name */
-                for (int m = 0; m < k; m++)
-                    again |= (j->insn[m].op == EMU_OP_CALL || j->insn[m].op == EMU_OP_JUMPJOB) &&
-                             j->insn[m].target < 0 && strcmp(j->pool + j->insn[m].text, name) == 0;
-                if (prof->expanded && again)
-                    continue;
-                if (prof->expanded)
-                    diag_warn(d, j->file, in->line, in->a[0].index, "called job '%s' not found "
-                              "(no job of that //NAME next to %s); the %s raises alarm "
-                              "A_NO_JOB when it runs", name, p->jobs[0]->file,
-                              in->op == EMU_OP_CALL ? "CALL" : "JUMP");
-                else
-                    diag_error(d, j->file, in->line, in->a[0].index, "called job '%s' not found "
-                               "(no %s.JBI next to %s)", name, name, p->jobs[0]->file);
-                continue;
-            }
-            if (p->njobs >= EMU_MAX_JOBS) {
-                diag_error(d, j->file, in->line, in->a[0].index, "more than %d jobs in the "
-                           "call tree", EMU_MAX_JOBS);
-                continue;
-            }
-            char *b;
-            size_t bl;
-            int r = read_file(path, &b, &bl);
-            if (r != 0) {
-                diag_error(d, j->file, in->line, in->a[0].index, "cannot read called job %s",
-                           path);
-                if (r == -2) {
-                    emu_job_free(p);
-                    return -2;
-                }
-                continue;
-            }
-            emu_job_t *nj = load_one(path, b, bl, prof, d);
-            free(b);
-            if (!nj) {
-                emu_job_free(p);
-                return diag_error(d, path, 0, 0, "out of memory"), -2;
-            }
-            /* the pendant lists jobs by //NAME: the file must hold the job */
-            if (strcmp(nj->name, name) != 0)
-                diag_error(d, path, 2, 8, "file holds job '%s', not '%s' (CALL JOB:%s)",
-                           nj->name, name, name);
-            p->jobs[p->njobs] = nj;
-            in->target = p->njobs++;
-        }
-    }
-    /* every job is in: global P checks, then all or nothing */
-    check_pvars(p, d);
-    if (d->nerr != nerr0) {
-        emu_job_free(p);
-        return -1;
-    }
-    *out = p;
-    return 0;
-}
-
-/* --profile auto: the header alone seldom names the controller (a
- * 24-field RCONF is any controller from the DX100 on), so every profile is
- * tried, narrowest first, and the first that loads the job is taken. */
-int emu_job_load_auto(emu_prog_t **out, const char *file, const char *buf, size_t len,
-                      const char *dir, const jbi_profile_t **picked, diag_t *d)
-{
-    *out = NULL;
-    *picked = NULL;
-    diag_t *t = malloc(sizeof *t);
-    if (!t)
-        return diag_error(d, file, 0, 0, "out of memory"), -2;
-    for (int k = 0; k < jbi_profile_count(); k++) {
-        const jbi_profile_t *p = jbi_profile_at(k);
-        diag_init(t);
-        int r = emu_job_load_buf(out, file, buf, len, dir, p, t);
-        if (r == -2) {
-            memcpy(d, t, sizeof *d);
-            free(t);
-            return -2;
-        }
-        if (r == 0) {
-            memcpy(d, t, sizeof *d);
-            free(t);
-            *picked = p;
-            return 0;
-        }
-    }
-    free(t);
-    /* none loads: the errors under the widest profile */
-    *picked = jbi_profile("YRC1000");
-    return emu_job_load_buf(out, file, buf, len, dir, *picked, d);
-}
-
-int emu_job_load(emu_prog_t **out, const char *path, const jbi_profile_t *prof, diag_t *d)
-{
-    char *b;
-    size_t len;
-    *out = NULL;
-    int r = read_file(path, &b, &len);
-    if (r == -2)
-        return diag_error(d, path, 0, 0, "out of memory"), -2;
-    if (r != 0)
-        return diag_error(d, path, 0, 0, "cannot read: %s", strerror(errno)), -2;
-    char dir[512];
-    dir_of(path, dir, sizeof dir);
-    r = emu_job_load_buf(out, path, b, len, dir, prof, d);
-    free(b);
-    return r;
-}
