@@ -56,6 +56,7 @@ typedef struct {
     robot_conf_t conf;
     int tool;
     int user;                   /* ///USER n in force */
+    int unknown_head;           /* an unknown header line was reported */
     int loc_pending;            /* the next check_index is of a local variable */
     const char *ls;             /* the instruction line being parsed */
     int llen;
@@ -1359,8 +1360,17 @@ static int parse_insn(pctx_t *c, const emu_lex_line_t *ln, const char *s, int le
     int line = ln->line;
     int n = emu_lex_tokens(s, len, t, EMU_MAX_TOKS, &bad);
     if (n < 0) {
-        err(c, line, col0 + bad, "cannot read the line here (unterminated string, stray "
-            "character or too many words)");
+        /* the lexer stops at an open string, a character no token takes,
+         * or the token limit (the character there is then a word's) */
+        const char *sc = s + bad - 1;
+        int word = (*sc >= 'A' && *sc <= 'Z') || (*sc >= 'a' && *sc <= 'z') ||
+                   (*sc >= '0' && *sc <= '9') || strchr("_#$.+-()[],*:'/=<>", *sc);
+        if (bad >= 1 && bad <= len && *sc == '"')
+            err(c, line, col0 + bad, "string not closed (a '\"' without its pair)");
+        else if (bad >= 1 && bad <= len && !word && (unsigned char)*sc > ' ')
+            err(c, line, col0 + bad, "character '%c' is not part of an INFORM instruction", *sc);
+        else
+            err(c, line, col0 + bad, "more than %d words on the line", EMU_MAX_TOKS);
         return -1;
     }
     for (int k = 0; k < n; k++)
@@ -2142,7 +2152,10 @@ static void pos_line(pctx_t *c, const emu_lex_line_t *ln)
         return;
     }
     if (s[0] == '/') {
-        err(c, line, 1, "unknown line '%.*s' in //POS", len > 40 ? 40 : len, s);
+        if (!c->unknown_head)
+            err(c, line, 1, "unknown line '%.*s' in //POS (further unknown header lines of this "
+                "job are not listed)", len > 40 ? 40 : len, s);
+        c->unknown_head = 1;
         return;
     }
     /* data -> (C|BC|EC|P|BP|EX)digits=v,v,... */
@@ -2363,7 +2376,10 @@ static void inst_head(pctx_t *c, const emu_lex_line_t *ln)
             c->job->lvars[i] = (int)f[i];
         }
     } else {
-        err(c, line, 1, "unknown header line '%.*s'", len > 40 ? 40 : len, s);
+        if (!c->unknown_head)
+            err(c, line, 1, "unknown header line '%.*s' (further unknown header lines of this "
+                "job are not listed)", len > 40 ? 40 : len, s);
+        c->unknown_head = 1;
     }
 }
 
