@@ -77,6 +77,7 @@ typedef enum {
     EMU_OP_CNVRT,           /* CNVRT dst src BF|RF|UF#(n) [TL#(n)] */
     EMU_OP_GETTOOL, EMU_OP_SETTOOL, /* tool data TL#(n) <-> a P variable */
     EMU_OP_MSHIFT,          /* MSHIFT dst BF|RF|TF p1 p2: the shift from p1 to p2 */
+    EMU_OP_DIN,             /* DIN var IN#(n)|IG#(n)|OT#(n)|OG#(n): read a signal */
     EMU_OP_COUNT
 } emu_op_t;
 

@@ -976,7 +976,7 @@ static const opname_t opnames[] = {
     { "GETARG", EMU_OP_GETARG }, { "IMOV", EMU_OP_IMOV },
     { "PSTART", EMU_OP_CALL }, { "PWAIT", EMU_OP_NOTMOD }, { "GETS", EMU_OP_GETS },
     { "CNVRT", EMU_OP_CNVRT }, { "GETTOOL", EMU_OP_GETTOOL }, { "SETTOOL", EMU_OP_SETTOOL },
-    { "MSHIFT", EMU_OP_MSHIFT },
+    { "MSHIFT", EMU_OP_MSHIFT }, { "DIN", EMU_OP_DIN }, { "AOUT", EMU_OP_NOTMOD },
     { "SMOVJ", EMU_OP_MOVJ }, { "SMOVL", EMU_OP_MOVL }, { "SMOVC", EMU_OP_MOVC },
     /* application instructions: loaded, not modelled (arc welding, weaving,
      * arc tracking, cutting, tool on/off) */
@@ -1631,6 +1631,21 @@ static int parse_insn(pctx_t *c, const emu_lex_line_t *ln, const char *s, int le
             return -1;
         }
         return parse_posdata(c, line, t, n, in);
+    case EMU_OP_DIN:
+        /* din -> DIN var IN#(n)|IG#(n)|OT#(n)|OG#(n) (DX100 and later) */
+        if (!c->prof->expanded) {
+            unsup(c, line, t[0].col, "instruction", t[0].s, t[0].len);
+            return -1;
+        }
+        if (operand(c, line, t, n, &i, A_VAR, &in->a[0]))
+            return -1;
+        if (in->a[0].vtype > EMU_V_D) {
+            err(c, line, t[1].col, "DIN needs a B, I or D variable");
+            return -1;
+        }
+        if (operand(c, line, t, n, &i, A_IO, &in->a[1]))
+            return -1;
+        return trailing(c, line, t, n, i);
     case EMU_OP_GETARG: {
         /* getarg -> GETARG dst (IARG|BARG|DARG|RARG)#(n): argument n of the
          * CALL that started this job (STEUERN, a DX100 macro job) */
@@ -1702,6 +1717,8 @@ static int parse_insn(pctx_t *c, const emu_lex_line_t *ln, const char *s, int le
                    "it runs as a no-op");
         else if (emu_lex_is(&t[0], "PWAIT"))
             ;                                       /* [PSTART already ran the task] */
+        else if (emu_lex_is(&t[0], "AOUT"))
+            notmod(c, line, t[0].col, "AOUT", "AOUT (analog outputs); it runs as a no-op");
         else if (emu_lex_is(&t[0], "SKILLSND"))
             notmod(c, line, t[0].col, "SKILLSND", "SKILLSND (a message to a MotoPlus "
                    "application); it runs as a no-op");
@@ -2088,7 +2105,8 @@ static void pos_line(pctx_t *c, const emu_lex_line_t *ln)
     if (head_is(s, len, "///POSTYPE")) {
         static const struct { char n[6]; int t; } pt[] = {
             { "PULSE", EMU_POS_PULSE }, { "ROBOT", EMU_POS_ROBOT }, { "BASE", EMU_POS_BASE },
-            { "USER", EMU_POS_USER }, { "TOOL", EMU_POS_TOOL }, { "MTOOL", -2 } };
+            { "USER", EMU_POS_USER }, { "TOOL", EMU_POS_TOOL }, { "MTOOL", -2 },
+            { "ANGLE", -3 } };
         arg = head_arg(s, len, "///POSTYPE", &alen);
         c->postype = -1;
         for (size_t i = 0; i < sizeof pt / sizeof pt[0]; i++)
@@ -2102,6 +2120,15 @@ static void pos_line(pctx_t *c, const emu_lex_line_t *ln)
             return;
         }
         c->postype_ok = 1;
+        if (c->postype == -3) {
+            /* station data in degrees (///POSTYPE ANGLE, ///ANGLE): EC/EX lines */
+            if (!c->prof->expanded) {
+                err(c, line, 12, "///POSTYPE ANGLE (station axes in degrees) is DX100 and later, "
+                    "not %s", c->prof->name);
+                c->postype_ok = 0;
+            }
+            return;
+        }
         /* USER positions run through the cell's user frames, TOOL ones
          * are offsets (IMOV, arithmetic): DX100 and later */
         if (c->prof->expanded && (c->postype == EMU_POS_USER || c->postype == EMU_POS_TOOL))
@@ -2112,6 +2139,18 @@ static void pos_line(pctx_t *c, const emu_lex_line_t *ln)
             c->postype = EMU_POS_ROBOT;
             c->postype_ok = 0;
         }
+        return;
+    }
+    if (head_is(s, len, "///ANGLE")) {
+        if (c->postype != -3)
+            err(c, line, 1, "///ANGLE needs ///POSTYPE ANGLE");
+        c->mode = 2;
+        return;
+    }
+    if (c->postype == -3 && (head_is(s, len, "///PULSE") || head_is(s, len, "///RECTAN"))) {
+        err(c, line, 1, "%s does not match ///POSTYPE ANGLE (///ANGLE)", s[3] == 'R' ?
+            "///RECTAN" : "///PULSE");
+        c->mode = s[3] == 'R';
         return;
     }
     if (head_is(s, len, "///PULSE") || head_is(s, len, "///RECTAN")) {
@@ -2211,6 +2250,11 @@ static void pos_line(pctx_t *c, const emu_lex_line_t *ln)
         if (nv < 1 || nv > 8)
             err(c, line, vcol, "%s needs 1 to 8 values", kinds[kind]);
         return;                                     /* [counted, not used] */
+    }
+    if (c->mode == 2) {
+        err(c, line, 1, "%s positions are robot data, not ///ANGLE (station axes only)",
+            kinds[kind]);
+        return;
     }
     if (nv != 6) {
         err(c, line, vcol, "%s needs 6 values (%s), found %d", kinds[kind],

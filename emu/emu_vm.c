@@ -1147,6 +1147,13 @@ int emu_vm_step(emu_vm_t *vm, emu_cell_t *cell)
                 return EMU_VM_ALARM;
             vm->pc++;
             break;
+        case EMU_OP_DIN: {
+            double v;
+            if (num_value(vm, cell, &in->a[1], &v) || num_store(vm, cell, &in->a[0], v))
+                return EMU_VM_ALARM;
+            vm->pc++;
+            break;
+        }
         case EMU_OP_GETARG:
             if (in->elem > vm->nargs[vm->depth]) {
                 char msg[96];

@@ -376,6 +376,40 @@ static int test_arginfo_auto(void)
     return 0;
 }
 
+
+/* Station data in degrees: ///POSTYPE ANGLE with ///ANGLE before EC/EX
+ * lines (DX100 and later); a robot position there is refused. */
+static int test_angle_data(void)
+{
+    static const char job[] =
+        "/JOB\n//NAME ANG\n//POS\n///NPOS 1,0,1,0,0,0\n///TOOL 0\n///POSTYPE PULSE\n///PULSE\n"
+        "C00000=0,0,0,0,0,0\n///POSTYPE ANGLE\n///ANGLE\nEC00000=90.0,-45.5\n//INST\n"
+        "///DATE 2026/12/17 11:00\n///ATTR SC,RW\n///GROUP1 RB1,ST1\nNOP\n"
+        "MOVJ C00000 EC00000 VJ=10.00\nEND\n";
+    size_t m;
+    char *b = to_crlf(job, strlen(job), &m);
+    CHECK(b != NULL);
+    diag_t d;
+    emu_prog_t *p;
+    diag_init(&d);
+    CHECK(emu_job_load_buf(&p, "g.jbi", b, m, NULL, jbi_profile("DX200"), &d) == 0 && d.nerr == 0);
+    emu_job_free(p);
+    diag_init(&d);
+    CHECK(emu_job_load_buf(&p, "g.jbi", b, m, NULL, jbi_profile("NX100"), &d) == -1);
+    CHECK(has_error(&d, 9, "///POSTYPE ANGLE (station axes in degrees) is DX100 and later"));
+    free(b);
+    static const char bad[] =
+        "/JOB\n//NAME ANG\n//POS\n///NPOS 1,0,0,0,0,0\n///POSTYPE ANGLE\n///ANGLE\n"
+        "C00000=0,0,0,0,0,0\n//INST\n///DATE 2026/12/17 11:00\n///ATTR SC,RW\nNOP\nEND\n";
+    b = to_crlf(bad, strlen(bad), &m);
+    CHECK(b != NULL);
+    diag_init(&d);
+    CHECK(emu_job_load_buf(&p, "h.jbi", b, m, NULL, jbi_profile("DX200"), &d) == -1);
+    CHECK(has_error(&d, 7, "C positions are robot data, not ///ANGLE (station axes only)"));
+    free(b);
+    return 0;
+}
+
 /* ==== the corpus ==== */
 
 typedef struct {
@@ -643,6 +677,7 @@ int main(void)
     RUN(test_profiles);
     RUN(test_limits);
     RUN(test_arginfo_auto);
+    RUN(test_angle_data);
     RUN(test_corpus_table);
     RUN(test_corpus_lf);
     RUN(test_corpus_junk);

@@ -833,6 +833,17 @@ static int test_call_args_groups(void)
         CHECK(c.out[9 + k] == bits[k]);
     CHECK(c.out[8] == 0 && c.out[17] == 0);
     CHECK(c.t < 0.01);                           /* the WAIT on IG#(1) held at once */
+    /* DIN reads a group or a signal into a variable */
+    emu_job_free(p);
+    p = load_prof("NOP\nDIN B010 IG#(1)\nDIN B011 IN#(2)\nDIN B012 IN#(9)\nAOUT AO#(1) 2.5\n"
+                  "END\n", "DX100", &d);
+    CHECK(p != NULL && d.n == 1 && strstr(d.msg[0], "warning: not modelled: AOUT") != NULL);
+    cell_reset(&c);
+    c.in[1] = 1;
+    c.in[3] = 1;
+    emu_vm_init(&vm, p, NULL);
+    CHECK(run(&vm, &c, 1.0) == EMU_VM_END);
+    CHECK(vm.b[10] == 5 && vm.b[11] == 0 && vm.b[12] == 0);
     emu_job_free(p);
     /* PSTART runs the sub task as a CALL (a warning says so); PWAIT then
      * finds it done */
