@@ -25,7 +25,7 @@ CFLAGS   += -std=c11 $(OPT) $(WARN)
 CPPFLAGS += -D_POSIX_C_SOURCE=200809L -Iinclude -Iemu -I$(BUILD)/gen -MMD -MP
 SANFLAGS = -fsanitize=address,undefined
 LDFLAGS  += $(if $(filter 1,$(SAN)),$(SANFLAGS))
-LDLIBS   += -lm
+LDLIBS   += $(shell pkg-config --libs ode 2>/dev/null || echo -lode) -lm
 Q = @
 ifeq ($(V),1)
 Q =
@@ -68,6 +68,18 @@ $(BUILD)/nx100emu: $(BUILD)/emu/main_emu.o $(LIBEMU) $(LIBCAD)
 	$(Q)$(CC) $(LDFLAGS) -o $@ $^ $(LDLIBS)
 $(BUILD)/pressbrake: $(BUILD)/emu/main_press.o $(LIBEMU) $(LIBCAD)
 	$(Q)$(CC) $(LDFLAGS) -o $@ $^ $(LDLIBS)
+# nx100emu --html: the page template and three.js (Debian libjs-three, r111)
+# as C byte arrays.
+THREE_DIR     ?= /usr/share/javascript/three
+THREE_JS      := $(THREE_DIR)/three.min.js $(THREE_DIR)/examples/js/controls/OrbitControls.js
+THREE_LICENSE ?= /usr/share/doc/libjs-three/copyright
+$(BUILD)/gen/replay_page.h: emu/replay.html.in scripts/cbytes.sh $(THREE_JS) $(THREE_LICENSE)
+	@mkdir -p $(dir $@)
+	$(Q)sh scripts/cbytes.sh $@ emu/replay.html.in $(THREE_LICENSE) $(THREE_JS)
+$(BUILD)/emu/emu_html.o: $(BUILD)/gen/replay_page.h
+$(THREE_JS) $(THREE_LICENSE):
+	@echo "missing $@: install libjs-three (sh scripts/deps.sh)"; exit 1
+
 # A fuzz target linked with the replay driver instead of libFuzzer.
 $(BUILD)/tests/replay_%: $(BUILD)/tests/fuzz_%.o $(BUILD)/tests/fuzz_replay.o $(LIBEMU) $(LIBCAD)
 	$(Q)$(CC) $(LDFLAGS) -o $@ $^ $(LDLIBS)
@@ -107,11 +119,11 @@ lint:
 	  $(CC) $(filter-out -MMD -MP,$(CPPFLAGS)) $(CFLAGS) -fsyntax-only $(BUILD)/lint/h.c || { echo "lint: $$h"; exit 1; }; \
 	done; echo "lint: headers ok"
 
-fuzz:
+fuzz: $(BUILD)/gen/replay_page.h
 	@mkdir -p $(BUILD)/fuzz
 	$(Q)for f in $(filter-out tests/fuzz_replay.c,$(FUZZ_SRC)); do n=$$(basename $$f .c); \
-	  clang -std=c11 -g -O1 -fsanitize=fuzzer,address,undefined -D_POSIX_C_SOURCE=200809L -Iinclude -Iemu \
-	    $$f $(LIB_SRC) $(EMU_SRC) -lm -o $(BUILD)/fuzz/$$n || exit 1; done
+	  clang -std=c11 -g -O1 -fsanitize=fuzzer,address,undefined -D_POSIX_C_SOURCE=200809L -Iinclude -Iemu -I$(BUILD)/gen \
+	    $$f $(LIB_SRC) $(EMU_SRC) -lode -lm -o $(BUILD)/fuzz/$$n || exit 1; done
 
 clean:
 	rm -rf build
@@ -123,7 +135,7 @@ DEMO ?= samples/paper
 demo: all
 	$(Q)mkdir -p $(BUILD)/demo
 	$(Q)$(BUILD)/cadolp -o $(BUILD)/demo/job.jbi < $(DEMO)/frames.json
-	$(Q)$(BUILD)/nx100emu --cell $(DEMO)/frames.json --trace $(BUILD)/demo/trace.csv \
+	$(Q)$(BUILD)/nx100emu --trace $(BUILD)/demo/trace.csv \
 	    --svg $(BUILD)/demo/path.svg $(BUILD)/demo/job.jbi
 	$(Q)echo "nx100emu: wrote $(BUILD)/demo/trace.csv and $(BUILD)/demo/path.svg"
 .PHONY: demo

@@ -1,6 +1,6 @@
 /* emu_cell.h - the cell side of nx100emu: virtual time, the IO arrays and
  * their event log, the robot motion, the press brake, the gripper and the
- * part, alarms and the data of the report (DESIGN 7).
+ * part, alarms and the data of the report (doc/emulator.md).
  *
  * One emu_cell_t owns everything the job acts on. It is created once
  * (emu_cell_create: the only allocation, all tables are fixed capacity)
@@ -37,6 +37,9 @@
 #define EMU_CHECK_STEP   5.0      /* mm: the per-tick check hook sees the
                                      robot move at most this far per call */
 #define EMU_NSIG         12       /* signals of the IO map */
+#define EMU_MAX_STROKES  4096     /* press strokes kept for the report (later ones
+                                     are counted in emu_cell.strokes_dropped) */
+#define EMU_STEP_BENDS   4        /* bends named per report step */
 
 /* ---------- records ---------- */
 
@@ -77,7 +80,31 @@ typedef struct {
     int line;             /* banner line */
     double start, end;
     double tb[EMU_TB_N];
+    /* what the step did, for its name in the report */
+    int picks;            /* the part left the stack in the gripper */
+    int places;           /* a part came to rest on the pallet */
+    int regrasps;         /* the part was put down on the re-grasp station */
+    int nbends;           /* bends formed (begun) in the step */
+    int bend[EMU_STEP_BENDS];      /* their numbers, 1-based (bending order) */
+    int station[EMU_STEP_BENDS];   /* their station index, -1 when on none */
+    double press_idle;    /* press at UDP with the gauge in position, s */
+    double press_hold;    /* ram held at CP or EOB for the robot's reset, s */
+    int has_key;          /* key_q holds the step's key pose */
+    double key_q[ROBOT_NJ];   /* joints at the step's first gripper change (the grip
+                                 or release the step is for), else at its end */
 } emu_step_t;
+
+/* A press stroke: from the ram leaving UDP to its return there. */
+typedef struct {
+    int part, step;       /* part number, index of the report step it began in */
+    int bend, station;    /* bend formed (1-based, 0: none), station index or -1 */
+    double t_down, t_up;  /* left UDP, back at UDP (t_up < 0: still open) */
+    double idle_before;   /* the press idle (UDP, gauge in position) since the
+                             previous stroke ended (or since the start), s */
+    double hold;          /* the ram held at the clamping point or the end of bend
+                             until the robot resets it (waiting for the robot), s */
+    double robot_wait;    /* the robot waiting on the press during the stroke, s */
+} emu_stroke_t;
 
 typedef struct {
     double x, y, z;       /* TCP in A */
@@ -91,10 +118,15 @@ typedef struct {
     cell_sig_t sig;
 } emu_sigmap_t;
 
-/* Per-tick check (collisions): called after the motion of every tick,
- * with the robot moved from q0 to q1 (sub-steps so that no point moves
- * more than about EMU_CHECK_STEP mm per call). Returns 0, or -1 after
- * raising an alarm with emu_cell_alarm. */
+/* Per-tick check (collisions): called at the end of every tick and of
+ * every bulk idle advance, once the motion, the part and the press have
+ * advanced, with the robot moved from q0 to q1 (sub-steps so that no point
+ * moves more than about c->check_step mm per call, EMU_CHECK_STEP unless
+ * the check set it to 0 for one call per tick; q0 == q1 when the robot
+ * stood still). c->check_frac[0..1] is the part of the tick (0..1)
+ * the call covers, so that the ram and the part, which the models moved
+ * over the whole tick, can be interpolated alongside. Returns 0, or -1
+ * after raising an alarm with emu_cell_alarm. */
 typedef int (*emu_cell_check_fn)(void *ctx, emu_cell_t *c, const double q0[ROBOT_NJ],
                                  const double q1[ROBOT_NJ]);
 /* Trace writer, called after every tick (and once at t = 0). */
@@ -146,9 +178,18 @@ struct emu_cell {
     int ended;                /* the job reached END */
     double t_end;             /* time of END (or of the first alarm) */
 
+    emu_stroke_t strokes[EMU_MAX_STROKES];
+    int nstrokes, strokes_dropped;
+    int stroke_open;          /* strokes[nstrokes - 1] has not ended */
+    double press_idle;        /* press idle since the last stroke ended, s */
+
     emu_sigmap_t sig[EMU_NSIG];
     emu_cell_check_fn check;  /* NULL: no per-tick check */
     void *check_ctx;
+    double check_frac[2];     /* part of the tick the running check covers */
+    double check_step;        /* mm of arm travel per check call (EMU_CHECK_STEP);
+                                 0: one call per tick (a check that bounds the
+                                 motion itself, as emu_coll does) */
     emu_cell_trace_fn trace;  /* NULL: no trace */
     void *trace_ctx;
     long ticks_skipped;       /* idle ticks advanced in bulk */
@@ -164,8 +205,8 @@ void emu_cell_opts_default(emu_cell_opts_t *o);
 emu_cell_t *emu_cell_create(const cell_t *cell, const emu_cell_opts_t *o, diag_t *d, int *oom);
 void emu_cell_destroy(emu_cell_t *c);
 
-/* Install the per-tick check (collisions): fn(ctx, c, q0, q1) after the
- * motion of every tick; NULL removes it. */
+/* Install the per-tick check (collisions): fn(ctx, c, q0, q1) at the end
+ * of every tick; NULL removes it. */
 void emu_cell_set_check(emu_cell_t *c, emu_cell_check_fn fn, void *ctx);
 
 /* Advance n >= 1 ticks at once while only waiting (no move running): the
@@ -178,6 +219,10 @@ double emu_cell_next_event(const emu_cell_t *c);
 /* The current joints and TCP (ROBOT frame) and the TCP in A. */
 const double *emu_cell_joints(const emu_cell_t *c);
 void emu_cell_tcp(const emu_cell_t *c, xform_t *tcp_robot, xform_t *tcp_world);
+
+/* Parse a step banner comment "***** STEP <id> *******" (leading '
+ * optional): 1 with the id ("10", "4R"...) in id[cap], else 0. */
+int emu_cell_banner(const char *text, char *id, size_t cap);
 
 /* Close the open step at the current time (end of the run). */
 void emu_cell_finish(emu_cell_t *c);

@@ -103,7 +103,7 @@ static int job_index(const emu_prog_t *p, const char *name)
     return -1;
 }
 
-/* P variables are global on the controller (NOTES 2.4): a P used by one
+/* P variables are global on the controller (doc/jbi-format.md): a P used by one
  * job may be given by another job's //POS or set at run time. A P that
  * nothing can ever give a value is a load error; whether a SET runs
  * before the read is the VM's business (alarm A_UNDEF_POS). */

@@ -1,5 +1,5 @@
 /* main_emu.c - nx100emu: load a JBI job like the NX100 would, run it in
- * virtual time against the cell model, report (DESIGN 7, doc/emulator.md).
+ * virtual time against the cell model, report (doc/emulator.md).
  *
  *   nx100emu [--cell FILE] [options] job.jbi
  *
@@ -17,6 +17,8 @@
 #include "emu_job.h"      /* EMU_WAIT_TIMEOUT_CONTINUE */
 #include "emu_report.h"   /* emu_report_* */
 #include "emu_run.h"      /* emu_run_opts_t */
+#include "emu_coll.h"     /* emu_coll_contact, emu_coll_ncontacts */
+#include "emu_html.h"     /* emu_html_* */
 #include "emu_verify.h"   /* emu_verify_run: the run path cadolp shares */
 #include "fileio.h"       /* fileio_read */
 #include "cell_src.h"     /* cell_load_files */
@@ -38,9 +40,14 @@ static const char usage[] =
     "  --wait-continue     a WAIT T= that expires goes on with the next line\n"
     "                      (controller behaviour) instead of alarm A_WAIT_TIMEOUT\n"
     "  --no-skip           tick every period even while only waiting\n"
+    "  --collisions        check gross-motion collisions (ODE): the first is the alarm\n"
+    "  --no-collisions     do not (the default)\n"
+    "  --all-collisions    record every contact and run on (--json lists them);\n"
+    "                      the first is the alarm\n"
     "  --json              print one JSON object instead of the report\n"
     "  --trace FILE.csv    one row per tick: time, line, joints, TCP, IO\n"
     "  --svg FILE.svg      path simulation and IO timeline\n"
+    "  --html FILE.html    3-D replay page (one file, opens from disk)\n"
     "  -q                  no report (exit status only)\n";
 
 /* Parse a number; 0 ok. */
@@ -75,31 +82,55 @@ static int six(const char *s, double v[6])
     return 0;
 }
 
-/* --trace: the file, opened by the install hook once the cell exists. */
+/* What sees every tick: the --trace file and the --html recorder, set up
+ * by the install hook once the cell exists. */
 typedef struct {
-    const char *path;
+    const char *path;         /* --trace FILE, or NULL */
     FILE *f;
-    int failed;               /* the file could not be opened: exit 3 */
+    int failed;               /* the trace could not be opened, or no memory: exit 3 */
+    int html;                 /* --html given: record the run */
+    emu_html_t *rec;
 } trace_t;
 
-/* Install hook of the run: open the trace, write its header and the row
- * at t = 0, and hook the writer to every tick. */
+/* Trace function of the cell: a trace row and/or a replay sample. */
+static void tick_out(void *ctx, const emu_cell_t *c)
+{
+    trace_t *t = ctx;
+    if (t->f)
+        emu_trace_row(t->f, c);
+    if (t->rec)
+        emu_html_record(t->rec, c);
+}
+
+/* Install hook of the run: open the trace (header and the row at t = 0),
+ * start the replay recorder, and hook both to every tick. */
 static int install_trace(void *ctx, emu_cell_t *c, diag_t *d)
 {
     trace_t *t = ctx;
     (void)d;
-    if (!t->path)
-        return 0;
-    t->f = fopen(t->path, "w");
-    if (!t->f) {
-        fprintf(stderr, "%s: error: cannot write: %s\n", t->path, strerror(errno));
-        t->failed = 1;
-        return -1;                               /* [trace file] */
+    if (t->path) {
+        t->f = fopen(t->path, "w");
+        if (!t->f) {
+            fprintf(stderr, "%s: error: cannot write: %s\n", t->path, strerror(errno));
+            t->failed = 1;
+            return -1;                           /* [trace file] */
+        }
+        emu_trace_header(t->f, c);
+        emu_trace_row(t->f, c);
     }
-    emu_trace_header(t->f, c);
-    emu_trace_row(t->f, c);
-    c->trace = emu_trace_row;
-    c->trace_ctx = t->f;
+    if (t->html) {
+        t->rec = emu_html_create(c);
+        if (!t->rec) {
+            fprintf(stderr, "nx100emu: error: out of memory\n");
+            t->failed = 1;
+            return -1;                           /* [allocation] */
+        }
+        emu_html_record(t->rec, c);
+    }
+    if (t->f || t->rec) {
+        c->trace = tick_out;
+        c->trace_ctx = t;
+    }
     return 0;
 }
 
@@ -137,7 +168,8 @@ static int job_cell_id(const char *src, size_t len, char id[17])
  * wrote beside the job (its fingerprint checked); else, for a job that
  * cadolp did not write, a robot-only cell. 0, 2 (bad input, in d) or 3. */
 static int job_cell(cell_t *cell, const char *job_path, const char *src, size_t len,
-                    const char *cell_path, const char *frames_path, double unit, diag_t *d)
+                    const char *cell_path, const char *frames_path, double unit, diag_t *d,
+                    char *used, size_t ucap)
 {
     char id[17], beside[4096];
     int has_id = job_cell_id(src, len, id) == 0;
@@ -175,6 +207,8 @@ static int job_cell(cell_t *cell, const char *job_path, const char *src, size_t 
         diag_note(d, job_path, 0, 0, "no cell given and the job names none: a robot-only cell "
                   "(no press, gripper or part model; IO is logged)");
     }
+    snprintf(used, ucap, "%s", cell_path ? cell_path : frames_path ? frames_path
+                                : "robot-only (no cell given)");
     if (cell_load_files(cell, frames_path, cell_path, unit, 0, d) != 0)
         return 2;
     if (has_id && cell_path != beside) {
@@ -198,10 +232,10 @@ static int job_cell(cell_t *cell, const char *job_path, const char *src, size_t 
 int main(int argc, char **argv)
 {
     const char *cell_path = NULL, *job_path = NULL, *trace_path = NULL, *svg_path = NULL;
-    const char *frames_path = NULL;
+    const char *frames_path = NULL, *html_path = NULL;
     double unit = 0.0;
     const char *prof_name = "NX100";
-    int json = 0, quiet = 0, wait_continue = 0;
+    int json = 0, quiet = 0, wait_continue = 0, coll_on = -1, coll_all = 0;
     emu_cell_opts_t co;
     emu_run_opts_t ro;
     emu_cell_opts_default(&co);
@@ -220,6 +254,12 @@ int main(int argc, char **argv)
             quiet = 1;
         } else if (!strcmp(a, "--wait-continue")) {
             wait_continue = 1;
+        } else if (!strcmp(a, "--no-collisions")) {
+            coll_on = 0;
+        } else if (!strcmp(a, "--collisions")) {
+            coll_on = 1;
+        } else if (!strcmp(a, "--all-collisions")) {
+            coll_all = 1;
         } else if (!strcmp(a, "--no-skip")) {
             ro.skip_idle = 0;
         } else if (a[0] == '-' && a[1] && !v) {
@@ -252,6 +292,8 @@ int main(int argc, char **argv)
             trace_path = argv[++i];
         } else if (!strcmp(a, "--svg")) {
             svg_path = argv[++i];
+        } else if (!strcmp(a, "--html")) {
+            html_path = argv[++i];
         } else if (!strcmp(a, "--period")) {
             if (num(v, &x) != 0 || !(x >= 0.1 && x <= 100.0)) {
                 fprintf(stderr, "nx100emu: error: --period: expected ms in 0.1..100, got '%s'\n", v);
@@ -302,7 +344,14 @@ int main(int argc, char **argv)
         return 2;
     }
 
-    emu_report_info_t info = { job_path, NULL, cell_path, NULL, 0 };
+    if (coll_all && coll_on < 0)
+        coll_on = 1;
+    if (coll_all && !coll_on) {
+        fprintf(stderr, "nx100emu: error: --all-collisions and --no-collisions exclude each other\n");
+        return 2;
+    }
+    emu_report_info_t info = { job_path, NULL, cell_path, NULL, 0, NULL, -1 };
+    char cell_used[4096] = "";
     diag_t *d = malloc(sizeof *d);
     cell_t *cell = malloc(sizeof *cell);
     if (!d || !cell) {
@@ -317,7 +366,7 @@ int main(int argc, char **argv)
     emu_verify_t v;
     memset(&v, 0, sizeof v);
     emu_cell_t *c = NULL;
-    trace_t tr = { trace_path, NULL, 0 };
+    trace_t tr = { trace_path, NULL, 0, 0, NULL };
 
     size_t len = 0;
     int err;
@@ -332,7 +381,9 @@ int main(int argc, char **argv)
         }
         goto out;
     }
-    rc = job_cell(cell, job_path, src, len, cell_path, frames_path, unit, d);
+    rc = job_cell(cell, job_path, src, len, cell_path, frames_path, unit, d, cell_used,
+                  sizeof cell_used);
+    info.cell_file = cell_used;
     if (rc != 0) {
         rc = rc == 3 ? 3 : rejected(d, json, &info);
         goto out;
@@ -375,8 +426,11 @@ int main(int argc, char **argv)
     vo.run = ro;
     if (wait_continue)
         vo.vm.wait_mode = EMU_WAIT_TIMEOUT_CONTINUE;
+    tr.html = html_path != NULL;
     vo.install = install_trace;
     vo.install_ctx = &tr;
+    vo.collisions = coll_on <= 0 ? EMU_VERIFY_COLL_OFF : coll_all ? EMU_VERIFY_COLL_ALL
+                                                              : EMU_VERIFY_COLL_FIRST;
     int r = emu_verify_run(&v, cell, job_path, src, len, &vo, d);
     if (r == EMU_VERIFY_NOMEM || tr.failed) {
         diag_print(d, stderr);
@@ -391,6 +445,10 @@ int main(int argc, char **argv)
     info.job_name = v.prog->jobs[0]->name;
     rc = r == EMU_VERIFY_OK ? 0 : 1;
     diag_print(d, stderr);          /* warnings: what the emulator does not model */
+    if (v.coll) {
+        info.contacts = emu_coll_contact(v.coll, 0);
+        info.ncontacts = emu_coll_ncontacts(v.coll);
+    }
 
     if (json)
         emu_report_json(stdout, c, &info);
@@ -422,7 +480,18 @@ int main(int argc, char **argv)
             rc = 3;
         }
     }
+    if (html_path) {
+        FILE *f = fopen(html_path, "w");
+        int bad = !f || emu_html_write(f, tr.rec, c, &info) != 0;
+        if (f && fclose(f) != 0)
+            bad = 1;
+        if (bad) {
+            fprintf(stderr, "%s: error: cannot write the replay page\n", html_path);
+            rc = 3;
+        }
+    }
 out:
+    emu_html_destroy(tr.rec);
     if (tr.f)
         fclose(tr.f);
     emu_verify_free(&v);

@@ -1,4 +1,4 @@
-/* cell.h - the cell description shared by cadolp and nx100emu (DESIGN 3).
+/* cell.h - the cell description shared by cadolp and nx100emu (doc/cell-file.md).
  *
  * One cell_t holds every parameter of the bending cell. cell_defaults()
  * fills the sample cell; a cell file (or the "cell" object embedded in a
@@ -48,11 +48,18 @@ typedef struct {
     double x[2];               /* x range on the bending line, press frame */
 } cell_station_t;
 
+typedef enum { CELL_OBST_BOX = 0, CELL_OBST_CYLINDER, CELL_OBST_CAPSULE } cell_obst_shape_t;
 typedef struct {
     char name[NAME_MAX_LEN];
-    double size[3];            /* box edge lengths */
-    double pose[6];            /* box centre pose in A */
+    double size[3];            /* box edge lengths; cylinder and capsule: 2r, 2r,
+                                  length (their box: a capsule's caps excluded) */
+    double pose[6];            /* centre pose in A (cylinder, capsule: axis = z) */
+    int moves_ram;             /* 1: moves up and down with the press ram */
+    int shape;                 /* cell_obst_shape_t */
 } cell_obstacle_t;
+
+/* A press tool body: height (press z) and width (press y). */
+typedef struct { double height, width; } cell_tool_body_t;
 
 /* One bend of the part, in bending order (bend m of step_mA/step_mB). */
 typedef struct {
@@ -81,7 +88,7 @@ typedef struct {
 
     /* press brake */
     cell_pose_t press_frame;   /* "press_brake" */
-    double pbh, dbl, lwa, uwa; /* ladder (DESIGN 2.4) */
+    double pbh, dbl, lwa, uwa; /* ladder (doc/steps.md#ladder) */
     int nl;
     cell_station_t stations[CELL_MAX_STATIONS];
     int nstations;
@@ -94,7 +101,7 @@ typedef struct {
     double decompress_time;
     double gauge_time;         /* back gauge move after change step */
 
-    /* IO map (DESIGN 6.3) */
+    /* IO map (doc/signals.md) */
     cell_sig_t sig_gripper, sig_beam_down, sig_beam_up, sig_reset_cp,
                sig_reset_eob, sig_change_step;                /* outputs */
     cell_sig_t sig_clamped, sig_vacuum_ok, sig_press_auto, sig_udp,
@@ -140,6 +147,13 @@ typedef struct {
     double approach_z;         /* process.approach_z: approach point above the pose, press z (0) */
     double paper_beam_wait;    /* process.paper_beam_wait: paper form TIMER after beam down (0: 2.00) */
     int p_offsets;             /* process.p_offsets: first P of the offset block (0: after the poses) */
+
+    /* collision bodies (doc/cell-file.md "Collision bodies") */
+    double coll_padding;       /* collision.padding: clearance between two bodies */
+    double grip_box[3];        /* gripper.body.box [sx, sy, len]; len 0: not given */
+    double grip_cyl[2];        /* gripper.body.cylinder [radius, len]; len 0: not given */
+    cell_tool_body_t punch, holder, die_body, lower_tool;   /* press.punch ... */
+    double beam[3];            /* press.beam length (0: the stations' span + 200), depth, height */
 
     /* obstacles for collision checks */
     cell_obstacle_t obstacles[CELL_MAX_OBSTACLES];

@@ -24,7 +24,7 @@ typedef struct {
 } robot_model_t;
 
 /* RCONF flags in NX100 order: l no-flip, m lower arm, n rear, o R>=180,
- * p T>=180, q S>=180 (DESIGN section 4). */
+ * p T>=180, q S>=180 (doc/kinematics.md). */
 typedef struct { int f[6]; } robot_conf_t;
 
 /* Copy of the built-in model called name (case-insensitive), or -1. */
@@ -32,6 +32,13 @@ int robot_model_get(const char *name, robot_model_t *out);
 
 /* Flange pose for joints q. */
 void robot_fk(const robot_model_t *m, const double q[ROBOT_NJ], xform_t *flange);
+/* The arm's joint points for drawing it (ROBOT frame, mm), from the same
+ * opw products as robot_fk: p[0] the origin on the S axis, p[1] the L axis,
+ * p[2] the U axis (elbow), p[3] the forearm's corner (elbow + a2 along the
+ * arm), p[4] the wrist centre, p[5] the flange centre. The flange pose is
+ * robot_fk's. */
+#define ROBOT_NPTS 6
+void robot_fk_points(const robot_model_t *m, const double q[ROBOT_NJ], vec3_t p[ROBOT_NPTS]);
 /* TCP pose = flange * tool. */
 void robot_fk_tcp(const robot_model_t *m, const double q[ROBOT_NJ],
                   const xform_t *tool, xform_t *tcp);

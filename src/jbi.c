@@ -120,7 +120,7 @@ int jbi_name_ok(const jbi_profile_t *p, const char *s)
     return 1;
 }
 
-/* Fixed decimals, as the controller canonicalises numbers (NOTES 5). */
+/* Fixed decimals, as the controller canonicalises numbers (doc/jbi-format.md). */
 void jbi_fmt(char *out, size_t cap, double v, int decimals)
 {
     if (!out || cap == 0)

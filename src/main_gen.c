@@ -1,5 +1,5 @@
 /* main_gen.c - the cadolp command: `cadolp [options] [frames] > job.jbi`
- * (DESIGN 1, 8, 9; doc/generator.md). All I/O of the generator is here:
+ * (doc/generator.md, doc/generator.md, 9; doc/generator.md). All I/O of the generator is here:
  * arguments, reading the export and the cell file, the clock, writing the
  * job (stdout, or -o FILE through a temporary file renamed on success).
  * Exit codes: 0 ok, 2 bad input, 3 internal or system error. */
@@ -36,6 +36,8 @@ static const char usage[] =
     "  -o FILE                write the job to FILE (only on success)\n"
     "  -v                     list ignored frames on stderr\n"
     "  --no-verify            write the job without running it on the emulator first\n"
+    "  --collisions           the verification checks collisions too (ODE)\n"
+    "  --no-collisions        ... or not (the default)\n"
     "  --fk S,L,U,R,B,T       print the pose for joints\n"
     "  --ik x,y,z,rx,ry,rz    print the joint solutions for a pose\n"
     "  --tool x,y,z,rx,ry,rz  TCP for --fk/--ik (default: the flange, or robot.tool)\n"
@@ -48,6 +50,7 @@ typedef struct {
     const char *cell, *format, *units, *handshake, *date, *profile, *out;
     const char *fk, *ik, *tool, *input;
     int verbose, no_verify;
+    int coll;                  /* --collisions 1, --no-collisions 0, -1: the default */
 } opts_t;
 
 /* Command-line error in diag format; returns the exit code 2. */
@@ -88,6 +91,7 @@ static int parse_args(int argc, char **argv, opts_t *o)
     static const char *const names[] = { "--cell", "--format", "--units", "--handshake",
                                           "--date", "--profile", "-o", "--fk", "--ik", "--tool" };
     memset(o, 0, sizeof *o);
+    o->coll = -1;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
@@ -104,6 +108,10 @@ static int parse_args(int argc, char **argv, opts_t *o)
         }
         if (!strcmp(a, "--no-verify")) {
             o->no_verify = 1;
+            continue;
+        }
+        if (!strcmp(a, "--collisions") || !strcmp(a, "--no-collisions")) {
+            o->coll = a[2] == 'c';
             continue;
         }
         if (a[0] != '-' || !strcmp(a, "-")) {
@@ -256,12 +264,13 @@ static int finish(const diag_t *d, int rc)
  * with a hint: exit 2. *summary gets the run's result for the summary
  * line. 0 or an exit code. */
 static int verify_job(const cell_t *c, const gen_map_t *map, const char *file, const char *job,
-                      const char *text, size_t len, const jbi_profile_t *prof, diag_t *d,
-                      char *summary, size_t cap)
+                      const char *text, size_t len, const jbi_profile_t *prof, int coll,
+                      diag_t *d, char *summary, size_t cap)
 {
     emu_verify_opts_t vo;
     emu_verify_opts_default(&vo);
     vo.prof = prof;
+    vo.collisions = coll ? EMU_VERIFY_COLL_FIRST : EMU_VERIFY_COLL_OFF;
     /* every generated job ends (each WAIT has its T=): no hour limit for
      * a long batch, only nx100emu's largest */
     vo.run.max_time = 1e7;
@@ -283,8 +292,8 @@ static int verify_job(const cell_t *c, const gen_map_t *map, const char *file, c
         for (int i = 0; i < v.cell->nsteps; i++)
             if (v.cell->steps[i].part > np)
                 np = v.cell->steps[i].part;
-        snprintf(summary, cap, "verified on the emulator: END after %.3f s, %d part%s",
-                 v.cell->t_end, np, np == 1 ? "" : "s");
+        snprintf(summary, cap, "verified on the emulator%s: END after %.3f s, %d part%s",
+                 coll ? " with collisions" : "", v.cell->t_end, np, np == 1 ? "" : "s");
     }
     emu_verify_free(&v);
     return rc;
@@ -380,7 +389,7 @@ static void summary(const cell_t *c, const frames_t *fr, const char *job, size_t
                             "give nx100emu --cell)");
 }
 
-/* cadolp: arguments, input, cell, generator, output (DESIGN 1, 8). */
+/* cadolp: arguments, input, cell, generator, output (doc/generator.md, doc/generator.md). */
 int main(int argc, char **argv)
 {
     opts_t o;
@@ -403,7 +412,7 @@ int main(int argc, char **argv)
     frame_t *fbuf = NULL;
     const char *file = o.input && strcmp(o.input, "-") ? o.input : "<stdin>";
 
-    /* --fk / --ik (DESIGN 9): the robot of --cell, nothing else is read;
+    /* --fk / --ik (doc/generator.md): the robot of --cell, nothing else is read;
      * kin_cli prints the result or its own error and gives the code. With
      * an export as well, the cell is assembled as for a job (below), so
      * that robot.base may name one of its frames. */
@@ -503,7 +512,7 @@ int main(int argc, char **argv)
         goto out;
     }
     /* the whole job is built in memory first: nothing reaches stdout or
-     * the -o file unless every check passed (DESIGN 8) */
+     * the -o file unless every check passed (doc/generator.md) */
     int g = gen_job(c, &fr, &go, out, cap, &olen, d);
     if (g != 0) {
         rc = finish(d, g == -2 ? 3 : 2);
@@ -516,7 +525,7 @@ int main(int argc, char **argv)
     snprintf(job, sizeof job, "%s.JBI", c->job);
     if (!o.no_verify) {
         rc = verify_job(c, &map, file, o.out && strcmp(o.out, "-") ? o.out : job, out, olen,
-                        go.prof, d, vsum, sizeof vsum);
+                        go.prof, o.coll > 0, d, vsum, sizeof vsum);
         if (rc != 0) {
             rc = finish(d, rc);
             goto out;

@@ -3,7 +3,7 @@
 # independent JBI lint (tests/tool_jbilint.c) against hand-broken jobs and
 # a real corpus file.
 #
-# 1. The lint: a clean job that uses every instruction of the DESIGN 5
+# 1. The lint: a clean job that uses every instruction of the doc/jbi-format.md
 #    subset passes; each rule is then broken once, on its own, and the
 #    lint must report exactly that line:column and message.
 # 2. The corpus: RoboDK's PROGRAM.JBI (converted to CRLF) fails with the
@@ -325,7 +325,7 @@ EMU=$B/nx100emu
 if [ -x "$EMU" ]; then
     for g in paper minimal paper_handshake; do
         s=${g%_handshake}
-        "$EMU" -q --cell samples/$s/frames.json tests/expected/$g.jbi > "$T/emu.out" 2>&1; rc=$?
+        "$EMU" -q --no-collisions --cell samples/$s/frames.json tests/expected/$g.jbi > "$T/emu.out" 2>&1; rc=$?
         t_check "$g runs on nx100emu without an alarm (exit $rc)" "$rc"
         [ "$rc" -ne 0 ] && head -3 "$T/emu.out" >&2
     done
