@@ -5,7 +5,7 @@
 #include "cell_src.h"  /* cell_has_press, cell_has_part */
 #include "emu_alarm.h" /* emu_alarm_def */
 
-#include <math.h>     /* INFINITY, fabs */
+#include <math.h>     /* INFINITY, fabs, isnan */
 #include <stdarg.h>   /* va_list */
 #include <stdio.h>    /* vsnprintf */
 #include <stdlib.h>   /* calloc, free */
@@ -355,26 +355,53 @@ void emu_cell_finish(emu_cell_t *c)
 
 /* ==== motion commands ==== */
 
+/* Joints (deg) of a pulse position from the cell's pulse data
+ * (robot.pulse_per_deg, robot.pulse_zero), or -1 after an alarm. */
+static int pulse_joints(emu_cell_t *c, const emu_target_t *t, int line, double q[6])
+{
+    if (isnan(c->cell->pulse_per_deg[0])) {
+        emu_cell_alarm(c, line, "A_PULSE_POS", "pulse positions need the robot's pulses per "
+                       "degree: give robot.pulse_per_deg (and robot.pulse_zero) in the cell");
+        return -1;                              /* [no pulse data] */
+    }
+    for (int j = 0; j < 6; j++) {
+        double z = isnan(c->cell->pulse_zero[j]) ? 0.0 : c->cell->pulse_zero[j];
+        q[j] = (t->v[j] - z) / c->cell->pulse_per_deg[j];
+    }
+    return 0;
+}
+
 /* TCP pose in the ROBOT frame of a target, or -1 after an alarm. */
 static int target_xf(emu_cell_t *c, const emu_target_t *t, int line, xform_t *x)
 {
     if (!t->rectan || t->type == EMU_POS_PULSE) {
-        emu_cell_alarm(c, line, "A_PULSE_POS",
-                       "pulse positions need the robot's pulses per degree (not supported)");
-        return -1;                              /* [joint-space position] */
+        double q[6];
+        if (pulse_joints(c, t, line, q) != 0)
+            return -1;                          /* [joint-space position] */
+        robot_fk_tcp(c->mo.m, q, &c->mo.tool, x);
+        return 0;
     }
-    if (t->type != EMU_POS_ROBOT && t->type != EMU_POS_BASE) {
-        emu_cell_alarm(c, line, "A_POSTYPE", "%s frame positions are not supported "
-                       "(the cell defines the ROBOT frame only)",
-                       t->type == EMU_POS_USER ? "USER" : "TOOL");
-        return -1;                              /* [user/tool frame] */
+    xform_t uf = vm_xf_from_pose((const double[6]){ 0, 0, 0, 0, 0, 0 });
+    if (t->type == EMU_POS_USER) {
+        /* a user-frame position: the cell's robot.user_frames.n */
+        if (t->user < 1 || t->user > CELL_MAX_UFRAMES || isnan(c->cell->uframe[t->user - 1][0])) {
+            emu_cell_alarm(c, line, "A_POSTYPE", "a USER %d position needs robot.user_frames.%d "
+                           "in the cell (the frame in the ROBOT frame)", t->user, t->user);
+            return -1;                          /* [user frame not given] */
+        }
+        uf = vm_xf_from_pose(c->cell->uframe[t->user - 1]);
+    } else if (t->type != EMU_POS_ROBOT && t->type != EMU_POS_BASE) {
+        emu_cell_alarm(c, line, "A_POSTYPE", "TOOL frame positions are offsets, not targets "
+                       "(IMOV or arithmetic)");
+        return -1;                              /* [tool frame] */
     }
     if (t->tool != c->cell->tool_no) {
         emu_cell_alarm(c, line, "A_TOOL", "position uses TOOL %d but the cell defines "
                        "TOOL %d only", t->tool, c->cell->tool_no);
         return -1;                              /* [unknown tool] */
     }
-    *x = vm_xf_from_pose(t->v);
+    xform_t p = vm_xf_from_pose(t->v);
+    *x = vm_xf_mul(&uf, &p);
     return 0;
 }
 
@@ -400,6 +427,15 @@ int emu_cell_movj(emu_cell_t *c, const emu_target_t *t, double vj, int acc, int 
     xform_t x;
     emu_mo_err_t e;
     move_started(c, line);
+    if (!t->rectan || t->type == EMU_POS_PULSE) {
+        /* a pulse position is the joints themselves: no IK, no RCONF */
+        double q[6];
+        if (pulse_joints(c, t, line, q) != 0)
+            return -1;
+        if (emu_motion_movj_q(&c->mo, q, vj, acc, dec, &e) != 0)
+            return move_fail(c, line, &e);
+        return 0;
+    }
     if (target_xf(c, t, line, &x) != 0)
         return -1;
     if (emu_motion_movj(&c->mo, &x, &t->conf, vj, acc, dec, &e) != 0)
@@ -431,6 +467,88 @@ int emu_cell_movc(emu_cell_t *c, const emu_target_t *mid, const emu_target_t *en
         return -1;
     if (emu_motion_movc(&c->mo, &xm, &xe, v, &e) != 0)
         return move_fail(c, line, &e);
+    return 0;
+}
+
+/* The TCP now in the ROBOT frame, as a pose. */
+void emu_cell_pose(const emu_cell_t *c, double pose[6])
+{
+    vm_pose_from_xf(&c->mo.tcp, pose);
+}
+
+/* A position (or the robot now) in another frame or as pulses. */
+int emu_cell_convert(emu_cell_t *c, const emu_target_t *in, int to, int user,
+                     emu_target_t *out, int line)
+{
+    xform_t x;
+    double q[6];
+    memset(out, 0, sizeof *out);
+    out->tool = in ? in->tool : c->cell->tool_no;
+    if (in) {
+        if (target_xf(c, in, line, &x) != 0)
+            return -1;
+        memcpy(q, c->mo.q, sizeof q);           /* the configuration: the robot's now */
+        if (!in->rectan) {
+            if (pulse_joints(c, in, line, q) != 0)
+                return -1;
+        }
+    } else {
+        x = c->mo.tcp;
+        memcpy(q, c->mo.q, sizeof q);
+    }
+    out->type = (emu_postype_t)to;
+    if (to == EMU_POS_PULSE) {
+        if (in && !in->rectan) {
+            *out = *in;
+            return 0;
+        }
+        if (in) {
+            emu_cell_alarm(c, line, "A_POSTYPE", "a Cartesian position converts to pulses only "
+                           "as the robot's position now");
+            return -1;                          /* [would need IK and a configuration] */
+        }
+        if (isnan(c->cell->pulse_per_deg[0])) {
+            emu_cell_alarm(c, line, "A_PULSE_POS", "the position in pulses needs "
+                           "robot.pulse_per_deg (and robot.pulse_zero) in the cell");
+            return -1;                          /* [no pulse data] */
+        }
+        for (int j = 0; j < 6; j++)
+            out->v[j] = q[j] * c->cell->pulse_per_deg[j] +
+                        (isnan(c->cell->pulse_zero[j]) ? 0.0 : c->cell->pulse_zero[j]);
+        return 0;
+    }
+    if (to == EMU_POS_USER) {
+        if (user < 1 || user > CELL_MAX_UFRAMES || isnan(c->cell->uframe[user - 1][0])) {
+            emu_cell_alarm(c, line, "A_POSTYPE", "UF#(%d) needs robot.user_frames.%d in the "
+                           "cell", user, user);
+            return -1;                          /* [user frame not given] */
+        }
+        xform_t uf = vm_xf_from_pose(c->cell->uframe[user - 1]), ui = vm_xf_inv(&uf);
+        x = vm_xf_mul(&ui, &x);
+        out->user = user;
+    }
+    out->rectan = 1;
+    robot_conf(c->mo.m, q, &out->conf);
+    vm_pose_from_xf(&x, out->v);
+    return 0;
+}
+
+/* GETTOOL / SETTOOL on the cell's one tool. */
+int emu_cell_tool(emu_cell_t *c, int n, double v[6], int set, int line)
+{
+    if (n != c->cell->tool_no) {
+        emu_cell_alarm(c, line, "A_TOOL", "TL#(%d): the cell defines TOOL %d only", n,
+                       c->cell->tool_no);
+        return -1;                              /* [unknown tool] */
+    }
+    if (!set) {
+        vm_pose_from_xf(&c->mo.tool, v);
+        return 0;
+    }
+    c->mo.tool = vm_xf_from_pose(v);
+    c->mo.tool_inv = vm_xf_inv(&c->mo.tool);
+    robot_fk_tcp(c->mo.m, c->mo.q, &c->mo.tool, &c->mo.tcp);
+    memcpy(c->cellv.tool, v, sizeof c->cellv.tool);
     return 0;
 }
 

@@ -3,26 +3,21 @@
  *
  * The whole job is read; every problem is reported as
  * "file:line:col: error: ..." (capped at EMU_MAX_ERRORS per job), and a
- * job with any error is not run. The jobs reached by CALL JOB: are found
- * next to the first one and loaded with the same checks.
+ * job with any error is not run. This file turns one job's text into an
+ * emu_job_t (emu_parse_one); emu/emu_load.c reads the files, finds the
+ * jobs reached by CALL/JUMP JOB:/PSTART and loads them with the same checks.
  */
 #include "emu_job.h"
 
 #include <ctype.h>    /* toupper */
-#include <dirent.h>   /* opendir, readdir */
-#include <errno.h>    /* errno */
 #include <math.h>     /* isfinite */
 #include <stdarg.h>   /* va_list */
 #include <stdio.h>    /* vsnprintf */
 #include <stdlib.h>   /* malloc, calloc, free, strtod */
 #include <string.h>   /* memcpy, strlen, strcmp */
-#include <strings.h>  /* strcasecmp */
 
-#include "fileio.h"   /* fileio_read */
+#include "emu_parse_int.h" /* emu_parse_one, emu_parse_job_free */
 
-/* A job of JBI_MAX_LINES lines of JBI_LINE_MAX bytes is about 1 MB; a
- * larger file is refused before it is parsed. */
-#define MAX_FILE_BYTES (4L * 1024 * 1024)
 /* Distinct unsupported names reported per job: a welding job repeats the
  * same few instructions a hundred times, and one message per name is
  * what the user needs to decide whether the job can be emulated at all. */
@@ -60,6 +55,12 @@ typedef struct {
     int rconf_set;
     robot_conf_t conf;
     int tool;
+    int user;                   /* ///USER n in force */
+    int unknown_head;           /* an unknown header line was reported */
+    int loc_pending;            /* the next check_index is of a local variable */
+    const char *ls;             /* the instruction line being parsed */
+    int llen;
+    int blocks;                 /* structured-block instructions seen */
     int last_line;              /* last line number seen */
     int end_line;               /* line of the first END, 0 none */
     int after_end;              /* "text after END" reported */
@@ -103,6 +104,27 @@ static void unsup(pctx_t *c, int line, int col, const char *what, const char *na
         err(c, line, col, "unsupported %s", what);
     else
         err(c, line, col, "unsupported %s '%s'", what, key);
+}
+
+/* A construct the loader accepts but whose effect is not modelled: a
+ * warning once per job and key (the report lists it), never an error. */
+static void notmod(pctx_t *c, int line, int col, const char *key, const char *fmt, ...)
+    __attribute__((format(printf, 5, 6)));
+static void notmod(pctx_t *c, int line, int col, const char *key, const char *fmt, ...)
+{
+    char k[24];
+    snprintf(k, sizeof k, "~%s", key);
+    for (int i = 0; i < c->nseen; i++)
+        if (strcmp(c->seen[i], k) == 0)
+            return;                                 /* [already listed] */
+    if (c->nseen < MAX_SEEN)
+        memcpy(c->seen[c->nseen++], k, sizeof k);
+    char buf[DIAG_MSG_LEN];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    diag_warn(c->d, c->file, line, col, "not modelled: %s", buf);
 }
 
 /* Append len bytes of s plus NUL to the job's string pool; its offset. */
@@ -212,9 +234,54 @@ static int is_other_var(const char *s, int len)
     return 0;
 }
 
+/* Variable prefix s[0..len): B I D R S P (and PX, the expanded form of
+ * P: only the robot part is modelled) are global, LB LI LD LR LS LP LPX
+ * local (doc/jbi-format.md#variables). Returns 1 with *vt and *loc, 0 otherwise. */
+static int var_kind(const char *s, int len, int *vt, int *loc)
+{
+    *loc = 0;
+    if (len == 2 && s[0] == 'P' && s[1] == 'X') {
+        *vt = EMU_V_P;
+        return 1;
+    }
+    if (len >= 2 && s[0] == 'L') {
+        if (len == 3 && s[1] == 'P' && s[2] == 'X') {
+            *vt = EMU_V_P;
+            *loc = 1;
+            return 1;
+        }
+        *vt = vtype_of(s + 1, len - 1);
+        *loc = 1;
+        return *vt >= 0;
+    }
+    *vt = vtype_of(s, len);
+    return *vt >= 0;
+}
+
+/* A local variable needs the expanded language level and a ///LVARS count
+ * that covers its index. */
+static int check_local(pctx_t *c, int line, int col, int vt, long ix, const emu_tok_t *t)
+{
+    if (!c->prof->expanded) {
+        err(c, line, col, "local variable '%.*s' needs the expanded language level (DX100 and "
+            "later, not %s)", t->len, t->s, c->prof->name);
+        return -1;
+    }
+    if (ix < 0 || ix >= c->job->lvars[vt]) {
+        err(c, line, col, "%.*s is outside the ///LVARS count (%d L%s variables)", t->len, t->s,
+            c->job->lvars[vt], vletters[vt]);
+        return -1;
+    }
+    return 0;
+}
+
 /* Check a direct variable index against the profile. */
 static int check_index(pctx_t *c, int line, int col, int vt, long ix, const emu_tok_t *t)
 {
+    if (c->loc_pending) {
+        c->loc_pending = 0;
+        return check_local(c, line, col, vt, ix, t);
+    }
     if (vt == EMU_V_P) {
         if (ix < c->prof->p_min || ix > c->prof->p_max || ix >= EMU_NPVAR) {
             err(c, line, col, "%.*s is outside P%03d..P%03d (%s)", t->len, t->s,
@@ -301,6 +368,18 @@ static int operand(pctx_t *c, int line, const emu_tok_t *t, int n, int *ip, int 
             io = EMU_IO_IN;
         else if (plen == k->len && plen == 3 && memcmp(k->s, "OT#", 3) == 0)
             io = EMU_IO_OT;
+        else if (c->prof->expanded && plen == k->len && plen == 3 && memcmp(k->s, "IG#", 3) == 0)
+            io = EMU_IO_IG;
+        else if (c->prof->expanded && plen == k->len && plen == 3 && memcmp(k->s, "OG#", 3) == 0)
+            io = EMU_IO_OG;
+        else if (c->prof->expanded && plen == k->len && plen == 4 && memcmp(k->s, "SIN#", 4) == 0)
+            io = EMU_IO_SIN;
+        else if (c->prof->expanded && plen == k->len && plen == 5 &&
+                 memcmp(k->s, "SOUT#", 5) == 0)
+            io = EMU_IO_SOUT;
+        if (io == EMU_IO_SIN || io == EMU_IO_SOUT)
+            notmod(c, line, k->col, "system-io", "system signals (%.*s): they read OFF", k->len,
+                   k->s);
         if (io < 0) {
             unsup(c, line, k->col, "signal", k->s, plen);
             return -1;
@@ -322,15 +401,18 @@ static int operand(pctx_t *c, int line, const emu_tok_t *t, int n, int *ip, int 
         a->kind = EMU_ARG_IO;
         a->vtype = (unsigned char)io;
         if (parse_int(num->s, num->len, &ix) == 0) {
-            if (ix < 1 || ix > c->prof->io_max) {
+            int max = io == EMU_IO_IG || io == EMU_IO_OG ? c->prof->io_max / 8 : c->prof->io_max;
+            if (ix < 1 || ix > max) {
                 err(c, line, num->col, "%.*s(%ld) is outside 1..%d (%s)", k->len, k->s, ix,
-                    c->prof->io_max, c->prof->name);
+                    max, c->prof->name);
                 return -1;
             }
             a->index = (int)ix;
         } else {
             int al = alpha_len(num->s, num->len);
-            int vt = vtype_of(num->s, al);
+            int vt, vloc = 0;
+            if (!var_kind(num->s, al, &vt, &vloc))
+                vt = -1;
             if (vt != EMU_V_B && vt != EMU_V_I && vt != EMU_V_D) {
                 if (al > 0 && is_other_var(num->s, al))
                     unsup(c, line, num->col, "variable", num->s, num->len);
@@ -339,11 +421,13 @@ static int operand(pctx_t *c, int line, const emu_tok_t *t, int n, int *ip, int 
                         "found '%.*s'", num->len, num->s);
                 return -1;
             }
+            c->loc_pending = vloc;
             if (!all_digits(num->s + al, num->len - al) ||
                 parse_int(num->s + al, num->len - al, &ix) ||
                 check_index(c, line, num->col, vt, ix, num))
-                return -1;
+                return c->loc_pending = 0, -1;
             a->ixtype = (unsigned char)(1 + vt);
+            a->ixloc = (unsigned char)vloc;
             a->index = (int)ix;
         }
         *ip = i + 4;
@@ -354,14 +438,21 @@ static int operand(pctx_t *c, int line, const emu_tok_t *t, int n, int *ip, int 
     int al = alpha_len(k->s, k->len);
     if (al == k->len && i + 3 < n && t[i + 1].kind == EMU_TOK_PUNCT && t[i + 1].s[0] == '[') {
         /* array form X[var]: the element index is held in a variable */
-        int vt = vtype_of(k->s, al);
-        if (vt < 0) {
+        int vt, aloc = 0;
+        if (!var_kind(k->s, al, &vt, &aloc)) {
             unsup(c, line, k->col, "variable", k->s, k->len);
+            return -1;
+        }
+        if (aloc && !c->prof->expanded) {
+            err(c, line, k->col, "local variable '%.*s[...]' needs the expanded language level "
+                "(DX100 and later, not %s)", k->len, k->s, c->prof->name);
             return -1;
         }
         const emu_tok_t *ixt = &t[i + 2];
         int xl = ixt->kind == EMU_TOK_WORD ? alpha_len(ixt->s, ixt->len) : 0;
-        int xt = vtype_of(ixt->s, xl);
+        int xt, xloc = 0;
+        if (!var_kind(ixt->s, xl, &xt, &xloc))
+            xt = -1;
         long ix;
         if (xt != EMU_V_B && xt != EMU_V_I && xt != EMU_V_D) {
             if (xl > 0 && is_other_var(ixt->s, xl))
@@ -370,10 +461,11 @@ static int operand(pctx_t *c, int line, const emu_tok_t *t, int n, int *ip, int 
                 err(c, line, ixt->col, "array index must be a B, I or D variable");
             return -1;
         }
+        c->loc_pending = xloc;
         if (!all_digits(ixt->s + xl, ixt->len - xl) ||
             parse_int(ixt->s + xl, ixt->len - xl, &ix) ||
             check_index(c, line, ixt->col, xt, ix, ixt))
-            return -1;
+            return c->loc_pending = 0, -1;
         if (t[i + 3].kind != EMU_TOK_PUNCT || t[i + 3].s[0] != ']') {
             err(c, line, t[i + 3].col, "expected ']'");
             return -1;
@@ -384,7 +476,9 @@ static int operand(pctx_t *c, int line, const emu_tok_t *t, int n, int *ip, int 
         }
         a->kind = EMU_ARG_VAR;
         a->vtype = (unsigned char)vt;
+        a->loc = (unsigned char)aloc;
         a->ixtype = (unsigned char)(1 + xt);
+        a->ixloc = (unsigned char)xloc;
         a->index = (int)ix;
         *ip = i + 4;
         return 0;
@@ -417,8 +511,8 @@ static int operand(pctx_t *c, int line, const emu_tok_t *t, int n, int *ip, int 
     }
     /* global variables: 3 digits (B000), P with 3 to 5 (doc/jbi-format.md: the
      * digit count follows the number of P variables of the controller) */
-    int vt = vtype_of(k->s, al);
-    if (vt < 0) {
+    int vt, vloc = 0;
+    if (!var_kind(k->s, al, &vt, &vloc)) {
         if (is_other_var(k->s, al))
             unsup(c, line, k->col, "variable", k->s, k->len);
         else
@@ -434,10 +528,12 @@ static int operand(pctx_t *c, int line, const emu_tok_t *t, int n, int *ip, int 
         err(c, line, k->col, "%.*s is not allowed here", k->len, k->s);
         return -1;
     }
+    c->loc_pending = vloc;
     if (check_index(c, line, k->col, vt, ix, k))
         return -1;
     a->kind = EMU_ARG_VAR;
     a->vtype = (unsigned char)vt;
+    a->loc = (unsigned char)vloc;
     a->index = (int)ix;
     *ip = i + 1;
     return 0;
@@ -448,12 +544,39 @@ static int operand(pctx_t *c, int line, const emu_tok_t *t, int n, int *ip, int 
  * name. Types must agree at load time: a signal compares with ON/OFF, a
  * string with a string, numbers with numbers; P variables do not compare. */
 /* cond -> IF operand cmp operand ; for JUMP, CALL, RET, PAUSE. */
-static int condition(pctx_t *c, int line, const emu_tok_t *t, int n, int *ip, emu_cond_t *cd)
+static int expr_compile(pctx_t *c, int line, const char *s, int len, int col,
+                        emu_insn_t *in, const char *what);
+
+/* The rest of the current line from token k on (for expressions). */
+static int rest_len(const pctx_t *c, const emu_tok_t *k)
 {
+    return (int)(c->ls + c->llen - k->s);
+}
+
+static int condition(pctx_t *c, int line, const emu_tok_t *t, int n, int *ip, emu_insn_t *in)
+{
+    emu_cond_t *cd = &in->cond;
     int i = *ip;
     cd->cmp = EMU_CMP_NONE;
     if (i >= n)
         return 0;
+    if (emu_lex_is(&t[i], "IFEXPRESS")) {
+        /* IFEXPRESS expr (YRC1000 exports): the expression runs to the line end */
+        if (!c->prof->expanded) {
+            err(c, line, t[i].col, "IFEXPRESS needs the expanded language level (DX100 and "
+                "later, not %s)", c->prof->name);
+            return -1;
+        }
+        if (i + 1 >= n) {
+            err(c, line, t[i].col, "IFEXPRESS needs an expression");
+            return -1;
+        }
+        if (expr_compile(c, line, t[i + 1].s, rest_len(c, &t[i + 1]), t[i + 1].col, in,
+                         "IFEXPRESS"))
+            return -1;
+        *ip = n;
+        return 0;
+    }
     if (!emu_lex_is(&t[i], "IF")) {
         if (t[i].kind == EMU_TOK_WORD && t[i].len > 2 && memcmp(t[i].s, "IF", 2) == 0)
             unsup(c, line, t[i].col, "condition", t[i].s, t[i].len);   /* IFEXPRESS */
@@ -476,10 +599,12 @@ static int condition(pctx_t *c, int line, const emu_tok_t *t, int n, int *ip, em
     cd->cmp = t[i].cmp;
     int opcol = t[i].col;
     i++;
-    int rhs_ok = cd->lhs.kind == EMU_ARG_IO ? A_ONOFF : A_NUM | A_VAR | A_STR;
+    int lbit = cd->lhs.kind == EMU_ARG_IO && cd->lhs.vtype != EMU_IO_IG &&
+               cd->lhs.vtype != EMU_IO_OG;
+    int rhs_ok = lbit ? A_ONOFF : A_NUM | A_VAR | A_STR;
     if (operand(c, line, t, n, &i, rhs_ok, &cd->rhs))
         return -1;
-    if (cd->lhs.kind == EMU_ARG_IO && cd->cmp != EMU_CMP_EQ && cd->cmp != EMU_CMP_NE) {
+    if (lbit && cd->cmp != EMU_CMP_EQ && cd->cmp != EMU_CMP_NE) {
         err(c, line, opcol, "a signal compares only with = or <>");
         return -1;
     }
@@ -499,6 +624,289 @@ static int condition(pctx_t *c, int line, const emu_tok_t *t, int n, int *ip, em
         return -1;
     }
     *ip = i;
+    return 0;
+}
+
+/* ==== expressions ==== */
+
+/* EXPRESS (SET I055  EXPRESS I051 * 100), IFTHENEXP/ELSEIFEXP/WHILEEXP
+ * (IG#(75)<>LB000 ANDEXP LB000=1), the ANDIF/ORIF chains of IFTHEN
+ * (LD000>LD004 ORIF LD000<LD005) and IFEXPRESS on JUMP/CALL/RET/PAUSE/
+ * PULSE share one grammar, compiled to postfix nodes in the job:
+ *   or   -> and { (OREXP|ORIF) and }
+ *   and  -> cmp { (ANDEXP|ANDIF) cmp }
+ *   cmp  -> sum [ (= <> < > <= >=) sum ]
+ *   sum  -> prod { (+|-) prod }
+ *   prod -> unary { (*|/) unary }
+ *   unary-> - unary | ( or ) | operand
+ * AND binds tighter than OR, as in the exports' use of them; the manuals'
+ * own precedence is not published. A comparison is 1 or 0. */
+
+#define XTOK_MAX 96
+
+/* Split an expression into tokens; + - * / are operators, a '-' where an
+ * operand is expected and before a digit is a sign. Returns the count or
+ * -1 with *bad set (1-based within s). */
+static int xlex(const char *s, int len, emu_tok_t *t, int max, int *bad)
+{
+    int n = 0, i = 0;
+    while (i < len) {
+        char ch = s[i];
+        if (ch == ' ' || ch == '\t') {
+            i++;
+            continue;
+        }
+        if (ch == '/' && i + 1 < len && s[i + 1] == '/' && i > 0 && s[i - 1] == ' ')
+            break;                                  /* inline comment */
+        if (n >= max) {
+            *bad = i + 1;
+            return -1;
+        }
+        emu_tok_t *k = &t[n];
+        k->col = i + 1;
+        k->cmp = EMU_CMP_NONE;
+        int after_operand = n > 0 && (t[n - 1].kind == EMU_TOK_WORD ||
+                                      (t[n - 1].kind == EMU_TOK_PUNCT &&
+                                       (t[n - 1].s[0] == ')' || t[n - 1].s[0] == ']')));
+        int wordc = (ch >= 'A' && ch <= 'Z') || (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') ||
+                    ch == '_' || ch == '#' || ch == '$' || ch == '.';
+        if (wordc || (ch == '-' && !after_operand && i + 1 < len && s[i + 1] >= '0' && s[i + 1] <= '9')) {
+            int j = i + 1;
+            while (j < len && ((s[j] >= 'A' && s[j] <= 'Z') || (s[j] >= 'a' && s[j] <= 'z') ||
+                               (s[j] >= '0' && s[j] <= '9') || s[j] == '_' || s[j] == '#' ||
+                               s[j] == '$' || s[j] == '.'))
+                j++;
+            k->kind = EMU_TOK_WORD;
+            k->s = s + i;
+            k->len = j - i;
+            i = j;
+        } else if (ch == '=' || ch == '<' || ch == '>') {
+            k->kind = EMU_TOK_CMP;
+            k->s = s + i;
+            k->len = 1;
+            if (ch == '=')
+                k->cmp = EMU_CMP_EQ;
+            else if (ch == '<' && i + 1 < len && s[i + 1] == '>')
+                k->cmp = EMU_CMP_NE, k->len = 2;
+            else if (ch == '<' && i + 1 < len && s[i + 1] == '=')
+                k->cmp = EMU_CMP_LE, k->len = 2;
+            else if (ch == '>' && i + 1 < len && s[i + 1] == '=')
+                k->cmp = EMU_CMP_GE, k->len = 2;
+            else
+                k->cmp = ch == '<' ? EMU_CMP_LT : EMU_CMP_GT;
+            i += k->len;
+        } else if (strchr("()[]+-*/", ch) && ch) {
+            k->kind = EMU_TOK_PUNCT;
+            k->s = s + i;
+            k->len = 1;
+            i++;
+        } else if (ch == '"') {
+            *bad = i + 1;
+            return -2;                              /* [a string] */
+        } else {
+            *bad = i + 1;
+            return -1;
+        }
+        n++;
+    }
+    return n;
+}
+
+typedef struct {
+    pctx_t *c;
+    int line;
+    const emu_tok_t *t;
+    int n, i;
+    int depth, maxdepth;    /* evaluation stack */
+    int bad;                /* an error was reported */
+} xparse_t;
+
+/* Append a node to the job's expression table. */
+static int xemit(xparse_t *x, int op, int cmp, const emu_arg_t *a)
+{
+    emu_job_t *j = x->c->job;
+    if (j->nxn >= j->capxn) {
+        int cap = j->capxn ? j->capxn * 2 : 64;
+        emu_xnode_t *nx = realloc(j->xn, (size_t)cap * sizeof *nx);
+        if (!nx) {
+            err(x->c, x->line, 1, "out of memory");
+            x->bad = 1;
+            return -1;
+        }
+        j->xn = nx;
+        j->capxn = cap;
+    }
+    emu_xnode_t *e = &j->xn[j->nxn++];
+    memset(e, 0, sizeof *e);
+    e->op = (unsigned char)op;
+    e->cmp = (unsigned char)cmp;
+    if (a)
+        e->a = *a;
+    if (op == EMU_X_ARG) {
+        if (++x->depth > x->maxdepth)
+            x->maxdepth = x->depth;
+    } else if (op != EMU_X_NEG) {
+        x->depth--;
+    }
+    return 0;
+}
+
+static int xor_(xparse_t *x);
+
+/* 1 when t[i] is the punctuation character ch. */
+static int xpunct(const xparse_t *x, char ch)
+{
+    return x->i < x->n && x->t[x->i].kind == EMU_TOK_PUNCT && x->t[x->i].s[0] == ch;
+}
+
+/* unary -> - unary | ( or ) | operand */
+static int xunary(xparse_t *x)
+{
+    if (x->i >= x->n) {
+        int col = x->n ? x->t[x->n - 1].col + x->t[x->n - 1].len : 1;
+        err(x->c, x->line, col, "expression ends where an operand is expected");
+        return x->bad = 1, -1;
+    }
+    if (xpunct(x, '-')) {
+        x->i++;
+        if (xunary(x))
+            return -1;
+        return xemit(x, EMU_X_NEG, 0, NULL);
+    }
+    if (xpunct(x, '(')) {
+        int col = x->t[x->i].col;
+        x->i++;
+        if (xor_(x))
+            return -1;
+        if (!xpunct(x, ')')) {
+            err(x->c, x->line, col, "'(' without ')' in the expression");
+            return x->bad = 1, -1;
+        }
+        x->i++;
+        return 0;
+    }
+    emu_arg_t a;
+    int col = x->t[x->i].col;
+    if (operand(x->c, x->line, x->t, x->n, &x->i, A_NUM | A_VAR | A_IO | A_ONOFF, &a))
+        return x->bad = 1, -1;
+    if (a.kind == EMU_ARG_VAR && (a.vtype == EMU_V_P || a.vtype == EMU_V_S)) {
+        err(x->c, x->line, col, "%s variable in an expression (numbers only)",
+            a.vtype == EMU_V_P ? "a P" : "an S");
+        return x->bad = 1, -1;
+    }
+    return xemit(x, EMU_X_ARG, 0, &a);
+}
+
+/* prod -> unary { (*|/) unary } */
+static int xprod(xparse_t *x)
+{
+    if (xunary(x))
+        return -1;
+    while (xpunct(x, '*') || xpunct(x, '/')) {
+        int op = x->t[x->i].s[0] == '*' ? EMU_X_MUL : EMU_X_DIV;
+        x->i++;
+        if (xunary(x) || xemit(x, op, 0, NULL))
+            return -1;
+    }
+    return 0;
+}
+
+/* sum -> prod { (+|-) prod } */
+static int xsum(xparse_t *x)
+{
+    if (xprod(x))
+        return -1;
+    while (xpunct(x, '+') || xpunct(x, '-')) {
+        int op = x->t[x->i].s[0] == '+' ? EMU_X_ADD : EMU_X_SUB;
+        x->i++;
+        if (xprod(x) || xemit(x, op, 0, NULL))
+            return -1;
+    }
+    return 0;
+}
+
+/* cmp -> sum [ cmp sum ] */
+static int xcmp(xparse_t *x)
+{
+    if (xsum(x))
+        return -1;
+    if (x->i < x->n && x->t[x->i].kind == EMU_TOK_CMP) {
+        int cmp = x->t[x->i].cmp;
+        x->i++;
+        if (xsum(x) || xemit(x, EMU_X_CMP, cmp, NULL))
+            return -1;
+    }
+    return 0;
+}
+
+/* 1 when t[i] is one of the two connective words. */
+static int xword(const xparse_t *x, const char *a, const char *b)
+{
+    return x->i < x->n && x->t[x->i].kind == EMU_TOK_WORD &&
+           (emu_lex_is(&x->t[x->i], a) || emu_lex_is(&x->t[x->i], b));
+}
+
+/* and -> cmp { (ANDEXP|ANDIF) cmp } */
+static int xand(xparse_t *x)
+{
+    if (xcmp(x))
+        return -1;
+    while (xword(x, "ANDEXP", "ANDIF")) {
+        x->i++;
+        if (xcmp(x) || xemit(x, EMU_X_AND, 0, NULL))
+            return -1;
+    }
+    return 0;
+}
+
+/* or -> and { (OREXP|ORIF) and } */
+static int xor_(xparse_t *x)
+{
+    if (xand(x))
+        return -1;
+    while (xword(x, "OREXP", "ORIF")) {
+        x->i++;
+        if (xand(x) || xemit(x, EMU_X_OR, 0, NULL))
+            return -1;
+    }
+    return 0;
+}
+
+/* Compile the expression in s[0..len) (column col of the line) into
+ * in->x / in->nx. what names the construct in messages. */
+static int expr_compile(pctx_t *c, int line, const char *s, int len, int col,
+                        emu_insn_t *in, const char *what)
+{
+    emu_tok_t t[XTOK_MAX];
+    int bad = 0;
+    int n = xlex(s, len, t, XTOK_MAX, &bad);
+    if (n == -2) {
+        err(c, line, col + bad - 1, "a string in %s (numbers only)", what);
+        return -1;
+    }
+    if (n < 0) {
+        err(c, line, col + bad - 1, "cannot read %s here", what);
+        return -1;
+    }
+    for (int k = 0; k < n; k++)
+        t[k].col += col - 1;
+    if (n == 0) {
+        err(c, line, col, "%s needs an expression", what);
+        return -1;
+    }
+    xparse_t x = { c, line, t, n, 0, 0, 0, 0 };
+    in->x = c->job->nxn;
+    if (xor_(&x))
+        return -1;
+    if (x.i < n) {
+        err(c, line, t[x.i].col, "unexpected '%.*s' in %s", t[x.i].len, t[x.i].s, what);
+        return -1;
+    }
+    if (x.maxdepth > EMU_XSTACK) {
+        err(c, line, col, "%s is nested deeper than %d", what, EMU_XSTACK);
+        return -1;
+    }
+    in->nx = c->job->nxn - in->x;
     return 0;
 }
 
@@ -549,7 +957,7 @@ static int tag_value(pctx_t *c, int line, const emu_tok_t *t, int i, double lo, 
 /* The instruction subset of doc/jbi-format.md plus MUL and DIV; every other
  * mnemonic is "unsupported instruction". Comments and labels are not in
  * the table: they are recognised by their first character. */
-typedef struct { char name[8]; int op; } opname_t;
+typedef struct { char name[12]; int op; } opname_t;
 static const opname_t opnames[] = {
     { "NOP", EMU_OP_NOP }, { "END", EMU_OP_END }, { "MOVJ", EMU_OP_MOVJ },
     { "MOVL", EMU_OP_MOVL }, { "MOVC", EMU_OP_MOVC }, { "DOUT", EMU_OP_DOUT },
@@ -559,6 +967,23 @@ static const opname_t opnames[] = {
     { "ADD", EMU_OP_ADD }, { "SUB", EMU_OP_SUB }, { "MUL", EMU_OP_MUL },
     { "DIV", EMU_OP_DIV }, { "INC", EMU_OP_INC }, { "DEC", EMU_OP_DEC },
     { "SFTON", EMU_OP_SFTON }, { "SFTOF", EMU_OP_SFTOF },
+    { "IFTHEN", EMU_OP_IFTHEN }, { "IFTHENEXP", EMU_OP_IFTHEN }, { "ELSEIF", EMU_OP_ELSEIF },
+    { "ELSEIFEXP", EMU_OP_ELSEIF }, { "ELSE", EMU_OP_ELSE }, { "ENDIF", EMU_OP_ENDIF },
+    { "WHILEEXP", EMU_OP_WHILE }, { "ENDWHILE", EMU_OP_ENDWHILE }, { "FOR", EMU_OP_FOR },
+    { "NEXT", EMU_OP_NEXT }, { "SETE", EMU_OP_SETE }, { "GETE", EMU_OP_GETE },
+    { "SETREG", EMU_OP_SETREG }, { "GETREG", EMU_OP_GETREG }, { "SETUALM", EMU_OP_SETUALM },
+    { "TSYNC", EMU_OP_NOTMOD }, { "SKILLSND", EMU_OP_NOTMOD }, { "SPEED", EMU_OP_SPEED },
+    { "GETARG", EMU_OP_GETARG }, { "IMOV", EMU_OP_IMOV },
+    { "PSTART", EMU_OP_CALL }, { "PWAIT", EMU_OP_NOTMOD }, { "GETS", EMU_OP_GETS },
+    { "CNVRT", EMU_OP_CNVRT }, { "GETTOOL", EMU_OP_GETTOOL }, { "SETTOOL", EMU_OP_SETTOOL },
+    { "MSHIFT", EMU_OP_MSHIFT }, { "DIN", EMU_OP_DIN }, { "AOUT", EMU_OP_NOTMOD },
+    { "SMOVJ", EMU_OP_MOVJ }, { "SMOVL", EMU_OP_MOVL }, { "SMOVC", EMU_OP_MOVC },
+    /* application instructions: loaded, not modelled (arc welding, weaving,
+     * arc tracking, cutting, tool on/off) */
+    { "ARCON", EMU_OP_NOTMOD }, { "ARCOF", EMU_OP_NOTMOD }, { "ARCSET", EMU_OP_NOTMOD },
+    { "WVON", EMU_OP_NOTMOD }, { "WVOF", EMU_OP_NOTMOD }, { "COMARCON", EMU_OP_NOTMOD },
+    { "COMARCOF", EMU_OP_NOTMOD }, { "FORMCUT", EMU_OP_NOTMOD }, { "TOOLON", EMU_OP_NOTMOD },
+    { "TOOLOF", EMU_OP_NOTMOD }, { "MRESET", EMU_OP_NOTMOD },
 };
 
 const char *emu_job_op_name(int op)
@@ -609,11 +1034,39 @@ static int trailing(pctx_t *c, int line, const emu_tok_t *t, int n, int i)
 static int parse_move(pctx_t *c, int line, const emu_tok_t *t, int n, emu_insn_t *in)
 {
     int i = 1;
+    if (t[0].s[0] == 'S') {
+        /* SMOVL: the robot's move synchronised with a station's (twin
+         * synchronous control) */
+        if (!c->prof->expanded) {
+            unsup(c, line, t[0].col, "instruction", t[0].s, t[0].len);
+            return -1;
+        }
+        notmod(c, line, t[0].col, "SMOV", "%.*s (synchronisation with a station); it runs as "
+               "%.*s", t[0].len, t[0].s, t[0].len - 1, t[0].s + 1);
+    }
     if (operand(c, line, t, n, &i, A_POS, &in->a[0]))
         return -1;
     int have_speed = 0;
+    /* base and station axes of the same group: BC/EC points, BP/EX variables */
+    while (i < n && t[i].kind == EMU_TOK_WORD && !tag_at(t, n, i)) {
+        int al = alpha_len(t[i].s, t[i].len);
+        int aux = al == 2 && all_digits(t[i].s + 2, t[i].len - 2) &&
+                  (memcmp(t[i].s, "EC", 2) == 0 || memcmp(t[i].s, "BC", 2) == 0 ||
+                   memcmp(t[i].s, "EX", 2) == 0 || memcmp(t[i].s, "BP", 2) == 0);
+        if (!aux || !c->prof->expanded)
+            break;                                  /* [NX100: refused as before] */
+        notmod(c, line, t[i].col, "aux-axes", "base and station axes (%.*s); the line is timed "
+               "by the robot's move alone", t[i].len, t[i].s);
+        i++;
+    }
     while (i < n) {
         double v;
+        if (t[i].kind == EMU_TOK_WORD && t[i].s[0] == '+' && t[i].len > 1 && c->prof->expanded) {
+            /* +MOVJ ...: the next group's part of a coordinated move */
+            notmod(c, line, t[i].col, "coordinated", "'%.*s' (the second group's part of a "
+                   "coordinated move); the line runs the first group's move", t[i].len, t[i].s);
+            break;
+        }
         if (tag_at(t, n, i)) {
             const emu_tok_t *k = &t[i];
             if (emu_lex_is(k, "VJ") && in->op == EMU_OP_MOVJ) {
@@ -656,6 +1109,10 @@ static int parse_move(pctx_t *c, int line, const emu_tok_t *t, int n, emu_insn_t
             return trailing(c, line, t, n, i);
         }
     }
+    if (!have_speed && c->prof->expanded) {
+        in->speed = -1.0;                           /* [the last SPEED applies] */
+        return 0;
+    }
     if (!have_speed) {
         err(c, line, t[0].col, "%s needs a speed (%s)", emu_job_op_name(in->op),
             in->op == EMU_OP_MOVJ ? "VJ=" : "V=");
@@ -670,8 +1127,17 @@ static int parse_move(pctx_t *c, int line, const emu_tok_t *t, int n, emu_insn_t
 static int opt_time(pctx_t *c, int line, const emu_tok_t *t, int n, int *ip, emu_insn_t *in)
 {
     if (*ip < n && tag_at(t, n, *ip) && emu_lex_is(&t[*ip], "T")) {
-        if (tag_value(c, line, t, *ip, 0.01, 655.35, 0, &in->t))
+        if (tag_value(c, line, t, *ip, 0.01, c->prof->timer_max, 0, &in->t))
             return -1;
+        /* the controller stores 2 decimals (3 on FS100 and YRC1000micro) */
+        const emu_tok_t *v = &t[*ip + 2];
+        const char *dot = memchr(v->s, '.', (size_t)v->len);
+        int dec = dot ? v->len - (int)(dot - v->s) - 1 : 0;
+        if (dec > c->prof->timer_decimals) {
+            err(c, line, v->col, "T=%.*s has %d decimals (%s stores %d)", v->len, v->s, dec,
+                c->prof->name, c->prof->timer_decimals);
+            return -1;
+        }
         *ip += 3;
     }
     return 0;
@@ -708,6 +1174,25 @@ static int parse_arith(pctx_t *c, int line, const emu_tok_t *t, int n, emu_insn_
         return trailing(c, line, t, n, i);
     }
     int scol = i < n ? t[i].col : dcol;
+    if (in->op == EMU_OP_SET && i < n && emu_lex_is(&t[i], "EXPRESS")) {
+        /* set -> SET dst EXPRESS expr (YRC1000 exports; the expanded level) */
+        if (!c->prof->expanded) {
+            err(c, line, t[i].col, "EXPRESS arithmetic in SET needs the expanded language level "
+                "(DX100 and later, not %s)", c->prof->name);
+            return -1;
+        }
+        if (dc != 0) {
+            err(c, line, dcol, "SET ... EXPRESS needs a B, I, D or R destination");
+            return -1;
+        }
+        if (i + 1 >= n) {
+            err(c, line, t[i].col, "EXPRESS needs an expression");
+            return -1;
+        }
+        in->op = EMU_OP_SETX;
+        return expr_compile(c, line, t[i + 1].s, rest_len(c, &t[i + 1]), t[i + 1].col, in,
+                            "EXPRESS");
+    }
     if (operand(c, line, t, n, &i, A_NUM | A_STR | A_VAR, &in->a[1]))
         return -1;
     int sc = aclass(&in->a[1]);
@@ -747,6 +1232,121 @@ static int parse_arith(pctx_t *c, int line, const emu_tok_t *t, int n, emu_insn_
     return trailing(c, line, t, n, i);
 }
 
+/* "TL#(n)" or "UF#(n)" at t[*ip] with n in 0..max; the number or -1. */
+static int frame_no(pctx_t *c, int line, const emu_tok_t *t, int n, int *ip, const char *kw,
+                    int max)
+{
+    int i = *ip;
+    long r;
+    if (!(i + 3 < n && emu_lex_is(&t[i], kw) && t[i + 1].s[0] == '(' &&
+          parse_int(t[i + 2].s, t[i + 2].len, &r) == 0 && t[i + 3].s[0] == ')' && r >= 0 &&
+          r <= max)) {
+        err(c, line, i < n ? t[i].col : t[n - 1].col, "expected %s(n) with n 0..%d", kw, max);
+        return -1;
+    }
+    *ip = i + 4;
+    return (int)r;
+}
+
+/* The position-data instructions (HANDLING-TOOL-CALIBRATION, RoboDK):
+ *   gets    -> GETS Pn $PX000 | $PX001      the robot now: pulses / base frame
+ *   cnvrt   -> CNVRT dst src BF|RF|UF#(n) [TL#(n)]
+ *   gettool -> GETTOOL Pn TL#(n) ; settool -> SETTOOL TL#(n) Pn
+ *   mshift  -> MSHIFT dst BF|RF|TF p1 p2 */
+static int parse_posdata(pctx_t *c, int line, const emu_tok_t *t, int n, emu_insn_t *in)
+{
+    int i = 1, op = in->op;
+    in->target2 = -1;
+    if (op == EMU_OP_SETTOOL) {
+        int r = frame_no(c, line, t, n, &i, "TL#", c->prof->tool_max);
+        if (r < 0)
+            return -1;
+        in->elem = r;
+    }
+    int pcol = i < n ? t[i].col : t[0].col;
+    if (operand(c, line, t, n, &i, A_VAR, &in->a[0]))
+        return -1;
+    if (in->a[0].vtype != EMU_V_P) {
+        err(c, line, pcol, "%s needs a P variable", emu_job_op_name(op));
+        return -1;
+    }
+    if (op == EMU_OP_GETS) {
+        if (i < n && (emu_lex_is(&t[i], "$PX000") || emu_lex_is(&t[i], "$PX001"))) {
+            in->elem = emu_lex_is(&t[i], "$PX001");
+            return trailing(c, line, t, n, i + 1);
+        }
+        err(c, line, i < n ? t[i].col : t[0].col, "system variable '%.*s' is not modelled "
+            "(GETS reads $PX000, the pulses now, and $PX001, the base-frame position now)",
+            i < n ? t[i].len : 0, i < n ? t[i].s : "");
+        return -1;
+    }
+    if (op == EMU_OP_GETTOOL) {
+        int r = frame_no(c, line, t, n, &i, "TL#", c->prof->tool_max);
+        if (r < 0)
+            return -1;
+        in->elem = r;
+        return trailing(c, line, t, n, i);
+    }
+    if (op == EMU_OP_SETTOOL)
+        return trailing(c, line, t, n, i);
+    if (op == EMU_OP_MSHIFT) {
+        /* MSHIFT dst BF|RF|TF p1 p2: the shift amount from p1 to p2 */
+        if (i < n && (emu_lex_is(&t[i], "BF") || emu_lex_is(&t[i], "RF")))
+            in->elem = 0;
+        else if (i < n && emu_lex_is(&t[i], "TF"))
+            in->elem = 1;
+        else {
+            err(c, line, i < n ? t[i].col : t[0].col, "MSHIFT computes in BF, RF or TF (user "
+                "frames are not modelled here)");
+            return -1;
+        }
+        i++;
+        for (int k = 1; k <= 2; k++) {
+            int col = i < n ? t[i].col : t[0].col;
+            emu_arg_t *a = k == 1 ? &in->a[1] : &in->cond.lhs;
+            if (operand(c, line, t, n, &i, A_VAR, a))
+                return -1;
+            if (a->vtype != EMU_V_P) {
+                err(c, line, col, "MSHIFT needs P variables");
+                return -1;
+            }
+        }
+        return trailing(c, line, t, n, i);
+    }
+    /* CNVRT dst src frame [TL#(n)] */
+    int scol = i < n ? t[i].col : t[0].col;
+    if (operand(c, line, t, n, &i, A_VAR, &in->a[1]))
+        return -1;
+    if (in->a[1].vtype != EMU_V_P) {
+        err(c, line, scol, "CNVRT needs a P variable");
+        return -1;
+    }
+    if (i < n && (emu_lex_is(&t[i], "BF") || emu_lex_is(&t[i], "RF"))) {
+        in->elem = emu_lex_is(&t[i], "BF") ? EMU_POS_BASE : EMU_POS_ROBOT;
+        i++;
+    } else if (i < n && emu_lex_is(&t[i], "UF#")) {
+        int r = frame_no(c, line, t, n, &i, "UF#", CELL_MAX_UFRAMES);
+        if (r < 1) {
+            if (r == 0)
+                err(c, line, t[i - 2].col, "UF#(0): user frames are 1..%d", CELL_MAX_UFRAMES);
+            return -1;
+        }
+        in->elem = EMU_POS_USER;
+        in->cond.lhs.index = r;
+    } else {
+        err(c, line, i < n ? t[i].col : t[0].col, "CNVRT converts to BF, RF or UF#(n) (the tool "
+            "frame is not modelled)");
+        return -1;
+    }
+    if (i < n && emu_lex_is(&t[i], "TL#")) {
+        int r = frame_no(c, line, t, n, &i, "TL#", c->prof->tool_max);
+        if (r < 0)
+            return -1;
+        in->target2 = r;
+    }
+    return trailing(c, line, t, n, i);
+}
+
 /* insn -> MNEMONIC operands [tags] [IF cond] [//comment]
  * The line is tokenized once; the mnemonic selects the parser. On any
  * error the instruction is not stored (the job is refused anyway) and the
@@ -760,8 +1360,17 @@ static int parse_insn(pctx_t *c, const emu_lex_line_t *ln, const char *s, int le
     int line = ln->line;
     int n = emu_lex_tokens(s, len, t, EMU_MAX_TOKS, &bad);
     if (n < 0) {
-        err(c, line, col0 + bad, "cannot read the line here (unterminated string, stray "
-            "character or too many words)");
+        /* the lexer stops at an open string, a character no token takes,
+         * or the token limit (the character there is then a word's) */
+        const char *sc = s + bad - 1;
+        int word = (*sc >= 'A' && *sc <= 'Z') || (*sc >= 'a' && *sc <= 'z') ||
+                   (*sc >= '0' && *sc <= '9') || strchr("_#$.+-()[],*:'/=<>", *sc);
+        if (bad >= 1 && bad <= len && *sc == '"')
+            err(c, line, col0 + bad, "string not closed (a '\"' without its pair)");
+        else if (bad >= 1 && bad <= len && !word && (unsigned char)*sc > ' ')
+            err(c, line, col0 + bad, "character '%c' is not part of an INFORM instruction", *sc);
+        else
+            err(c, line, col0 + bad, "more than %d words on the line", EMU_MAX_TOKS);
         return -1;
     }
     for (int k = 0; k < n; k++)
@@ -784,7 +1393,342 @@ static int parse_insn(pctx_t *c, const emu_lex_line_t *ln, const char *s, int le
     }
     in->op = (unsigned char)op;
     int i = 1;
+    c->ls = ln->s;
+    c->llen = ln->len;
+    if (op >= EMU_OP_IFTHEN && op <= EMU_OP_SETX && !c->prof->expanded) {
+        err(c, line, t[0].col, "%.*s needs the expanded language level (DX100 and later, not %s)",
+            t[0].len, t[0].s, c->prof->name);
+        return -1;
+    }
     switch (op) {
+    /* structured blocks: the tests compile to expressions; the block
+     * structure is matched in finish_job */
+    case EMU_OP_IFTHEN:
+    case EMU_OP_ELSEIF:
+    case EMU_OP_WHILE:
+        c->blocks++;
+        if (i >= n) {
+            err(c, line, t[0].col, "%.*s needs a condition", t[0].len, t[0].s);
+            return -1;
+        }
+        {
+            char what[16];
+            snprintf(what, sizeof what, "%.*s", t[0].len > 12 ? 12 : t[0].len, t[0].s);
+            return expr_compile(c, line, t[1].s, rest_len(c, &t[1]), t[1].col, in, what);
+        }
+    case EMU_OP_ELSE:
+    case EMU_OP_ENDIF:
+    case EMU_OP_ENDWHILE:
+        c->blocks++;
+        return trailing(c, line, t, n, i);
+    case EMU_OP_FOR:
+        /* for -> FOR var (START=|=) a TO b [STEP=s] ; the loop variable is a
+         * B/I/D variable; NEXT var adds the step and loops while var <= b
+         * (var >= b for a negative step) */
+        c->blocks++;
+        if (operand(c, line, t, n, &i, A_VAR, &in->a[0]))
+            return -1;
+        if (in->a[0].vtype > EMU_V_D) {
+            err(c, line, t[1].col, "FOR counts with a B, I or D variable");
+            return -1;
+        }
+        if (i < n && emu_lex_is(&t[i], "START"))
+            i++;
+        if (!(i < n && t[i].kind == EMU_TOK_CMP && t[i].cmp == EMU_CMP_EQ)) {
+            err(c, line, i < n ? t[i].col : t[n - 1].col, "FOR needs START= (FOR I000 START=1 "
+                "TO 10)");
+            return -1;
+        }
+        i++;
+        if (operand(c, line, t, n, &i, A_NUM | A_VAR, &in->a[1]))
+            return -1;
+        if (!(i < n && emu_lex_is(&t[i], "TO"))) {
+            err(c, line, i < n ? t[i].col : t[n - 1].col, "FOR needs TO");
+            return -1;
+        }
+        i++;
+        if (operand(c, line, t, n, &i, A_NUM | A_VAR, &in->cond.lhs))
+            return -1;
+        in->cond.rhs.kind = EMU_ARG_NUM;
+        in->cond.rhs.num = 1;
+        if (i + 2 < n && emu_lex_is(&t[i], "STEP") && t[i + 1].kind == EMU_TOK_CMP) {
+            i += 2;
+            if (operand(c, line, t, n, &i, A_NUM | A_VAR, &in->cond.rhs))
+                return -1;
+            if (in->cond.rhs.kind == EMU_ARG_NUM && in->cond.rhs.num == 0) {
+                err(c, line, t[i - 1].col, "FOR STEP=0 never ends");
+                return -1;
+            }
+        }
+        for (int k = 1; k < 2; k++)
+            if (in->a[k].kind == EMU_ARG_VAR && in->a[k].vtype > EMU_V_R) {
+                err(c, line, t[1].col, "FOR bounds are numbers");
+                return -1;
+            }
+        return trailing(c, line, t, n, i);
+    case EMU_OP_NEXT:
+        c->blocks++;
+        if (operand(c, line, t, n, &i, A_VAR, &in->a[0]))
+            return -1;
+        return trailing(c, line, t, n, i);
+    case EMU_OP_SETE:
+    case EMU_OP_GETE: {
+        /* sete -> SETE Pn (e) value ; gete -> GETE dst Pn (e). Element e is
+         * 1..6 (X,Y,Z,Rx,Ry,Rz or axes); integer units um and 0.0001 deg
+         * (doc/emulator-jobs.md#running). The NX100's units are not known. */
+        if (!c->prof->expanded) {
+            err(c, line, t[0].col, "%s: the element units of the %s are not known (DX100 and "
+                "later: um and 0.0001 deg)", op == EMU_OP_SETE ? "SETE" : "GETE", c->prof->name);
+            return -1;
+        }
+        int pa = op == EMU_OP_SETE ? 0 : 1;
+        if (op == EMU_OP_GETE) {
+            if (operand(c, line, t, n, &i, A_VAR, &in->a[0]))
+                return -1;
+            if (in->a[0].vtype > EMU_V_R) {
+                err(c, line, t[1].col, "GETE needs a number variable");
+                return -1;
+            }
+        }
+        int pcol = i < n ? t[i].col : t[0].col;
+        if (operand(c, line, t, n, &i, A_VAR, &in->a[pa]))
+            return -1;
+        if (in->a[pa].vtype != EMU_V_P) {
+            err(c, line, pcol, "%s needs a P variable", op == EMU_OP_SETE ? "SETE" : "GETE");
+            return -1;
+        }
+        long e;
+        if (!(i + 2 < n && t[i].kind == EMU_TOK_PUNCT && t[i].s[0] == '(' &&
+              parse_int(t[i + 1].s, t[i + 1].len, &e) == 0 && t[i + 2].kind == EMU_TOK_PUNCT &&
+              t[i + 2].s[0] == ')') || e < 1 || e > 6) {
+            err(c, line, i < n ? t[i].col : pcol, "expected the element (1) .. (6)");
+            return -1;
+        }
+        in->elem = (int)e;
+        i += 3;
+        if (op == EMU_OP_SETE) {
+            if (operand(c, line, t, n, &i, A_NUM | A_VAR, &in->a[1]))
+                return -1;
+            if (in->a[1].kind == EMU_ARG_VAR && in->a[1].vtype > EMU_V_R) {
+                err(c, line, t[i - 1].col, "SETE takes a number");
+                return -1;
+            }
+        }
+        return trailing(c, line, t, n, i);
+    }
+    case EMU_OP_SETREG:
+    case EMU_OP_GETREG: {
+        /* setreg -> SETREG MREG#(n) value ; getreg -> GETREG var MREG#(n) */
+        int ra = op == EMU_OP_SETREG ? 0 : 1;
+        if (op == EMU_OP_GETREG) {
+            if (operand(c, line, t, n, &i, A_VAR, &in->a[0]))
+                return -1;
+            if (in->a[0].vtype > EMU_V_D) {
+                err(c, line, t[1].col, "GETREG needs a B, I or D variable");
+                return -1;
+            }
+        }
+        long r;
+        if (!(i + 3 < n && emu_lex_is(&t[i], "MREG#") && t[i + 1].s[0] == '(' &&
+              parse_int(t[i + 2].s, t[i + 2].len, &r) == 0 && t[i + 3].s[0] == ')') ||
+            r < 0 || r >= EMU_NREG) {
+            err(c, line, i < n ? t[i].col : t[0].col, "expected MREG#(n) with n 0..%d",
+                EMU_NREG - 1);
+            return -1;
+        }
+        in->a[ra].kind = EMU_ARG_NUM;
+        in->a[ra].index = (int)r;
+        i += 4;
+        if (op == EMU_OP_SETREG) {
+            if (operand(c, line, t, n, &i, A_NUM | A_VAR, &in->a[1]))
+                return -1;
+            if (in->a[1].kind == EMU_ARG_VAR && in->a[1].vtype > EMU_V_D) {
+                err(c, line, t[i - 1].col, "SETREG takes an integer");
+                return -1;
+            }
+        }
+        return trailing(c, line, t, n, i);
+    }
+    case EMU_OP_SETUALM:
+        /* setualm -> SETUALM code "text"|Sn subcode : a user alarm stops the
+         * job like any alarm (A_USER with the code and text) */
+        if (operand(c, line, t, n, &i, A_NUM, &in->a[0]))
+            return -1;
+        if (i < n && t[i].kind == EMU_TOK_STR) {
+            in->text = pool_add(c->job, t[i].s, t[i].len);
+            i++;
+        } else if (operand(c, line, t, n, &i, A_VAR, &in->a[1])) {
+            return -1;
+        }
+        if (i < n && operand(c, line, t, n, &i, A_NUM | A_VAR, &in->cond.lhs))
+            return -1;
+        return trailing(c, line, t, n, i);
+    case EMU_OP_IMOV: {
+        /* imov -> IMOV Pn (V=f|VR=f) [PL=n] [ACC=n] [DEC=n] [BF|RF|TF] [SRCH ...]:
+         * a straight line by the offset held in Pn, in the base/robot frame
+         * or the tool frame (HANDLING-TOOL-CALIBRATION, TEST1) */
+        if (!c->prof->expanded) {
+            unsup(c, line, t[0].col, "instruction", t[0].s, t[0].len);
+            return -1;
+        }
+        if (operand(c, line, t, n, &i, A_VAR, &in->a[0]))
+            return -1;
+        if (in->a[0].vtype != EMU_V_P) {
+            err(c, line, t[1].col, "IMOV needs a P variable (the offset)");
+            return -1;
+        }
+        int have = 0;
+        while (i < n) {
+            double v;
+            if (tag_at(t, n, i) && (emu_lex_is(&t[i], "V") || emu_lex_is(&t[i], "VR"))) {
+                int vr = emu_lex_is(&t[i], "VR");
+                if (tag_value(c, line, t, i, 0.1, vr ? 180.0 : 1500.0, 0, &in->speed))
+                    return -1;
+                in->speed_vr = vr;
+                have = 1;
+                i += 3;
+            } else if (tag_at(t, n, i) && (emu_lex_is(&t[i], "PL") || emu_lex_is(&t[i], "ACC") ||
+                                           emu_lex_is(&t[i], "DEC"))) {
+                int pl = emu_lex_is(&t[i], "PL");
+                if (tag_value(c, line, t, i, pl ? 0 : 20, pl ? 8 : 100, 1, &v))
+                    return -1;
+                if (pl)
+                    in->pl = (int)v;
+                else if (emu_lex_is(&t[i], "ACC"))
+                    in->acc = (int)v;
+                else
+                    in->dec = (int)v;
+                i += 3;
+            } else if (emu_lex_is(&t[i], "BF") || emu_lex_is(&t[i], "RF")) {
+                in->elem = 0;
+                i++;
+            } else if (emu_lex_is(&t[i], "TF")) {
+                in->elem = 1;
+                i++;
+            } else if (emu_lex_is(&t[i], "UF#")) {
+                err(c, line, t[i].col, "IMOV in a user frame: user frames are not modelled");
+                return -1;
+            } else if (emu_lex_is(&t[i], "SRCH")) {
+                notmod(c, line, t[i].col, "SRCH", "SRCH (a search that stops the move on an "
+                       "input); the move runs to its end");
+                i = n;
+            } else {
+                return trailing(c, line, t, n, i);
+            }
+        }
+        if (!have) {
+            in->speed = -1.0;                       /* [the last SPEED applies] */
+        }
+        return 0;
+    }
+    case EMU_OP_GETS:
+    case EMU_OP_CNVRT:
+    case EMU_OP_GETTOOL:
+    case EMU_OP_SETTOOL:
+    case EMU_OP_MSHIFT:
+        if (!c->prof->expanded) {
+            unsup(c, line, t[0].col, "instruction", t[0].s, t[0].len);
+            return -1;
+        }
+        return parse_posdata(c, line, t, n, in);
+    case EMU_OP_DIN:
+        /* din -> DIN var IN#(n)|IG#(n)|OT#(n)|OG#(n) (DX100 and later) */
+        if (!c->prof->expanded) {
+            unsup(c, line, t[0].col, "instruction", t[0].s, t[0].len);
+            return -1;
+        }
+        if (operand(c, line, t, n, &i, A_VAR, &in->a[0]))
+            return -1;
+        if (in->a[0].vtype > EMU_V_D) {
+            err(c, line, t[1].col, "DIN needs a B, I or D variable");
+            return -1;
+        }
+        if (operand(c, line, t, n, &i, A_IO, &in->a[1]))
+            return -1;
+        return trailing(c, line, t, n, i);
+    case EMU_OP_GETARG: {
+        /* getarg -> GETARG dst (IARG|BARG|DARG|RARG)#(n): argument n of the
+         * CALL that started this job (STEUERN, a DX100 macro job) */
+        if (!c->prof->expanded) {
+            unsup(c, line, t[0].col, "instruction", t[0].s, t[0].len);
+            return -1;
+        }
+        if (operand(c, line, t, n, &i, A_VAR, &in->a[0]))
+            return -1;
+        if (in->a[0].vtype > EMU_V_R) {
+            err(c, line, t[1].col, "GETARG needs a B, I, D or R variable");
+            return -1;
+        }
+        long r;
+        int okk = i + 3 < n && t[i].kind == EMU_TOK_WORD && t[i].len == 5 &&
+                  memcmp(t[i].s + 1, "ARG#", 4) == 0 && strchr("IBDR", t[i].s[0]) &&
+                  t[i + 1].s[0] == '(' && parse_int(t[i + 2].s, t[i + 2].len, &r) == 0 &&
+                  t[i + 3].s[0] == ')' && r >= 1 && r <= EMU_NARGS;
+        if (!okk) {
+            err(c, line, i < n ? t[i].col : t[0].col, "expected IARG#(n), BARG#(n), DARG#(n) or "
+                "RARG#(n) with n 1..%d", EMU_NARGS);
+            return -1;
+        }
+        in->elem = (int)r;
+        i += 4;
+        return trailing(c, line, t, n, i);
+    }
+    case EMU_OP_SPEED: {
+        /* speed -> SPEED [VJ=f] [V=f] [VR=f]: the speeds of later moves
+         * that give none (DX100 and later) */
+        if (!c->prof->expanded) {
+            unsup(c, line, t[0].col, "instruction", t[0].s, t[0].len);
+            return -1;
+        }
+        double v;
+        int any = 0;
+        while (i < n && tag_at(t, n, i)) {
+            if (emu_lex_is(&t[i], "VJ")) {
+                if (tag_value(c, line, t, i, 0.01, 100.0, 0, &v))
+                    return -1;
+                in->a[0].num = v;
+            } else if (emu_lex_is(&t[i], "V")) {
+                if (tag_value(c, line, t, i, 0.1, 1500.0, 0, &v))
+                    return -1;
+                in->a[1].num = v;
+            } else if (emu_lex_is(&t[i], "VR")) {
+                if (tag_value(c, line, t, i, 0.1, 180.0, 0, &v))
+                    return -1;
+                in->cond.lhs.num = v;
+            } else {
+                break;
+            }
+            any = 1;
+            i += 3;
+        }
+        if (!any) {
+            err(c, line, t[0].col, "SPEED needs VJ=, V= or VR=");
+            return -1;
+        }
+        return trailing(c, line, t, n, i);
+    }
+    case EMU_OP_NOTMOD:
+        if (!c->prof->expanded) {
+            unsup(c, line, t[0].col, "instruction", t[0].s, t[0].len);   /* [NX100 strict] */
+            return -1;
+        }
+        if (emu_lex_is(&t[0], "TSYNC"))
+            notmod(c, line, t[0].col, "TSYNC", "TSYNC (synchronisation of independent tasks); "
+                   "it runs as a no-op");
+        else if (emu_lex_is(&t[0], "PWAIT"))
+            ;                                       /* [PSTART already ran the task] */
+        else if (emu_lex_is(&t[0], "AOUT"))
+            notmod(c, line, t[0].col, "AOUT", "AOUT (analog outputs); it runs as a no-op");
+        else if (emu_lex_is(&t[0], "SKILLSND"))
+            notmod(c, line, t[0].col, "SKILLSND", "SKILLSND (a message to a MotoPlus "
+                   "application); it runs as a no-op");
+        else {
+            char key[16];
+            snprintf(key, sizeof key, "%.*s", t[0].len > 12 ? 12 : t[0].len, t[0].s);
+            notmod(c, line, t[0].col, key, "%s (an application instruction: welding, weaving, "
+                   "tracking, cutting or a tool); it runs as a no-op, in no time", key);
+        }
+        return 0;
     /* no operands */
     case EMU_OP_NOP:
     case EMU_OP_END:
@@ -798,8 +1742,21 @@ static int parse_insn(pctx_t *c, const emu_lex_line_t *ln, const char *s, int le
         /* dout -> DOUT OT#(n) ON|OFF */
         if (operand(c, line, t, n, &i, A_IO, &in->a[0]))
             return -1;
+        if (in->a[0].vtype == EMU_IO_OG) {
+            /* DOUT OG#(n) value: the 8 outputs of the group at once */
+            int vcol = i < n ? t[i].col : t[0].col;
+            if (operand(c, line, t, n, &i, A_NUM | A_VAR, &in->a[1]))
+                return -1;
+            if ((in->a[1].kind == EMU_ARG_NUM && (in->a[1].num < 0 || in->a[1].num > 255 ||
+                                                   in->a[1].num != (int)in->a[1].num)) ||
+                (in->a[1].kind == EMU_ARG_VAR && in->a[1].vtype > EMU_V_D)) {
+                err(c, line, vcol, "DOUT OG#(n) takes 0..255 or a B/I/D variable");
+                return -1;
+            }
+            return trailing(c, line, t, n, i);
+        }
         if (in->a[0].vtype != EMU_IO_OT) {
-            err(c, line, t[1].col, "DOUT drives OT#(n) only");
+            err(c, line, t[1].col, "DOUT drives OT#(n) or OG#(n) only");
             return -1;
         }
         if (operand(c, line, t, n, &i, A_ONOFF, &in->a[1]))
@@ -822,17 +1779,31 @@ static int parse_insn(pctx_t *c, const emu_lex_line_t *ln, const char *s, int le
             unsup(c, line, t[i].col, "form", "WAIT T=", 7);
             return -1;
         }
-        if (operand(c, line, t, n, &i, A_IO, &in->cond.lhs))
+        if (operand(c, line, t, n, &i, c->prof->expanded ? A_IO | A_VAR : A_IO, &in->cond.lhs))
             return -1;
-        if (i >= n || t[i].kind != EMU_TOK_CMP || t[i].cmp != EMU_CMP_EQ) {
-            err(c, line, i < n ? t[i].col : t[n - 1].col + t[n - 1].len,
-                "WAIT needs =ON or =OFF");
-            return -1;
+        {
+            /* a single signal waits for ON/OFF; a group or a variable
+             * (DX100 and later, STEUERN: WAIT IG#(75)=LB000) for a number */
+            const emu_arg_t *l = &in->cond.lhs;
+            int bit = l->kind == EMU_ARG_IO && l->vtype != EMU_IO_IG && l->vtype != EMU_IO_OG;
+            if (l->kind == EMU_ARG_VAR && l->vtype > EMU_V_R) {
+                err(c, line, t[1].col, "WAIT compares a number variable");
+                return -1;
+            }
+            if (i >= n || t[i].kind != EMU_TOK_CMP || (bit && t[i].cmp != EMU_CMP_EQ)) {
+                err(c, line, i < n ? t[i].col : t[n - 1].col + t[n - 1].len,
+                    bit ? "WAIT needs =ON or =OFF" : "WAIT needs a comparison");
+                return -1;
+            }
+            in->cond.cmp = t[i].cmp;
+            i++;
+            if (operand(c, line, t, n, &i, bit ? A_ONOFF : A_NUM | A_VAR, &in->cond.rhs))
+                return -1;
+            if (!bit && in->cond.rhs.kind == EMU_ARG_VAR && in->cond.rhs.vtype > EMU_V_R) {
+                err(c, line, t[i - 1].col, "WAIT compares with a number");
+                return -1;
+            }
         }
-        i++;
-        if (operand(c, line, t, n, &i, A_ONOFF, &in->cond.rhs))
-            return -1;
-        in->cond.cmp = EMU_CMP_EQ;
         if (opt_time(c, line, t, n, &i, in))
             return -1;
         return trailing(c, line, t, n, i);
@@ -841,6 +1812,17 @@ static int parse_insn(pctx_t *c, const emu_lex_line_t *ln, const char *s, int le
         if (!(i < n && tag_at(t, n, i) && emu_lex_is(&t[i], "T"))) {
             err(c, line, t[0].col, "TIMER needs T=");
             return -1;
+        }
+        if (c->prof->expanded && alpha_len(t[i + 2].s, t[i + 2].len) > 0) {
+            /* TIMER T=LI005 (tshikina TEST1): the time in a variable, s */
+            int j = i + 2;
+            if (operand(c, line, t, n, &j, A_VAR, &in->a[1]))
+                return -1;
+            if (in->a[1].vtype > EMU_V_R) {
+                err(c, line, t[i + 2].col, "TIMER T= takes a number variable");
+                return -1;
+            }
+            return trailing(c, line, t, n, j);
         }
         if (opt_time(c, line, t, n, &i, in))
             return -1;
@@ -852,18 +1834,58 @@ static int parse_insn(pctx_t *c, const emu_lex_line_t *ln, const char *s, int le
             in->text = pool_add(c->job, t[i + 1].s, t[i + 1].len);
             in->a[0].index = t[i + 1].col;          /* column for the label error */
             i += 2;
-        } else if (i < n && (emu_lex_is(&t[i], "JOB") || emu_lex_is(&t[i], "LABEL"))) {
+        } else if (i < n && (emu_lex_is(&t[i], "JOB") || emu_lex_is(&t[i], "LABEL")) &&
+                   !c->prof->expanded) {
             unsup(c, line, t[i].col, "form", emu_lex_is(&t[i], "JOB") ? "JUMP JOB:" :
                   "JUMP LABEL:", emu_lex_is(&t[i], "JOB") ? 9 : 11);
             return -1;
+        } else if (i + 2 < n && emu_lex_is(&t[i], "LABEL") && t[i + 1].s[0] == ':') {
+            /* JUMP LABEL: LB000 (HANDLING-TOOL-CALIBRATION): the label whose
+             * name is the variable's value (*1, *2, ...) */
+            in->op = EMU_OP_JUMPLBL;
+            i += 2;
+            int vcol = t[i].col;
+            if (operand(c, line, t, n, &i, A_VAR, &in->a[0]))
+                return -1;
+            if (in->a[0].vtype > EMU_V_D) {
+                err(c, line, vcol, "JUMP LABEL: takes a B, I or D variable");
+                return -1;
+            }
+        } else if (i + 2 < n && emu_lex_is(&t[i], "JOB") && t[i + 1].s[0] == ':' &&
+                   t[i + 2].kind == EMU_TOK_WORD) {
+            /* JUMP JOB:name (MASTER): the job goes on in name, no return */
+            char nm[64];
+            const emu_tok_t *k = &t[i + 2];
+            int l = k->len < (int)sizeof nm - 1 ? k->len : (int)sizeof nm - 1;
+            memcpy(nm, k->s, (size_t)l);
+            nm[l] = '\0';
+            if (!jbi_name_ok(c->prof, nm)) {
+                err(c, line, k->col, "job name '%s' is not valid for %s", nm, c->prof->name);
+                return -1;
+            }
+            in->op = EMU_OP_JUMPJOB;
+            in->text = pool_add(c->job, k->s, k->len);
+            in->a[0].index = k->col;
+            i += 3;
         } else {
             err(c, line, i < n ? t[i].col : t[0].col, "JUMP needs *label");
             return -1;
         }
-        if (condition(c, line, t, n, &i, &in->cond))
+        if (condition(c, line, t, n, &i, in))
             return -1;
         return trailing(c, line, t, n, i);
     case EMU_OP_CALL:
+        /* pstart -> PSTART JOB:name SUBn [IF cond] (independent control,
+         * DX200 PSTART-SAMPLE): run as a CALL, before the job goes on */
+        if (t[0].s[0] == 'P') {
+            if (!c->prof->expanded) {
+                unsup(c, line, t[0].col, "instruction", t[0].s, t[0].len);
+                return -1;
+            }
+            notmod(c, line, t[0].col, "PSTART", "PSTART (independent control): the sub task "
+                   "runs to its end as a CALL before the job goes on, not beside it; the cycle "
+                   "time is an upper bound");
+        }
         /* call -> CALL JOB:name [IF cond] */
         if (!(i + 2 < n && emu_lex_is(&t[i], "JOB") && t[i + 1].kind == EMU_TOK_PUNCT &&
               t[i + 1].s[0] == ':' && t[i + 2].kind == EMU_TOK_WORD)) {
@@ -877,8 +1899,9 @@ static int parse_insn(pctx_t *c, const emu_lex_line_t *ln, const char *s, int le
             memcpy(nm, k->s, (size_t)l);
             nm[l] = '\0';
             if (!jbi_name_ok(c->prof, nm)) {
-                err(c, line, k->col, "job name '%s' is not valid for %s (up to %d of A-Z 0-9 _ -, "
-                    "not starting with a digit)", nm, c->prof->name, c->prof->name_max);
+                err(c, line, k->col, "job name '%s' is not valid for %s (up to %d of A-Z 0-9 _ -%s)",
+                    nm, c->prof->name, c->prof->name_max,
+                    c->prof->name_digit ? "" : ", not starting with a digit");
                 return -1;
             }
             in->text = pool_add(c->job, k->s, k->len);
@@ -886,20 +1909,67 @@ static int parse_insn(pctx_t *c, const emu_lex_line_t *ln, const char *s, int le
         }
         i += 3;
         if (i < n && t[i].kind == EMU_TOK_PUNCT && t[i].s[0] == '(') {
-            unsup(c, line, t[i].col, "form", "CALL arguments", 14);
-            return -1;
+            /* CALL JOB:NAME (1, 5, B003): DX200 and later; numbers only */
+            if (!c->prof->arginfo) {
+                err(c, line, t[i].col, "CALL arguments are DX200 and later, not %s",
+                    c->prof->name);
+                return -1;
+            }
+            i++;
+            xparse_t x = { c, line, t, n, i, 0, 0, 0 };
+            in->argx = c->job->nxn;
+            for (;;) {
+                emu_arg_t a;
+                int acol = i < n ? t[i].col : t[n - 1].col;
+                if (operand(c, line, t, n, &i, A_NUM | A_VAR, &a))
+                    return -1;
+                if (a.kind == EMU_ARG_VAR && a.vtype > EMU_V_R) {
+                    err(c, line, acol, "CALL arguments are numbers here (S and P arguments are "
+                        "not modelled)");
+                    return -1;
+                }
+                if (in->nargs >= EMU_NARGS) {
+                    err(c, line, acol, "more than %d CALL arguments", EMU_NARGS);
+                    return -1;
+                }
+                if (xemit(&x, EMU_X_ARG, 0, &a))
+                    return -1;
+                in->nargs++;
+                if (i < n && t[i].kind == EMU_TOK_PUNCT && t[i].s[0] == ',') {
+                    i++;
+                    continue;
+                }
+                if (i < n && t[i].kind == EMU_TOK_PUNCT && t[i].s[0] == ')') {
+                    i++;
+                    break;
+                }
+                err(c, line, i < n ? t[i].col : acol, "expected ',' or ')' in the CALL arguments");
+                return -1;
+            }
         }
-        if (condition(c, line, t, n, &i, &in->cond))
+        if (t[0].s[0] == 'P' && i < n && t[i].kind == EMU_TOK_WORD && t[i].len == 4 &&
+            memcmp(t[i].s, "SUB", 3) == 0 && t[i].s[3] >= '1' && t[i].s[3] <= '7')
+            i++;                                    /* [the task: SUB1 .. SUB7] */
+        if (condition(c, line, t, n, &i, in))
             return -1;
         return trailing(c, line, t, n, i);
     /* ret -> RET [IF cond] ; pause -> PAUSE [IF cond] */
     case EMU_OP_RET:
     case EMU_OP_PAUSE:
-        if (condition(c, line, t, n, &i, &in->cond))
+        if (condition(c, line, t, n, &i, in))
             return -1;
         return trailing(c, line, t, n, i);
     case EMU_OP_MSG:
-        /* msg -> MSG "text" */
+        /* msg -> MSG "text" | MSG Sn (DX100 and later) */
+        if (i < n && t[i].kind == EMU_TOK_WORD && c->prof->expanded) {
+            if (operand(c, line, t, n, &i, A_VAR, &in->a[0]))
+                return -1;
+            if (in->a[0].vtype != EMU_V_S) {
+                err(c, line, t[1].col, "MSG shows a string or an S variable");
+                return -1;
+            }
+            return trailing(c, line, t, n, i);
+        }
         if (i >= n || t[i].kind != EMU_TOK_STR) {
             err(c, line, i < n ? t[i].col : t[0].col, "MSG needs \"text\"");
             return -1;
@@ -1020,19 +2090,23 @@ static void pos_line(pctx_t *c, const emu_lex_line_t *ln)
     if (head_is(s, len, "///TOOL") || head_is(s, len, "///USER")) {
         int tool = s[3] == 'T';
         arg = head_arg(s, len, tool ? "///TOOL" : "///USER", &alen);
-        if (int_fields(arg, alen, f, 2) != 1 || f[0] < 0 || f[0] > c->prof->tool_max) {
-            err(c, line, 9, "%s needs a number 0..%d", tool ? "///TOOL" : "///USER",
-                c->prof->tool_max);
+        int max = tool ? c->prof->tool_max : c->prof->user_max;
+        if (int_fields(arg, alen, f, 2) != 1 || f[0] < 0 || f[0] > max) {
+            err(c, line, 9, "%s needs a number 0..%d (%s)", tool ? "///TOOL" : "///USER", max,
+                c->prof->name);
             return;
         }
         if (tool)
             c->tool = (int)f[0];
+        else
+            c->user = (int)f[0];
         return;
     }
     if (head_is(s, len, "///POSTYPE")) {
         static const struct { char n[6]; int t; } pt[] = {
             { "PULSE", EMU_POS_PULSE }, { "ROBOT", EMU_POS_ROBOT }, { "BASE", EMU_POS_BASE },
-            { "USER", EMU_POS_USER }, { "TOOL", EMU_POS_TOOL }, { "MTOOL", -2 } };
+            { "USER", EMU_POS_USER }, { "TOOL", EMU_POS_TOOL }, { "MTOOL", -2 },
+            { "ANGLE", -3 } };
         arg = head_arg(s, len, "///POSTYPE", &alen);
         c->postype = -1;
         for (size_t i = 0; i < sizeof pt / sizeof pt[0]; i++)
@@ -1046,12 +2120,37 @@ static void pos_line(pctx_t *c, const emu_lex_line_t *ln)
             return;
         }
         c->postype_ok = 1;
+        if (c->postype == -3) {
+            /* station data in degrees (///POSTYPE ANGLE, ///ANGLE): EC/EX lines */
+            if (!c->prof->expanded) {
+                err(c, line, 12, "///POSTYPE ANGLE (station axes in degrees) is DX100 and later, "
+                    "not %s", c->prof->name);
+                c->postype_ok = 0;
+            }
+            return;
+        }
+        /* USER positions run through the cell's user frames, TOOL ones
+         * are offsets (IMOV, arithmetic): DX100 and later */
+        if (c->prof->expanded && (c->postype == EMU_POS_USER || c->postype == EMU_POS_TOOL))
+            return;
         if (c->postype == EMU_POS_USER || c->postype == EMU_POS_TOOL || c->postype == -2) {
             err(c, line, 12, "///POSTYPE %.*s is not modelled by nx100emu (PULSE, ROBOT or "
                 "BASE only)", alen, arg);
             c->postype = EMU_POS_ROBOT;
             c->postype_ok = 0;
         }
+        return;
+    }
+    if (head_is(s, len, "///ANGLE")) {
+        if (c->postype != -3)
+            err(c, line, 1, "///ANGLE needs ///POSTYPE ANGLE");
+        c->mode = 2;
+        return;
+    }
+    if (c->postype == -3 && (head_is(s, len, "///PULSE") || head_is(s, len, "///RECTAN"))) {
+        err(c, line, 1, "%s does not match ///POSTYPE ANGLE (///ANGLE)", s[3] == 'R' ?
+            "///RECTAN" : "///PULSE");
+        c->mode = s[3] == 'R';
         return;
     }
     if (head_is(s, len, "///PULSE") || head_is(s, len, "///RECTAN")) {
@@ -1092,7 +2191,10 @@ static void pos_line(pctx_t *c, const emu_lex_line_t *ln)
         return;
     }
     if (s[0] == '/') {
-        err(c, line, 1, "unknown line '%.*s' in //POS", len > 40 ? 40 : len, s);
+        if (!c->unknown_head)
+            err(c, line, 1, "unknown line '%.*s' in //POS (further unknown header lines of this "
+                "job are not listed)", len > 40 ? 40 : len, s);
+        c->unknown_head = 1;
         return;
     }
     /* data -> (C|BC|EC|P|BP|EX)digits=v,v,... */
@@ -1149,6 +2251,11 @@ static void pos_line(pctx_t *c, const emu_lex_line_t *ln)
             err(c, line, vcol, "%s needs 1 to 8 values", kinds[kind]);
         return;                                     /* [counted, not used] */
     }
+    if (c->mode == 2) {
+        err(c, line, 1, "%s positions are robot data, not ///ANGLE (station axes only)",
+            kinds[kind]);
+        return;
+    }
     if (nv != 6) {
         err(c, line, vcol, "%s needs 6 values (%s), found %d", kinds[kind],
             c->mode ? "X,Y,Z,Rx,Ry,Rz" : "S,L,U,R,B,T pulses", nv);
@@ -1197,6 +2304,7 @@ static void pos_line(pctx_t *c, const emu_lex_line_t *ln)
         p->t.v[k] = v[k];
     p->t.conf = c->conf;
     p->t.tool = c->tool;
+    p->t.user = c->user;
 }
 
 /* doc/jbi-format.md: "The counts equal the number of data lines of each kind
@@ -1235,7 +2343,8 @@ static void inst_head(pctx_t *c, const emu_lex_line_t *ln)
             err(c, line, 9 + c->prof->comment_max, "///COMM has %d characters (%s allows %d)",
                 alen, c->prof->name, c->prof->comment_max);
     } else if (head_is(s, len, "///ATTR")) {
-        static const char attrs[][3] = { "JD", "DD", "SC", "RO", "WO", "RW", "RJ", "CJ", "MC" };
+        static const char attrs[][3] = { "JD", "DD", "SC", "RO", "WO", "RW", "RJ", "CJ", "MC",
+                                         "SY" };
         arg = head_arg(s, len, "///ATTR", &alen);
         int i = 0;
         c->have_attr = 1;
@@ -1260,8 +2369,10 @@ static void inst_head(pctx_t *c, const emu_lex_line_t *ln)
         arg = head_arg(s, len, "////FRAME", &alen);
         if (!c->attr_rj)
             err(c, line, 1, "////FRAME belongs to relative jobs (///ATTR ...,RJ)");
-        if (alen >= 4 && memcmp(arg, "USER", 4) == 0)
+        if (alen >= 4 && memcmp(arg, "USER", 4) == 0 && !c->prof->expanded)
             err(c, line, 11, "////FRAME USER is not modelled by nx100emu (BASE or ROBOT only)");
+        else if (alen >= 4 && memcmp(arg, "USER", 4) == 0)
+            ;                                       /* [positions carry their own ///USER] */
         else if (!(alen == 4 && memcmp(arg, "BASE", 4) == 0) &&
                  !(alen == 5 && memcmp(arg, "ROBOT", 5) == 0))
             err(c, line, 11, "////FRAME needs BASE, ROBOT or USER n");
@@ -1291,10 +2402,28 @@ static void inst_head(pctx_t *c, const emu_lex_line_t *ln)
         int neg = 0;
         for (int i = 0; i < k; i++)
             neg |= f[i] < 0;
-        if (k != 8 || neg)
+        if (k != 8 || neg) {
             err(c, line, 10, "///LVARS needs 8 counts B,I,D,R,S,P,BP,EX");
+            return;
+        }
+        if (!c->prof->expanded) {
+            err(c, line, 1, "///LVARS (local variables) needs the expanded language level "
+                "(DX100 and later, not %s)", c->prof->name);
+            return;
+        }
+        for (int i = 0; i < 6; i++) {
+            if (f[i] > EMU_NLVAR) {
+                err(c, line, 10, "///LVARS gives %ld L%s variables; the emulator holds %d",
+                    f[i], vletters[i], EMU_NLVAR);
+                return;
+            }
+            c->job->lvars[i] = (int)f[i];
+        }
     } else {
-        err(c, line, 1, "unknown header line '%.*s'", len > 40 ? 40 : len, s);
+        if (!c->unknown_head)
+            err(c, line, 1, "unknown header line '%.*s' (further unknown header lines of this "
+                "job are not listed)", len > 40 ? 40 : len, s);
+        c->unknown_head = 1;
     }
 }
 
@@ -1331,7 +2460,9 @@ static void inst_line(pctx_t *c, const emu_lex_line_t *ln)
      * the subset does not have: one message per job, then the line is
      * parsed without its indentation so that its own problems show too. */
     if (len > 0 && (s[0] == ' ' || s[0] == '\t')) {
-        unsup(c, ln->line, 1, "indentation (lines inside IFTHEN blocks)", "", 0);
+        /* the expanded level indents block bodies with TAB + space */
+        if (!c->prof->expanded)
+            unsup(c, ln->line, 1, "indentation (lines inside IFTHEN blocks)", "", 0);
         while (col0 < len && (s[col0] == ' ' || s[col0] == '\t'))
             col0++;
     }
@@ -1397,6 +2528,8 @@ static void inst_line(pctx_t *c, const emu_lex_line_t *ln)
         if (in->op == EMU_OP_END && !c->end_line)
             c->end_line = ln->line;
         j->ninsn++;
+    } else if (in->op >= EMU_OP_IFTHEN && in->op <= EMU_OP_ENDWHILE) {
+        j->ninsn++;     /* [refused, but kept for block matching: no follow-up errors] */
     }
 }
 
@@ -1405,6 +2538,83 @@ static void inst_line(pctx_t *c, const emu_lex_line_t *ln)
  * circular arc needs three points (doc/jbi-format.md), so a run of consecutive
  * MOVC lines is 1 + 2k points: the first is reached linearly, then each
  * (mid, end) pair is one arc; FPT closes a run early. */
+/* Structured blocks nest: IFTHEN [ELSEIF...] [ELSE] ENDIF, WHILEEXP
+ * ENDWHILE, FOR NEXT. Each test's target is the next branch (or the end);
+ * every branch of an IF chain also knows its ENDIF (target2), where a
+ * branch that ran to its end continues. */
+/* Link the structured blocks of the job; unbalanced blocks are errors. */
+static void match_blocks(pctx_t *c)
+{
+    emu_job_t *j = c->job;
+    enum { DEPTH = 64 };
+    int open[DEPTH], last[DEPTH], sp = 0;
+    for (int k = 0; k < j->ninsn; k++) {
+        emu_insn_t *in = &j->insn[k];
+        int op = in->op;
+        if (op == EMU_OP_IFTHEN || op == EMU_OP_WHILE || op == EMU_OP_FOR) {
+            if (sp >= DEPTH) {
+                err(c, in->line, 1, "blocks nested deeper than %d", DEPTH);
+                return;
+            }
+            open[sp] = k;
+            last[sp] = k;
+            sp++;
+            continue;
+        }
+        if (op != EMU_OP_ELSEIF && op != EMU_OP_ELSE && op != EMU_OP_ENDIF &&
+            op != EMU_OP_ENDWHILE && op != EMU_OP_NEXT)
+            continue;
+        int want = op == EMU_OP_ENDWHILE ? EMU_OP_WHILE : op == EMU_OP_NEXT ? EMU_OP_FOR
+                   : EMU_OP_IFTHEN;
+        static const char opener[][10] = { "IFTHEN", "WHILEEXP", "FOR" };
+        int wi = want == EMU_OP_IFTHEN ? 0 : want == EMU_OP_WHILE ? 1 : 2;
+        if (sp == 0 || j->insn[open[sp - 1]].op != want) {
+            if (sp == 0)
+                err(c, in->line, 1, "%s without %s", emu_job_op_name(op), opener[wi]);
+            else
+                err(c, in->line, 1, "%s inside the %s of line %d (close that block first)",
+                    emu_job_op_name(op), emu_job_op_name(j->insn[open[sp - 1]].op),
+                    j->insn[open[sp - 1]].line);
+            continue;
+        }
+        emu_insn_t *o = &j->insn[open[sp - 1]];
+        if (op == EMU_OP_ELSEIF || op == EMU_OP_ELSE) {
+            if (j->insn[last[sp - 1]].op == EMU_OP_ELSE) {
+                err(c, in->line, 1, "%s after the ELSE of line %d", emu_job_op_name(op),
+                    j->insn[last[sp - 1]].line);
+                continue;
+            }
+            j->insn[last[sp - 1]].target = k;
+            last[sp - 1] = k;
+            continue;
+        }
+        if (op == EMU_OP_ENDIF) {
+            j->insn[last[sp - 1]].target = k;
+            for (int m = open[sp - 1]; m >= 0 && m < k; m = j->insn[m].target)
+                j->insn[m].target2 = k;
+        } else if (op == EMU_OP_ENDWHILE) {
+            o->target = k;
+            in->target = open[sp - 1];
+        } else {
+            const emu_arg_t *a = &o->a[0], *b = &in->a[0];
+            if (a->vtype != b->vtype || a->loc != b->loc || a->index != b->index ||
+                a->ixtype != b->ixtype) {
+                err(c, in->line, 6, "NEXT names another variable than the FOR of line %d",
+                    o->line);
+                continue;
+            }
+            o->target2 = k;
+            in->target = open[sp - 1];
+        }
+        sp--;
+    }
+    while (sp > 0) {
+        const emu_insn_t *o = &j->insn[open[--sp]];
+        err(c, o->line, 1, "%s has no %s", emu_job_op_name(o->op),
+            o->op == EMU_OP_IFTHEN ? "ENDIF" : o->op == EMU_OP_WHILE ? "ENDWHILE" : "NEXT");
+    }
+}
+
 /* Checks that need the whole job: NOP/END, labels, positions, MOVC groups. */
 static void finish_job(pctx_t *c)
 {
@@ -1426,6 +2636,8 @@ static void finish_job(pctx_t *c)
     if (!c->end_line)
         err(c, c->last_line, 1, "the job must end with END (ERROR 3200: NOP or END "
             "instruction not found)");
+    if (c->blocks)
+        match_blocks(c);
     for (int k = 0; k < j->ninsn; k++) {
         emu_insn_t *in = &j->insn[k];
         if (in->op == EMU_OP_JUMP) {
@@ -1528,7 +2740,7 @@ static void parse_job(pctx_t *c, const char *buf, size_t len)
         } else if (head_is(s, n, "//NAME")) {
             name_line(c, &ln);
         } else if (head_is(s, n, "///FOLDERNAME")) {
-            if (c->prof->name_max <= 8)
+            if (!c->prof->folder)
                 err(c, ln.line, 1, "///FOLDERNAME is DX100 and later, not %s", c->prof->name);
             if (c->phase != PH_NAME)
                 err(c, ln.line, 1, "///FOLDERNAME must follow //NAME");
@@ -1540,7 +2752,10 @@ static void parse_job(pctx_t *c, const char *buf, size_t len)
             c->have_pos = 1;
             c->phase = PH_POS;
         } else if (head_is(s, n, "//ARGINFO")) {
-            unsup(c, ln.line, 1, "section", "//ARGINFO", 9);
+            /* the argument types and names of the job (DX200 and later):
+             * documentation for the pendant, nothing to check against */
+            if (!c->prof->arginfo)
+                err(c, ln.line, 1, "//ARGINFO is DX200 and later, not %s", c->prof->name);
             c->phase = PH_ARGINFO;
         } else if (head_is(s, n, "//INST")) {
             if (c->phase != PH_POS && c->phase != PH_ARGINFO)
@@ -1572,37 +2787,18 @@ static void parse_job(pctx_t *c, const char *buf, size_t len)
     finish_job(c);
 }
 
-/* ==== files and the call tree ==== */
+/* ==== one job from its text ==== */
 
-/* Read a whole job file; 0, -1 cannot open/read (errno set), -2 memory. */
-static int read_file(const char *path, char **out, size_t *len)
-{
-    int err;
-    *out = fileio_read(path, (size_t)MAX_FILE_BYTES, len, &err);
-    if (*out)
-        return 0;
-    errno = err;
-    return err == ENOMEM ? -2 : -1;
-}
-
-/* Free one job. */
-static void job_free(emu_job_t *j)
+/* Free one job (emu_parse_int.h). */
+void emu_parse_job_free(emu_job_t *j)
 {
     if (!j)
         return;
     free(j->cpos);
     free(j->insn);
     free(j->pool);
+    free(j->xn);
     free(j);
-}
-
-void emu_job_free(emu_prog_t *prog)
-{
-    if (!prog)
-        return;
-    for (int i = 0; i < prog->njobs; i++)
-        job_free(prog->jobs[i]);
-    free(prog);
 }
 
 /* The instruction table is sized from the number of line ends (every
@@ -1610,8 +2806,8 @@ void emu_job_free(emu_prog_t *prog)
  * overflow line itself can be reported; the string pool holds at most
  * the text of every line plus a NUL per string, which len + lines bounds. */
 /* Parse one job from buf into a new emu_job_t; NULL on memory. */
-static emu_job_t *load_one(const char *file, const char *buf, size_t len,
-                           const jbi_profile_t *prof, diag_t *d)
+emu_job_t *emu_parse_one(const char *file, const char *buf, size_t len,
+                         const jbi_profile_t *prof, diag_t *d)
 {
     emu_job_t *j = calloc(1, sizeof *j);
     if (!j)
@@ -1625,7 +2821,7 @@ static emu_job_t *load_one(const char *file, const char *buf, size_t len,
     j->cappool = len + nl + 16;
     j->pool = malloc(j->cappool);
     if (!j->cpos || !j->insn || !j->pool) {
-        job_free(j);
+        emu_parse_job_free(j);
         return NULL;
     }
     j->pool[0] = '\0';
@@ -1633,7 +2829,7 @@ static emu_job_t *load_one(const char *file, const char *buf, size_t len,
     snprintf(j->file, sizeof j->file, "%s", file);
     pctx_t *c = calloc(1, sizeof *c);
     if (!c) {
-        job_free(j);
+        emu_parse_job_free(j);
         return NULL;
     }
     c->job = j;
@@ -1647,189 +2843,3 @@ static emu_job_t *load_one(const char *file, const char *buf, size_t len,
     return j;
 }
 
-/* The controller looks jobs up by //NAME; on disk the file is
- * <NAME>.JBI (MotoROS2 builds "%s.JBI"), but copies from Windows or FAT
- * media often come in lower case, so the match ignores case. */
-/* Look for <name>.JBI in dir, case-insensitively; path into out. */
-static int find_job_file(const char *dir, const char *name, char *out, size_t cap)
-{
-    char want[80];
-    snprintf(want, sizeof want, "%s.JBI", name);
-    DIR *dp = opendir(dir && dir[0] ? dir : ".");
-    if (!dp)
-        return -1;
-    struct dirent *e;
-    int found = -1;
-    while ((e = readdir(dp)) != NULL) {
-        if (strcasecmp(e->d_name, want) == 0) {
-            int k = snprintf(out, cap, "%s/%s", dir && dir[0] ? dir : ".", e->d_name);
-            found = k > 0 && (size_t)k < cap ? 0 : -1;
-            break;
-        }
-    }
-    closedir(dp);
-    return found;
-}
-
-/* Index of the loaded job called name, or -1. */
-static int job_index(const emu_prog_t *p, const char *name)
-{
-    for (int i = 0; i < p->njobs; i++)
-        if (strcmp(p->jobs[i]->name, name) == 0)
-            return i;
-    return -1;
-}
-
-/* P variables are global on the controller (doc/jbi-format.md): a P used by one
- * job may be given by another job's //POS or set at run time. A P that
- * nothing can ever give a value is a load error; whether a SET runs
- * before the read is the VM's business (alarm A_UNDEF_POS). */
-/* Is P index ix given a value anywhere: //POS of a job or SET destination. */
-static int p_known(const emu_prog_t *p, int ix)
-{
-    for (int i = 0; i < p->njobs; i++) {
-        const emu_job_t *j = p->jobs[i];
-        if (j->ppos[ix].defined)
-            return 1;
-        for (int k = 0; k < j->ninsn; k++) {
-            const emu_insn_t *in = &j->insn[k];
-            if (in->op == EMU_OP_SET && in->a[0].kind == EMU_ARG_VAR &&
-                in->a[0].vtype == EMU_V_P && in->a[0].ixtype == 0 && in->a[0].index == ix)
-                return 1;
-        }
-    }
-    return 0;
-}
-
-/* Every P variable read by a job must get a value somewhere. */
-static void check_pvars(const emu_prog_t *p, diag_t *d)
-{
-    for (int i = 0; i < p->njobs; i++) {
-        const emu_job_t *j = p->jobs[i];
-        for (int k = 0; k < j->ninsn; k++) {
-            const emu_insn_t *in = &j->insn[k];
-            for (int a = 0; a < 2; a++) {
-                const emu_arg_t *g = &in->a[a];
-                if (g->kind != EMU_ARG_VAR || g->vtype != EMU_V_P || g->ixtype)
-                    continue;
-                if (in->op == EMU_OP_SET && a == 0)
-                    continue;                       /* [written, not read] */
-                if (!p_known(p, g->index))
-                    diag_error(d, j->file, in->line, 1, "P%03d is not defined in //POS and "
-                               "never SET", g->index);
-            }
-        }
-    }
-}
-
-/* Directory part of path ("." when none) into out. */
-static void dir_of(const char *path, char *out, size_t cap)
-{
-    const char *sl = strrchr(path, '/');
-    if (!sl)
-        snprintf(out, cap, ".");
-    else if (sl == path)
-        snprintf(out, cap, "/");
-    else
-        snprintf(out, cap, "%.*s", (int)(sl - path), path);
-}
-
-/* Load the first job, then walk its CALLs breadth first: each called job
- * is found, read and parsed once (by name), so recursion and cycles load
- * and the walk ends after at most EMU_MAX_JOBS jobs. The run-time depth
- * is bounded separately by EMU_CALL_DEPTH. */
-int emu_job_load_buf(emu_prog_t **out, const char *file, const char *buf, size_t len,
-                     const char *dir, const jbi_profile_t *prof, diag_t *d)
-{
-    *out = NULL;
-    if (!prof)
-        prof = jbi_profile("NX100");
-    if (!prof)
-        return diag_error(d, file, 0, 0, "no NX100 profile"), -2;
-    emu_prog_t *p = calloc(1, sizeof *p);
-    if (!p)
-        return diag_error(d, file, 0, 0, "out of memory"), -2;
-    p->prof = prof;
-    int nerr0 = d->nerr;
-    p->jobs[0] = load_one(file, buf, len, prof, d);
-    if (!p->jobs[0]) {
-        emu_job_free(p);
-        return diag_error(d, file, 0, 0, "out of memory"), -2;
-    }
-    p->njobs = 1;
-    /* resolve CALL JOB: breadth first; each job is loaded once */
-    for (int ji = 0; ji < p->njobs; ji++) {
-        emu_job_t *j = p->jobs[ji];
-        for (int k = 0; k < j->ninsn; k++) {
-            emu_insn_t *in = &j->insn[k];
-            if (in->op != EMU_OP_CALL)
-                continue;
-            const char *name = j->pool + in->text;
-            int t = job_index(p, name);
-            if (t >= 0) {
-                in->target = t;
-                continue;
-            }
-            char path[512];
-            if (!dir || find_job_file(dir, name, path, sizeof path) != 0) {
-                diag_error(d, j->file, in->line, in->a[0].index, "called job '%s' not found "
-                           "(no %s.JBI next to %s)", name, name, p->jobs[0]->file);
-                continue;
-            }
-            if (p->njobs >= EMU_MAX_JOBS) {
-                diag_error(d, j->file, in->line, in->a[0].index, "more than %d jobs in the "
-                           "call tree", EMU_MAX_JOBS);
-                continue;
-            }
-            char *b;
-            size_t bl;
-            int r = read_file(path, &b, &bl);
-            if (r != 0) {
-                diag_error(d, j->file, in->line, in->a[0].index, "cannot read called job %s",
-                           path);
-                if (r == -2) {
-                    emu_job_free(p);
-                    return -2;
-                }
-                continue;
-            }
-            emu_job_t *nj = load_one(path, b, bl, prof, d);
-            free(b);
-            if (!nj) {
-                emu_job_free(p);
-                return diag_error(d, path, 0, 0, "out of memory"), -2;
-            }
-            /* the pendant lists jobs by //NAME: the file must hold the job */
-            if (strcmp(nj->name, name) != 0)
-                diag_error(d, path, 2, 8, "file holds job '%s', not '%s' (CALL JOB:%s)",
-                           nj->name, name, name);
-            p->jobs[p->njobs] = nj;
-            in->target = p->njobs++;
-        }
-    }
-    /* every job is in: global P checks, then all or nothing */
-    check_pvars(p, d);
-    if (d->nerr != nerr0) {
-        emu_job_free(p);
-        return -1;
-    }
-    *out = p;
-    return 0;
-}
-
-int emu_job_load(emu_prog_t **out, const char *path, const jbi_profile_t *prof, diag_t *d)
-{
-    char *b;
-    size_t len;
-    *out = NULL;
-    int r = read_file(path, &b, &len);
-    if (r == -2)
-        return diag_error(d, path, 0, 0, "out of memory"), -2;
-    if (r != 0)
-        return diag_error(d, path, 0, 0, "cannot read: %s", strerror(errno)), -2;
-    char dir[512];
-    dir_of(path, dir, sizeof dir);
-    r = emu_job_load_buf(out, path, b, len, dir, prof, d);
-    free(b);
-    return r;
-}

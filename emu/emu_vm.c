@@ -6,6 +6,7 @@
  * the VM reads it through emu_cell_time() and never reads the wall clock.
  */
 #include "emu_job.h"
+#include "vmath.h"    /* vm_xf_from_pose, vm_xf_mul, vm_pose_from_xf */
 
 #include <math.h>     /* floor */
 #include <stdio.h>    /* snprintf */
@@ -109,21 +110,39 @@ static int raise_alarm(emu_vm_t *vm, emu_cell_t *cell, const char *code, const c
 /* ==== operands ==== */
 
 /* Indirect indexes are only known at run time: the loader checked the
- * index variable, the VM checks its value against the variable range. */
+ * index variable, the VM checks its value against the variable range.
+ * Local variables live in the frame of the running job (vm->loc[depth]);
+ * their range is the job's ///LVARS count. */
+/* The local variables of the running job. */
+static emu_locals_t *locals(emu_vm_t *vm)
+{
+    return &vm->loc[vm->depth];
+}
+
+/* Value of an integer index variable (type t, local or not). */
+static long index_value(const emu_vm_t *vm, int t, int loc, int ix)
+{
+    if (loc) {
+        const emu_locals_t *l = &vm->loc[vm->depth];
+        return t == EMU_V_B ? l->b[ix] : t == EMU_V_I ? l->i[ix] : l->d[ix];
+    }
+    return t == EMU_V_B ? vm->b[ix] : t == EMU_V_I ? vm->i[ix] : vm->d[ix];
+}
+
 /* Resolve the index of a variable operand (direct or X[var]); -1 when an
  * indirect index is out of range. */
 static int var_index(const emu_vm_t *vm, const emu_arg_t *a, int vt)
 {
     if (!a->ixtype)
         return a->index;
-    long ix;
-    switch (a->ixtype - 1) {
-    case EMU_V_B: ix = vm->b[a->index]; break;
-    case EMU_V_I: ix = vm->i[a->index]; break;
-    default: ix = vm->d[a->index]; break;
-    }
+    long ix = index_value(vm, a->ixtype - 1, a->ixloc, a->index);
     long max = vt == EMU_V_P ? vm->prog->prof->p_max : EMU_NVAR - 1;
     long min = vt == EMU_V_P ? vm->prog->prof->p_min : 0;
+    if (a->loc) {
+        const emu_job_t *j = vm->prog->jobs[vm->job];
+        min = 0;
+        max = j->lvars[vt] - 1;
+    }
     if (max >= EMU_NPVAR)
         max = EMU_NPVAR - 1;
     return ix < min || ix > max ? -1 : (int)ix;
@@ -133,14 +152,11 @@ static int var_index(const emu_vm_t *vm, const emu_arg_t *a, int vt)
 static int io_number(const emu_vm_t *vm, const emu_arg_t *a)
 {
     int n = a->index;
-    if (a->ixtype) {
-        switch (a->ixtype - 1) {
-        case EMU_V_B: n = vm->b[a->index]; break;
-        case EMU_V_I: n = vm->i[a->index]; break;
-        default: n = vm->d[a->index]; break;
-        }
-    }
-    return n >= 1 && n <= vm->prog->prof->io_max ? n : -1;
+    if (a->ixtype)
+        n = (int)index_value(vm, a->ixtype - 1, a->ixloc, a->index);
+    int max = a->vtype == EMU_IO_IG || a->vtype == EMU_IO_OG ? vm->prog->prof->io_max / 8
+              : vm->prog->prof->io_max;
+    return n >= 1 && n <= max ? n : -1;
 }
 
 /* Numeric value of an operand into *v; 0, or -1 (alarm raised). */
@@ -154,17 +170,31 @@ static int num_value(emu_vm_t *vm, emu_cell_t *cell, const emu_arg_t *a, double 
         int n = io_number(vm, a);
         if (n < 0)
             return raise_alarm(vm, cell, "A_INDEX", "signal number out of range (indirect)"), -1;
-        *v = a->vtype == EMU_IO_IN ? emu_cell_in(cell, n) : emu_cell_out_get(cell, n);
+        switch (a->vtype) {
+        case EMU_IO_IN: *v = emu_cell_in(cell, n); break;
+        case EMU_IO_OT: *v = emu_cell_out_get(cell, n); break;
+        case EMU_IO_IG:
+        case EMU_IO_OG: {
+            int g = 0;                  /* IG#(n): IN#(8n-7) is bit 0 */
+            for (int k = 0; k < 8; k++)
+                g |= (a->vtype == EMU_IO_IG ? emu_cell_in(cell, 8 * (n - 1) + 1 + k)
+                                            : emu_cell_out_get(cell, 8 * (n - 1) + 1 + k)) << k;
+            *v = g;
+            break;
+        }
+        default: *v = 0; break;         /* system signals are not modelled */
+        }
         return 0;
     }
     int ix = var_index(vm, a, a->vtype);
     if (ix < 0)
         return raise_alarm(vm, cell, "A_INDEX", "variable index out of range (indirect)"), -1;
+    const emu_locals_t *l = locals(vm);
     switch (a->vtype) {
-    case EMU_V_B: *v = vm->b[ix]; break;
-    case EMU_V_I: *v = vm->i[ix]; break;
-    case EMU_V_D: *v = vm->d[ix]; break;
-    case EMU_V_R: *v = (double)vm->r[ix]; break;
+    case EMU_V_B: *v = a->loc ? l->b[ix] : vm->b[ix]; break;
+    case EMU_V_I: *v = a->loc ? l->i[ix] : vm->i[ix]; break;
+    case EMU_V_D: *v = a->loc ? l->d[ix] : vm->d[ix]; break;
+    case EMU_V_R: *v = (double)(a->loc ? l->r[ix] : vm->r[ix]); break;
     default: return raise_alarm(vm, cell, "A_TYPE", "not a number"), -1;
     }
     return 0;
@@ -182,42 +212,52 @@ static int num_store(emu_vm_t *vm, emu_cell_t *cell, const emu_arg_t *a, double 
         return raise_alarm(vm, cell, "A_INDEX", "variable index out of range (indirect)"), -1;
     if (a->vtype != EMU_V_R)
         v = v < 0 ? -floor(-v) : floor(v);          /* integers truncate toward zero */
+    emu_locals_t *l = locals(vm);
     switch (a->vtype) {
     case EMU_V_B:
         if (v < 0 || v > 255)
             return raise_alarm(vm, cell, "A_RANGE", "B variable out of range 0..255"), -1;
-        vm->b[ix] = (unsigned char)v;
+        *(a->loc ? &l->b[ix] : &vm->b[ix]) = (unsigned char)v;
         return 0;
     case EMU_V_I:
         if (v < -32768 || v > 32767)
             return raise_alarm(vm, cell, "A_RANGE", "I variable out of range -32768..32767"), -1;
-        vm->i[ix] = (short)v;
+        *(a->loc ? &l->i[ix] : &vm->i[ix]) = (short)v;
         return 0;
     case EMU_V_D:
         if (v < -2147483648.0 || v > 2147483647.0)
             return raise_alarm(vm, cell, "A_RANGE", "D variable out of range"), -1;
-        vm->d[ix] = (int)v;
+        *(a->loc ? &l->d[ix] : &vm->d[ix]) = (int)v;
         return 0;
     case EMU_V_R:
-        vm->r[ix] = (float)v;
+        *(a->loc ? &l->r[ix] : &vm->r[ix]) = (float)v;
         return 0;
     default:
         return raise_alarm(vm, cell, "A_TYPE", "not a numeric variable"), -1;
     }
 }
 
+/* The S variable of an operand (NULL when its index is out of range). */
+static emu_str_t *svar(emu_vm_t *vm, const emu_arg_t *a)
+{
+    int ix = var_index(vm, a, EMU_V_S);
+    if (ix < 0)
+        return NULL;
+    return a->loc ? &locals(vm)->s[ix] : &vm->s[ix];
+}
+
 /* The string of an S operand or string constant. */
-static const char *str_value(const emu_vm_t *vm, const emu_arg_t *a, int *bad)
+static const char *str_value(emu_vm_t *vm, const emu_arg_t *a, int *bad)
 {
     *bad = 0;
     if (a->kind == EMU_ARG_STR)
         return cur_job(vm)->pool + a->index;
-    int ix = var_index(vm, a, EMU_V_S);
-    if (ix < 0) {
+    emu_str_t *sv = svar(vm, a);
+    if (!sv) {
         *bad = 1;
         return "";
     }
-    return vm->s[ix].s;
+    return sv->s;
 }
 
 /* The P variable of an operand, NULL (alarm raised) when out of range. */
@@ -228,7 +268,7 @@ static emu_pos_t *pvar(emu_vm_t *vm, emu_cell_t *cell, const emu_arg_t *a)
         raise_alarm(vm, cell, "A_INDEX", "P variable index out of range (indirect)");
         return NULL;
     }
-    return &vm->p[ix];
+    return a->loc ? &locals(vm)->p[ix] : &vm->p[ix];
 }
 
 /* Evaluate an IF / WAIT condition: 1 true, 0 false, -1 alarm raised. */
@@ -297,11 +337,21 @@ static int start_move(emu_vm_t *vm, emu_cell_t *cell, const emu_insn_t *in)
     emu_target_t t;
     int acc = in->acc > 0 ? in->acc : 100, dec = in->dec > 0 ? in->dec : 100;
     double v = in->speed_vr ? -in->speed : in->speed;   /* v < 0: VR= deg/s */
+    double vj = in->speed;
+    if (in->speed < 0) {
+        /* no speed tag: the last SPEED (DX100 and later) */
+        vj = vm->speed_vj;
+        v = vm->speed_v > 0 ? vm->speed_v : -vm->speed_vr;
+        if (in->op == EMU_OP_MOVJ ? !(vj > 0) : v == 0)
+            return raise_alarm(vm, cell, "A_SPEED", in->op == EMU_OP_MOVJ ?
+                               "MOVJ without VJ= and no SPEED VJ= before it" :
+                               "a path move without V= and no SPEED V= or VR= before it"), -1;
+    }
     if (target(vm, cell, &in->a[0], &t))
         return -1;
     int r;
     if (in->op == EMU_OP_MOVJ) {
-        r = emu_cell_movj(cell, &t, in->speed, acc, dec, in->line);
+        r = emu_cell_movj(cell, &t, vj, acc, dec, in->line);
     } else if (in->op == EMU_OP_MOVL || in->movc != 2) {
         r = emu_cell_movl(cell, &t, v, acc, dec, in->line);
     } else {
@@ -316,6 +366,123 @@ static int start_move(emu_vm_t *vm, emu_cell_t *cell, const emu_insn_t *in)
         vm->state = ST_ALARM;
         return -1;
     }
+    return 0;
+}
+
+/* IMOV: a MOVL to the current TCP moved by the P offset, in the robot
+ * frame (position added, rotation applied before the current one) or in
+ * the tool frame (the offset composed after the current pose). */
+static int start_imov(emu_vm_t *vm, emu_cell_t *cell, const emu_insn_t *in)
+{
+    emu_pos_t *p = pvar(vm, cell, &in->a[0]);
+    if (!p)
+        return -1;
+    if (!p->defined)
+        return raise_alarm(vm, cell, "A_UNDEF_POS", "IMOV by a P variable with no value"), -1;
+    if (!p->t.rectan)
+        return raise_alarm(vm, cell, "A_POS_TYPE", "IMOV needs a Cartesian offset"), -1;
+    double cur[6];
+    emu_cell_pose(cell, cur);
+    xform_t xc = vm_xf_from_pose(cur), xo = vm_xf_from_pose(p->t.v), xt;
+    if (in->elem == 1) {
+        xt = vm_xf_mul(&xc, &xo);
+    } else {
+        xt.r = vm_mat3_mul(&xo.r, &xc.r);
+        xt.p = vm_add(xc.p, xo.p);
+    }
+    emu_target_t t;
+    memset(&t, 0, sizeof t);
+    t.type = EMU_POS_ROBOT;
+    t.rectan = 1;
+    t.tool = p->t.tool;
+    t.conf = p->t.conf;
+    vm_pose_from_xf(&xt, t.v);
+    double v = in->speed_vr ? -in->speed : in->speed;
+    if (in->speed < 0) {
+        v = vm->speed_v > 0 ? vm->speed_v : -vm->speed_vr;
+        if (v == 0)
+            return raise_alarm(vm, cell, "A_SPEED", "IMOV without V= and no SPEED V= or VR= "
+                               "before it"), -1;
+    }
+    int r = emu_cell_movl(cell, &t, v, in->acc > 0 ? in->acc : 100, in->dec > 0 ? in->dec : 100,
+                          in->line);
+    if (r != 0 || emu_cell_alarmed(cell)) {
+        vm->state = ST_ALARM;
+        return -1;
+    }
+    return 0;
+}
+
+/* GETS $PX000/$PX001, CNVRT, GETTOOL, SETTOOL: position data through the
+ * cell (its pulse data, user frames and tool); 0 or -1 (alarm raised). */
+static int posdata(emu_vm_t *vm, emu_cell_t *cell, const emu_insn_t *in)
+{
+    emu_pos_t *p = pvar(vm, cell, &in->a[0]);
+    if (!p)
+        return -1;
+    emu_target_t out;
+    switch (in->op) {
+    case EMU_OP_GETS:
+        if (emu_cell_convert(cell, NULL, in->elem ? EMU_POS_BASE : EMU_POS_PULSE, 0, &out,
+                             in->line))
+            return vm->state = ST_ALARM, -1;
+        break;
+    case EMU_OP_CNVRT: {
+        emu_pos_t *q = pvar(vm, cell, &in->a[1]);
+        if (!q)
+            return -1;
+        if (!q->defined)
+            return raise_alarm(vm, cell, "A_UNDEF_POS", "CNVRT of a P variable with no value"), -1;
+        emu_target_t src = q->t;
+        if (in->target2 >= 0)
+            src.tool = in->target2;
+        if (emu_cell_convert(cell, &src, in->elem, in->cond.lhs.index, &out, in->line))
+            return vm->state = ST_ALARM, -1;
+        break;
+    }
+    case EMU_OP_MSHIFT: {
+        /* BF/RF: element-wise p2 - p1; TF: inv(p1) * p2, in p1's tool frame */
+        emu_pos_t *p1 = pvar(vm, cell, &in->a[1]), *p2 = p1 ? pvar(vm, cell, &in->cond.lhs) : NULL;
+        if (!p1 || !p2)
+            return -1;
+        if (!p1->defined || !p2->defined)
+            return raise_alarm(vm, cell, "A_UNDEF_POS", "MSHIFT of a P variable with no value"),
+                   -1;
+        if (!p1->t.rectan || !p2->t.rectan)
+            return raise_alarm(vm, cell, "A_POS_TYPE", "MSHIFT needs Cartesian positions "
+                               "(CNVRT pulses first)"), -1;
+        out = p1->t;
+        if (in->elem == 0) {
+            for (int k = 0; k < 6; k++)
+                out.v[k] = p2->t.v[k] - p1->t.v[k];
+        } else {
+            xform_t a = vm_xf_from_pose(p1->t.v), b = vm_xf_from_pose(p2->t.v);
+            xform_t ai = vm_xf_inv(&a), r = vm_xf_mul(&ai, &b);
+            vm_pose_from_xf(&r, out.v);
+            out.type = EMU_POS_TOOL;
+        }
+        break;
+    }
+    case EMU_OP_GETTOOL:
+        memset(&out, 0, sizeof out);
+        if (emu_cell_tool(cell, in->elem, out.v, 0, in->line))
+            return vm->state = ST_ALARM, -1;
+        out.type = EMU_POS_ROBOT;
+        out.rectan = 1;
+        out.tool = in->elem;
+        break;
+    default:
+        if (!p->defined)
+            return raise_alarm(vm, cell, "A_UNDEF_POS", "SETTOOL from a P variable with no "
+                               "value"), -1;
+        if (!p->t.rectan)
+            return raise_alarm(vm, cell, "A_POS_TYPE", "SETTOOL needs a Cartesian P variable"), -1;
+        if (emu_cell_tool(cell, in->elem, p->t.v, 1, in->line))
+            return vm->state = ST_ALARM, -1;
+        return 0;
+    }
+    p->defined = 1;
+    p->t = out;
     return 0;
 }
 
@@ -360,17 +527,16 @@ static int arith(emu_vm_t *vm, emu_cell_t *cell, const emu_insn_t *in)
 {
     const emu_arg_t *d = &in->a[0], *s = &in->a[1];
     if (d->vtype == EMU_V_S) {
-        int b1, b2;
-        int ix = var_index(vm, d, EMU_V_S);
+        int b2;
+        emu_str_t *dv = svar(vm, d);
         const char *src = str_value(vm, s, &b2);
-        b1 = ix < 0;
-        if (b1 || b2)
+        if (!dv || b2)
             return raise_alarm(vm, cell, "A_INDEX", "S variable index out of range (indirect)"), -1;
         size_t n = strlen(src);
         if (n > EMU_STR_LEN)
             n = EMU_STR_LEN;
-        memmove(vm->s[ix].s, src, n);
-        vm->s[ix].s[n] = '\0';
+        memmove(dv->s, src, n);
+        dv->s[n] = '\0';
         return 0;
     }
     if (d->vtype == EMU_V_P) {
@@ -435,6 +601,111 @@ static int arith(emu_vm_t *vm, emu_cell_t *cell, const emu_insn_t *in)
     return num_store(vm, cell, d, r);
 }
 
+/* ==== expressions and blocks ==== */
+
+/* Evaluate the postfix expression of in (EXPRESS, IFTHENEXP, IFEXPRESS,
+ * ANDIF/ORIF chains) into *v; 0, or -1 (alarm raised). The loader bounded
+ * the stack depth. A comparison gives 1 or 0; AND/OR take non-zero as
+ * true. */
+static int expr_eval(emu_vm_t *vm, emu_cell_t *cell, const emu_insn_t *in, double *v)
+{
+    const emu_job_t *j = cur_job(vm);
+    double st[EMU_XSTACK];
+    int sp = 0;
+    for (int k = 0; k < in->nx; k++) {
+        const emu_xnode_t *e = &j->xn[in->x + k];
+        if (e->op == EMU_X_ARG) {
+            if (sp >= EMU_XSTACK || num_value(vm, cell, &e->a, &st[sp]))
+                return sp >= EMU_XSTACK ? raise_alarm(vm, cell, "A_TYPE", "expression too deep"),
+                       -1 : -1;
+            sp++;
+            continue;
+        }
+        if (e->op == EMU_X_NEG) {
+            if (sp < 1)
+                return raise_alarm(vm, cell, "A_TYPE", "malformed expression"), -1;
+            st[sp - 1] = -st[sp - 1];
+            continue;
+        }
+        if (sp < 2)
+            return raise_alarm(vm, cell, "A_TYPE", "malformed expression"), -1;
+        double b = st[--sp], a = st[sp - 1], r;
+        switch (e->op) {
+        case EMU_X_ADD: r = a + b; break;
+        case EMU_X_SUB: r = a - b; break;
+        case EMU_X_MUL: r = a * b; break;
+        case EMU_X_DIV:
+            if (b == 0.0)
+                return raise_alarm(vm, cell, "A_DIV_ZERO", "division by zero in an expression"), -1;
+            r = a / b;
+            break;
+        case EMU_X_AND: r = (a != 0.0) && (b != 0.0); break;
+        case EMU_X_OR: r = (a != 0.0) || (b != 0.0); break;
+        default:
+            switch (e->cmp) {
+            case EMU_CMP_EQ: r = a == b; break;
+            case EMU_CMP_NE: r = a != b; break;
+            case EMU_CMP_LT: r = a < b; break;
+            case EMU_CMP_GT: r = a > b; break;
+            case EMU_CMP_LE: r = a <= b; break;
+            default: r = a >= b; break;
+            }
+            break;
+        }
+        st[sp - 1] = r;
+    }
+    if (sp != 1)
+        return raise_alarm(vm, cell, "A_TYPE", "malformed expression"), -1;
+    *v = st[0];
+    return 0;
+}
+
+/* The condition of an instruction: its expression when it has one, else
+ * its simple IF (none: true). 1, 0, or -1 (alarm raised). */
+static int insn_cond(emu_vm_t *vm, emu_cell_t *cell, const emu_insn_t *in)
+{
+    if (in->nx > 0) {
+        double v;
+        if (expr_eval(vm, cell, in, &v))
+            return -1;
+        return v != 0.0;
+    }
+    return cond_true(vm, cell, &in->cond);
+}
+
+/* SETE / GETE: element e of a P variable as an integer (um for X/Y/Z,
+ * 0.0001 deg for the angles, pulses for a pulse position). */
+static int element(emu_vm_t *vm, emu_cell_t *cell, const emu_insn_t *in)
+{
+    const emu_arg_t *pa = in->op == EMU_OP_SETE ? &in->a[0] : &in->a[1];
+    emu_pos_t *p = pvar(vm, cell, pa);
+    if (!p)
+        return -1;
+    if (!p->defined)
+        return raise_alarm(vm, cell, "A_UNDEF_POS", in->op == EMU_OP_SETE ?
+                           "SETE on a P variable with no value (its type is not known)" :
+                           "GETE of a P variable with no value"), -1;
+    int e = in->elem - 1;
+    double unit = !p->t.rectan ? 1.0 : e < 3 ? 1000.0 : 10000.0;
+    if (in->op == EMU_OP_GETE)
+        return num_store(vm, cell, &in->a[0], p->t.v[e] * unit + (p->t.v[e] < 0 ? -0.5 : 0.5));
+    double v;
+    if (num_value(vm, cell, &in->a[1], &v))
+        return -1;
+    p->t.v[e] = v / unit;
+    return 0;
+}
+
+/* FOR / NEXT: 1 when the loop goes on with var = v. */
+static int for_goes_on(emu_vm_t *vm, emu_cell_t *cell, const emu_insn_t *f, double v, int *r)
+{
+    double end, step;
+    if (num_value(vm, cell, &f->cond.lhs, &end) || num_value(vm, cell, &f->cond.rhs, &step))
+        return -1;
+    *r = step > 0 ? v <= end : v >= end;
+    return 0;
+}
+
 /* ==== the step ==== */
 
 /* Report what the VM is blocked on and return EMU_VM_BLOCKED. */
@@ -447,6 +718,8 @@ static int blocked(emu_vm_t *vm, emu_cell_t *cell, emu_act_t act, int arg)
 /* Activity argument of a WAIT: IN#(n) gives n, OT#(n) gives -n. */
 static int wait_arg(const emu_vm_t *vm, const emu_insn_t *in)
 {
+    if (in->cond.lhs.kind != EMU_ARG_IO || in->cond.lhs.vtype > EMU_IO_OT)
+        return 0;                   /* a variable or a group */
     int n = io_number(vm, &in->cond.lhs);
     return in->cond.lhs.vtype == EMU_IO_OT ? -n : n;
 }
@@ -479,9 +752,14 @@ static int check_block(emu_vm_t *vm, emu_cell_t *cell, const emu_insn_t *in)
             if (vm->opt.wait_mode == EMU_WAIT_TIMEOUT_CONTINUE)
                 return 0;
             char msg[96];
-            snprintf(msg, sizeof msg, "WAIT %s#(%d)=%s timed out after %.2f s",
-                     in->cond.lhs.vtype == EMU_IO_IN ? "IN" : "OT", io_number(vm, &in->cond.lhs),
-                     in->cond.rhs.num != 0 ? "ON" : "OFF", in->t);
+            if (in->cond.lhs.kind == EMU_ARG_IO && in->cond.lhs.vtype <= EMU_IO_OT)
+                snprintf(msg, sizeof msg, "WAIT %s#(%d)=%s timed out after %.2f s",
+                         in->cond.lhs.vtype == EMU_IO_IN ? "IN" : "OT",
+                         io_number(vm, &in->cond.lhs), in->cond.rhs.num != 0 ? "ON" : "OFF",
+                         in->t);
+            else
+                snprintf(msg, sizeof msg, "WAIT on line %d timed out after %.2f s", in->line,
+                         in->t);
             raise_alarm(vm, cell, "A_WAIT_TIMEOUT", msg);
             return -1;
         }
@@ -547,14 +825,31 @@ int emu_vm_step(emu_vm_t *vm, emu_cell_t *cell)
             vm->pc++;
             break;
         case EMU_OP_MSG:
-            emu_cell_msg(cell, j->pool + in->text, in->line);
+            if (in->a[0].kind == EMU_ARG_VAR) {
+                emu_str_t *sv = svar(vm, &in->a[0]);
+                if (!sv)
+                    return raise_alarm(vm, cell, "A_INDEX", "S variable index out of range "
+                                       "(indirect)");
+                emu_cell_msg(cell, sv->s, in->line);
+            } else {
+                emu_cell_msg(cell, j->pool + in->text, in->line);
+            }
+            vm->pc++;
+            break;
+        case EMU_OP_SPEED:
+            if (in->a[0].num > 0)
+                vm->speed_vj = in->a[0].num;
+            if (in->a[1].num > 0)
+                vm->speed_v = in->a[1].num;
+            if (in->cond.lhs.num > 0)
+                vm->speed_vr = in->cond.lhs.num;
             vm->pc++;
             break;
         /* END of a called job returns like RET; of the main job it ends */
         case EMU_OP_END:
         case EMU_OP_RET:
             if (in->op == EMU_OP_RET) {
-                c = cond_true(vm, cell, &in->cond);
+                c = insn_cond(vm, cell, in);
                 if (c < 0)
                     return EMU_VM_ALARM;
                 if (!c) {
@@ -572,24 +867,36 @@ int emu_vm_step(emu_vm_t *vm, emu_cell_t *cell)
             emu_cell_job(cell, vm->depth > 0 ? cur_job(vm)->file : NULL);
             break;
         case EMU_OP_CALL:
-            c = cond_true(vm, cell, &in->cond);
+            c = insn_cond(vm, cell, in);
             if (c < 0)
                 return EMU_VM_ALARM;
             if (!c) {
                 vm->pc++;
                 break;
             }
+            if (in->target < 0)
+                return raise_alarm(vm, cell, "A_NO_JOB", "CALL of a job that is not in the job "
+                                   "folder");
             if (vm->depth >= EMU_CALL_DEPTH)
                 return raise_alarm(vm, cell, "A_CALL_DEPTH", "CALL nesting deeper than 8 jobs");
+            {
+                double av[EMU_NARGS];
+                for (int k = 0; k < in->nargs; k++)
+                    if (num_value(vm, cell, &j->xn[in->argx + k].a, &av[k]))
+                        return EMU_VM_ALARM;
+                memcpy(vm->args[vm->depth + 1], av, sizeof av[0] * (size_t)in->nargs);
+                vm->nargs[vm->depth + 1] = in->nargs;
+            }
             vm->stack[vm->depth].job = vm->job;
             vm->stack[vm->depth].pc = vm->pc + 1;
             vm->depth++;
+            memset(locals(vm), 0, sizeof *locals(vm));  /* a fresh set of locals */
             vm->job = in->target;
             vm->pc = 0;
             emu_cell_job(cell, cur_job(vm)->file);
             break;
         case EMU_OP_JUMP:
-            c = cond_true(vm, cell, &in->cond);
+            c = insn_cond(vm, cell, in);
             if (c < 0)
                 return EMU_VM_ALARM;
             if (c) {
@@ -598,8 +905,53 @@ int emu_vm_step(emu_vm_t *vm, emu_cell_t *cell)
             }
             vm->pc = c ? in->target : vm->pc + 1;
             break;
+        case EMU_OP_JUMPJOB:
+            c = insn_cond(vm, cell, in);
+            if (c < 0)
+                return EMU_VM_ALARM;
+            if (!c) {
+                vm->pc++;
+                break;
+            }
+            if (in->target < 0)
+                return raise_alarm(vm, cell, "A_NO_JOB", "JUMP to a job that is not in the job "
+                                   "folder");
+            jpc = vm->pc;
+            jjob = vm->job;
+            vm->job = in->target;               /* no return: the frame is replaced */
+            vm->pc = 0;
+            memset(locals(vm), 0, sizeof *locals(vm));
+            emu_cell_job(cell, vm->depth > 0 || vm->job != 0 ? cur_job(vm)->file : NULL);
+            break;
+        case EMU_OP_JUMPLBL: {
+            c = insn_cond(vm, cell, in);
+            if (c < 0)
+                return EMU_VM_ALARM;
+            if (!c) {
+                vm->pc++;
+                break;
+            }
+            double v;
+            if (num_value(vm, cell, &in->a[0], &v))
+                return EMU_VM_ALARM;
+            char want[16];
+            snprintf(want, sizeof want, "%d", (int)v);
+            int to = -1;
+            for (int k = 0; k < j->ninsn && to < 0; k++)
+                if (j->insn[k].op == EMU_OP_LABEL && strcmp(j->pool + j->insn[k].text, want) == 0)
+                    to = k;
+            if (to < 0) {
+                char msg[64];
+                snprintf(msg, sizeof msg, "JUMP LABEL: no label *%s in the job", want);
+                return raise_alarm(vm, cell, "A_INDEX", msg);
+            }
+            jpc = vm->pc;
+            jjob = vm->job;
+            vm->pc = to;
+            break;
+        }
         case EMU_OP_PAUSE:
-            c = cond_true(vm, cell, &in->cond);
+            c = insn_cond(vm, cell, in);
             if (c < 0)
                 return EMU_VM_ALARM;
             if (c) {                /* pc stays on the PAUSE: alarms and the */
@@ -612,6 +964,19 @@ int emu_vm_step(emu_vm_t *vm, emu_cell_t *cell)
             int n = io_number(vm, &in->a[0]);
             if (n < 0)
                 return raise_alarm(vm, cell, "A_INDEX", "signal number out of range (indirect)");
+            if (in->a[0].vtype == EMU_IO_OG) {
+                double g;
+                if (num_value(vm, cell, &in->a[1], &g))
+                    return EMU_VM_ALARM;
+                if (g < 0 || g > 255 || g != (int)g)
+                    return raise_alarm(vm, cell, "A_RANGE", "DOUT OG#(n) value outside 0..255");
+                for (int k = 0; k < 8; k++) {
+                    cancel_pulse(vm, 8 * (n - 1) + 1 + k);
+                    emu_cell_out(cell, 8 * (n - 1) + 1 + k, ((int)g >> k) & 1, in->line);
+                }
+                vm->pc++;
+                break;
+            }
             cancel_pulse(vm, n);
             emu_cell_out(cell, n, in->a[1].num != 0, in->line);
             vm->pc++;
@@ -633,6 +998,17 @@ int emu_vm_step(emu_vm_t *vm, emu_cell_t *cell)
             break;
         }
         case EMU_OP_TIMER:
+            if (in->a[1].kind == EMU_ARG_VAR) {
+                double tv;
+                if (num_value(vm, cell, &in->a[1], &tv))
+                    return EMU_VM_ALARM;
+                if (!(tv >= 0.0 && tv <= vm->prog->prof->timer_max))
+                    return raise_alarm(vm, cell, "A_RANGE", "TIMER T= from a variable outside "
+                                       "0..655.35 s");
+                vm->until = now + tv;
+                vm->state = ST_TIMER;
+                return blocked(vm, cell, EMU_ACT_TIMER, 0);
+            }
             vm->until = now + in->t;
             vm->state = ST_TIMER;
             return blocked(vm, cell, EMU_ACT_TIMER, 0);
@@ -657,7 +1033,8 @@ int emu_vm_step(emu_vm_t *vm, emu_cell_t *cell)
         case EMU_OP_MOVJ:
         case EMU_OP_MOVL:
         case EMU_OP_MOVC:
-            if (start_move(vm, cell, in))
+        case EMU_OP_IMOV:
+            if (in->op == EMU_OP_IMOV ? start_imov(vm, cell, in) : start_move(vm, cell, in))
                 return EMU_VM_ALARM;
             vm->state = ST_MOTION;
             if (emu_cell_busy(cell))
@@ -683,6 +1060,136 @@ int emu_vm_step(emu_vm_t *vm, emu_cell_t *cell)
         }
         case EMU_OP_SFTOF:
             vm->shift_on = 0;
+            vm->pc++;
+            break;
+        /* structured blocks: a false test jumps to the next branch with
+         * vm->branch set; a branch reached by falling out of the previous
+         * branch's body goes on at its ENDIF */
+        case EMU_OP_IFTHEN:
+        case EMU_OP_ELSEIF:
+            if (in->op == EMU_OP_ELSEIF && !vm->branch) {
+                vm->pc = in->target2;
+                break;
+            }
+            vm->branch = 0;
+            c = insn_cond(vm, cell, in);
+            if (c < 0)
+                return EMU_VM_ALARM;
+            if (c) {
+                vm->pc++;
+            } else {
+                vm->pc = in->target;
+                vm->branch = 1;
+            }
+            break;
+        case EMU_OP_ELSE:
+            vm->pc = vm->branch ? vm->pc + 1 : in->target2;
+            vm->branch = 0;
+            break;
+        case EMU_OP_ENDIF:
+            vm->branch = 0;
+            vm->pc++;
+            break;
+        case EMU_OP_WHILE:
+            c = insn_cond(vm, cell, in);
+            if (c < 0)
+                return EMU_VM_ALARM;
+            vm->pc = c ? vm->pc + 1 : in->target + 1;
+            break;
+        case EMU_OP_ENDWHILE:
+            jpc = vm->pc;
+            jjob = vm->job;
+            vm->pc = in->target;
+            break;
+        case EMU_OP_FOR: {
+            double v;
+            int on;
+            if (num_value(vm, cell, &in->a[1], &v) || num_store(vm, cell, &in->a[0], v) ||
+                num_value(vm, cell, &in->a[0], &v) || for_goes_on(vm, cell, in, v, &on))
+                return EMU_VM_ALARM;
+            vm->pc = on ? vm->pc + 1 : in->target2 + 1;
+            break;
+        }
+        case EMU_OP_NEXT: {
+            const emu_insn_t *f = &j->insn[in->target];
+            double v, step;
+            int on;
+            if (num_value(vm, cell, &in->a[0], &v) || num_value(vm, cell, &f->cond.rhs, &step) ||
+                num_store(vm, cell, &in->a[0], v + step) || num_value(vm, cell, &in->a[0], &v) ||
+                for_goes_on(vm, cell, f, v, &on))
+                return EMU_VM_ALARM;
+            if (on) {
+                jpc = vm->pc;
+                jjob = vm->job;
+            }
+            vm->pc = on ? in->target + 1 : vm->pc + 1;
+            break;
+        }
+        case EMU_OP_SETX: {
+            double v;
+            if (expr_eval(vm, cell, in, &v) || num_store(vm, cell, &in->a[0], v))
+                return EMU_VM_ALARM;
+            vm->pc++;
+            break;
+        }
+        case EMU_OP_SETE:
+        case EMU_OP_GETE:
+            if (element(vm, cell, in))
+                return EMU_VM_ALARM;
+            vm->pc++;
+            break;
+        case EMU_OP_GETS:
+        case EMU_OP_CNVRT:
+        case EMU_OP_GETTOOL:
+        case EMU_OP_SETTOOL:
+        case EMU_OP_MSHIFT:
+            if (posdata(vm, cell, in))
+                return EMU_VM_ALARM;
+            vm->pc++;
+            break;
+        case EMU_OP_DIN: {
+            double v;
+            if (num_value(vm, cell, &in->a[1], &v) || num_store(vm, cell, &in->a[0], v))
+                return EMU_VM_ALARM;
+            vm->pc++;
+            break;
+        }
+        case EMU_OP_GETARG:
+            if (in->elem > vm->nargs[vm->depth]) {
+                char msg[96];
+                snprintf(msg, sizeof msg, "GETARG of argument %d: the job was started with %d",
+                         in->elem, vm->nargs[vm->depth]);
+                return raise_alarm(vm, cell, "A_INDEX", msg);
+            }
+            if (num_store(vm, cell, &in->a[0], vm->args[vm->depth][in->elem - 1]))
+                return EMU_VM_ALARM;
+            vm->pc++;
+            break;
+        case EMU_OP_SETREG: {
+            double v;
+            if (num_value(vm, cell, &in->a[1], &v))
+                return EMU_VM_ALARM;
+            vm->reg[in->a[0].index] = (int)v;
+            vm->pc++;
+            break;
+        }
+        case EMU_OP_GETREG:
+            if (num_store(vm, cell, &in->a[0], vm->reg[in->a[1].index]))
+                return EMU_VM_ALARM;
+            vm->pc++;
+            break;
+        case EMU_OP_SETUALM: {
+            char msg[96];
+            int bad = 0;
+            const char *txt = in->a[1].kind == EMU_ARG_VAR ? str_value(vm, &in->a[1], &bad)
+                              : j->pool + in->text;
+            double sub = 0;
+            if (in->cond.lhs.kind && num_value(vm, cell, &in->cond.lhs, &sub))
+                return EMU_VM_ALARM;
+            snprintf(msg, sizeof msg, "user alarm %.0f: %s (%.0f)", in->a[0].num, txt, sub);
+            return raise_alarm(vm, cell, "A_USER", msg);
+        }
+        case EMU_OP_NOTMOD:
             vm->pc++;
             break;
         default:

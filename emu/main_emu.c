@@ -32,7 +32,8 @@ static const char usage[] =
     "                      the cell cadolp wrote beside the job, JOB.cell.json)\n"
     "  --frames FILE       the frames export (JSON or CSV) the cell's frame names use\n"
     "  --units mm|cm|m|in  CSV length unit of --frames (default mm)\n"
-    "  --profile NAME      controller profile (NX100, DX100)\n"
+    "  --profile NAME      controller profile: NX100 (default), DX100, DX200, FS100,\n"
+    "                      YRC1000, YRC1000micro, or auto (the narrowest that loads)\n"
     "  --period MS         interpolation period in ms (4)\n"
     "  --start S,L,U,R,B,T start joints in degrees (default robot.home)\n"
     "  --max-time S        virtual-time limit in s (3600)\n"
@@ -411,9 +412,11 @@ int main(int argc, char **argv)
         fputs(usage, stderr);
         return 2;
     }
-    const jbi_profile_t *prof = jbi_profile(prof_name);
-    if (!prof) {
-        fprintf(stderr, "nx100emu: error: unknown profile '%s' (NX100, DX100)\n", prof_name);
+    int prof_auto = !strcmp(prof_name, "auto");
+    const jbi_profile_t *prof = prof_auto ? NULL : jbi_profile(prof_name);
+    if (!prof && !prof_auto) {
+        fprintf(stderr, "nx100emu: error: unknown profile '%s' (NX100, DX100, DX200, FS100, "
+                "YRC1000, YRC1000micro, auto)\n", prof_name);
         return 2;
     }
 
@@ -479,6 +482,22 @@ int main(int argc, char **argv)
     } else {
         snprintf(dir, sizeof dir, ".");
     }
+    /* --profile auto: the narrowest profile that loads the job */
+    if (prof_auto) {
+        emu_prog_t *probe = NULL;
+        int pr = emu_job_load_auto(&probe, job_path, src, len, dir, &prof, d);
+        emu_job_free(probe);
+        if (pr == -2) {
+            diag_print(d, stderr);
+            rc = 3;
+            goto out;
+        }
+        if (!quiet)
+            fprintf(stderr, "nx100emu: note: --profile auto: %s %s\n", prof->name, pr == 0 ?
+                    "(the narrowest profile that loads the job)" : "(no profile loads the job; "
+                    "its messages follow)");
+        diag_init(d);
+    }
     /* load, build the cell, hook the trace, run: the path cadolp's
      * verification takes too */
     emu_verify_opts_t vo;
@@ -520,6 +539,7 @@ int main(int argc, char **argv)
     c = v.cell;
     info.job_name = v.prog->jobs[0]->name;
     rc = r == EMU_VERIFY_OK ? 0 : 1;
+    diag_print(d, stderr);          /* warnings: what the emulator does not model */
     if (v.coll) {
         info.contacts = emu_coll_contact(v.coll, 0);
         info.ncontacts = emu_coll_ncontacts(v.coll);

@@ -336,6 +336,80 @@ static int test_limits(void)
     return 0;
 }
 
+
+/* //ARGINFO (argument types and names, DX200 and later) is skipped under
+ * DX200 and refused by name under DX100; --profile auto picks DX200. */
+static int test_arginfo_auto(void)
+{
+    static const char job[] =
+        "/JOB\n//NAME ARGJOB\n//POS\n///NPOS 0,0,0,0,0,0\n//ARGINFO\n///ARGTYPE B,I,,,,,,\n"
+        "///COMMENT\nCount\nSpeed\n//INST\n///DATE 2026/12/17 11:00\n///ATTR SC,RW\n"
+        "NOP\nTIMER T=0.10\nEND\n";
+    size_t m;
+    char *b = to_crlf(job, strlen(job), &m);
+    CHECK(b != NULL);
+    diag_t d;
+    emu_prog_t *p;
+    diag_init(&d);
+    CHECK(emu_job_load_buf(&p, "a.jbi", b, m, NULL, jbi_profile("DX200"), &d) == 0 && d.n == 0);
+    emu_job_free(p);
+    diag_init(&d);
+    CHECK(emu_job_load_buf(&p, "a.jbi", b, m, NULL, jbi_profile("DX100"), &d) == -1);
+    CHECK(d.n == 1 && strcmp(d.msg[0], "a.jbi:5:1: error: //ARGINFO is DX200 and later, not "
+                                       "DX100") == 0);
+    const jbi_profile_t *pk;
+    diag_init(&d);
+    CHECK(emu_job_load_auto(&p, "a.jbi", b, m, NULL, &pk, &d) == 0);
+    CHECK(pk == jbi_profile("DX200"));
+    emu_job_free(p);
+    /* a plain NX100 job picks NX100; one no profile loads reports under YRC1000 */
+    static const char bad[] = "/JOB\n//NAME X\n//POS\n///NPOS 0,0,0,0,0,0\n//INST\n"
+                              "///DATE 2026/12/17 11:00\n///ATTR SC,RW\nNOP\nFROB 1\nEND\n";
+    char *b2 = to_crlf(bad, strlen(bad), &m);
+    CHECK(b2 != NULL);
+    diag_init(&d);
+    CHECK(emu_job_load_auto(&p, "b.jbi", b2, m, NULL, &pk, &d) == -1);
+    CHECK(pk == jbi_profile("YRC1000") && d.nerr == 1);
+    CHECK(strcmp(d.msg[0], "b.jbi:9:1: error: unsupported instruction 'FROB'") == 0);
+    free(b2);
+    free(b);
+    return 0;
+}
+
+
+/* Station data in degrees: ///POSTYPE ANGLE with ///ANGLE before EC/EX
+ * lines (DX100 and later); a robot position there is refused. */
+static int test_angle_data(void)
+{
+    static const char job[] =
+        "/JOB\n//NAME ANG\n//POS\n///NPOS 1,0,1,0,0,0\n///TOOL 0\n///POSTYPE PULSE\n///PULSE\n"
+        "C00000=0,0,0,0,0,0\n///POSTYPE ANGLE\n///ANGLE\nEC00000=90.0,-45.5\n//INST\n"
+        "///DATE 2026/12/17 11:00\n///ATTR SC,RW\n///GROUP1 RB1,ST1\nNOP\n"
+        "MOVJ C00000 EC00000 VJ=10.00\nEND\n";
+    size_t m;
+    char *b = to_crlf(job, strlen(job), &m);
+    CHECK(b != NULL);
+    diag_t d;
+    emu_prog_t *p;
+    diag_init(&d);
+    CHECK(emu_job_load_buf(&p, "g.jbi", b, m, NULL, jbi_profile("DX200"), &d) == 0 && d.nerr == 0);
+    emu_job_free(p);
+    diag_init(&d);
+    CHECK(emu_job_load_buf(&p, "g.jbi", b, m, NULL, jbi_profile("NX100"), &d) == -1);
+    CHECK(has_error(&d, 9, "///POSTYPE ANGLE (station axes in degrees) is DX100 and later"));
+    free(b);
+    static const char bad[] =
+        "/JOB\n//NAME ANG\n//POS\n///NPOS 1,0,0,0,0,0\n///POSTYPE ANGLE\n///ANGLE\n"
+        "C00000=0,0,0,0,0,0\n//INST\n///DATE 2026/12/17 11:00\n///ATTR SC,RW\nNOP\nEND\n";
+    b = to_crlf(bad, strlen(bad), &m);
+    CHECK(b != NULL);
+    diag_init(&d);
+    CHECK(emu_job_load_buf(&p, "h.jbi", b, m, NULL, jbi_profile("DX200"), &d) == -1);
+    CHECK(has_error(&d, 7, "C positions are robot data, not ///ANGLE (station axes only)"));
+    free(b);
+    return 0;
+}
+
 /* ==== the corpus ==== */
 
 typedef struct {
@@ -348,55 +422,75 @@ typedef struct {
     const char *unsup;      /* its message */
 } corpus_case_t;
 
-/* Profile per file: NX100 when the job fits its limits (names <= 8,
- * RCONF <= 8 fields), DX100 for the longer names and 24-field RCONF. */
+/* Profile per file: the controller the file comes from (DX100 for the
+ * andyprv DX100 backup and the DX100 ROS jobs, DX200 for the rpiRobotics
+ * DX200 client and the DX200/FS100/YRC1000 ROS jobs, YRC1000 for MotoROS2
+ * and the tshikina test job); NX100 where a job also fits the NX100, so
+ * that the strict profile keeps its outcome. "unsup" is the first error
+ * that names an unsupported or unmodelled construct. */
 static const corpus_case_t corpus[] = {
-    { "Yaskawa-Global__motoros2__INIT_ROS__single_arm.JBI", "NX100", 1, 0, NULL, 0, NULL },
+    { "Yaskawa-Global__motoros2__INIT_ROS__single_arm.JBI", "YRC1000", 1, 0, NULL, 0, NULL },
     { "ros-industrial__motoman__INIT_ROS__DX200-FS100-YRC1000_single_arm.JBI", "NX100", 1, 0,
       NULL, 0, NULL },
     { "ros-industrial__motoman__INIT_ROS__DX200-FS100-YRC1000_single_arm_with_three_ext_axis.JBI",
-      "NX100", 1, 0, NULL, 0, NULL },
-    { "ros-industrial__motoman__INIT_ROS__DX200-FS100-YRC1000_two_arms.JBI", "NX100", 1, 0, NULL,
+      "DX200", 1, 0, NULL, 0, NULL },
+    { "ros-industrial__motoman__INIT_ROS__DX200-FS100-YRC1000_two_arms.JBI", "DX200", 1, 0, NULL,
       0, NULL },
     { "rpiRobotics__dx200_motion_progam_exec__AAA.JBI", "NX100", 1, 0, NULL, 0, NULL },
-    { "rpiRobotics__dx200_motion_progam_exec__R1-MOVE.JBI", "NX100", 1, 0, NULL, 0, NULL },
-    { "ros-industrial__motoman__INIT_ROS__DX100_single_arm.JBI", "NX100", 0, 13,
-      "unsupported instruction 'SKILLSND'", 13, "unsupported instruction 'SKILLSND'" },
-    { "ros-industrial__motoman__ROS_R1B1.JBI", "NX100", 0, 13,
-      "unsupported instruction 'SKILLSND'", 13, "unsupported instruction 'SKILLSND'" },
-    { "ros-industrial__motoman__ROS_S1.JBI", "NX100", 0, 11,
-      "unsupported instruction 'SKILLSND'", 11, "unsupported instruction 'SKILLSND'" },
-    { "rpiRobotics__dx200_motion_progam_exec__BACK34IN.JBI", "NX100", 0, 7,
-      "///POSTYPE USER is not modelled by nx100emu (PULSE, ROBOT or BASE only)", 0, NULL },
-    { "andyprv__yaskawa-inform__MASTER.JBI", "NX100", 0, 9, "unsupported instruction 'IFTHEN'",
-      9, "unsupported instruction 'IFTHEN'" },
-    { "RoboDK__Industrial-Robots-VSCode__PROGRAM.JBI", "NX100", 0, 2,
-      "job name 'Program' may contain only A-Z 0-9 _ -", 32, "unsupported instruction 'SETE'" },
-    { "andyprv__yaskawa-inform__GO-TO-STATION-1-FRONT.JBI", "DX100", 0, 18,
-      "unsupported instruction 'SETREG'", 18, "unsupported instruction 'SETREG'" },
-    { "andyprv__yaskawa-inform__HANDLING-TOOL-CALIBRATION.JBI", "DX100", 0, 13,
-      "///POSTYPE TOOL is not modelled by nx100emu (PULSE, ROBOT or BASE only)", 31,
-      "unsupported instruction 'IFTHEN'" },
-    { "andyprv__yaskawa-inform__HOME-POSITION-ROBOT.JBI", "DX100", 0, 15,
-      "unsupported signal 'SOUT#'", 16, "unsupported instruction 'SETREG'" },
-    { "andyprv__yaskawa-inform__STEUERN.JBI", "DX100", 0, 13, "unsupported signal 'OG#'", 18,
-      "unsupported instruction 'GETARG'" },
-    { "rpiRobotics__dx200_motion_progam_exec__PSTART-SAMPLE.JBI", "DX100", 0, 9,
-      "unsupported instruction 'PSTART'", 9, "unsupported instruction 'PSTART'" },
-    { "rpiRobotics__dx200_motion_progam_exec__R1-R2-S1.JBI", "DX100", 0, 42,
-      "unsupported operand 'EC00000'", 42, "unsupported operand 'EC00000'" },
-    { "rpiRobotics__dx200_motion_progam_exec__R1-S1-SAMPLE.JBI", "DX100", 0, 24,
-      "unsupported coordinated motion '+MOVJ'", 27, "unsupported instruction 'SMOVL'" },
-    { "rpiRobotics__dx200_motion_progam_exec__TEST_FIRST_LAYER_ARC.JBI", "DX100", 0, 7,
-      "///POSTYPE USER is not modelled by nx100emu (PULSE, ROBOT or BASE only)", 238,
-      "unsupported instruction 'SMOVL'" },
-    { "rpiRobotics__dx200_motion_progam_exec__WIRE-CUT_R1.JBI", "DX100", 0, 25,
-      "OT#(4095) is outside 1..2048 (DX100)", 0, NULL },
-    { "tshikina__YaskawaInformSupport__TEST1.JBI", "DX100", 0, 13,
-      "unsupported section '//ARGINFO'", 32, "unsupported instruction 'IMOV'" },
-    { "modified/andyprv__yaskawa-inform__947334-U.JBI", "DX100", 0, 2,
-      "job name '947334-U' must not start with a digit", 295, "unsupported instruction 'TSYNC'" },
+    { "rpiRobotics__dx200_motion_progam_exec__R1-MOVE.JBI", "DX200", 1, 0, NULL, 0, NULL },
+    /* SKILLSND and TSYNC load from the DX100 on (not modelled: warnings) */
+    { "ros-industrial__motoman__INIT_ROS__DX100_single_arm.JBI", "DX100", 1, 0, NULL, 0, NULL },
+    { "ros-industrial__motoman__ROS_R1B1.JBI", "DX100", 1, 0, NULL, 0, NULL },
+    { "ros-industrial__motoman__ROS_S1.JBI", "DX100", 1, 0, NULL, 0, NULL },
+    /* POSTYPE USER loads from the DX100 on; the file's END\r\r\n remains */
+    { "rpiRobotics__dx200_motion_progam_exec__BACK34IN.JBI", "DX200", 0, 72,
+      "stray CR (carriage return without line feed); lines must end with CRLF", 0, NULL },
+    /* IFTHEN and JUMP JOB: load; the called jobs are not in the corpus:
+     * warnings at load, alarm A_NO_JOB when a CALL or the JUMP runs */
+    { "andyprv__yaskawa-inform__MASTER.JBI", "DX100", 1, 0, NULL, 0, NULL },
+    /* lower-case names (Program, Subprog) and SETE on a P no //POS gives */
+    { "RoboDK__Industrial-Robots-VSCode__PROGRAM.JBI", "DX200", 0, 2,
+      "job name 'Program' may contain only A-Z 0-9 _ -", 0, NULL },
+    /* SETREG loads and runs */
+    { "andyprv__yaskawa-inform__GO-TO-STATION-1-FRONT.JBI", "DX100", 1, 0, NULL, 0, NULL },
+    /* POSTYPE TOOL, JUMP LABEL:, IFTHEN ORIF, IMOV ... SRCH, SETUALM, GETS,
+     * CNVRT, MSHIFT, GETTOOL, SETTOOL: loads */
+    { "andyprv__yaskawa-inform__HANDLING-TOOL-CALIBRATION.JBI", "DX100", 1, 0, NULL, 0, NULL },
+    /* SOUT# loads (system signals read OFF: a warning) */
+    { "andyprv__yaskawa-inform__HOME-POSITION-ROBOT.JBI", "DX100", 1, 0, NULL, 0, NULL },
+    /* OG#/IG#, GETARG, IFTHENEXP nested, SETUALM: loads (GETARG alarms
+     * when the macro job runs without a caller) */
+    { "andyprv__yaskawa-inform__STEUERN.JBI", "DX100", 1, 0, NULL, 0, NULL },
+    /* PSTART runs the sub task as a CALL (a warning); the tasks' jobs are
+     * not next to it here (no directory): warnings, A_NO_JOB when run */
+    { "rpiRobotics__dx200_motion_progam_exec__PSTART-SAMPLE.JBI", "DX200", 1, 0, NULL, 0, NULL },
+    /* EC operands and +MOVJ load (not modelled: warnings) */
+    { "rpiRobotics__dx200_motion_progam_exec__R1-R2-S1.JBI", "DX200", 1, 0, NULL, 0, NULL },
+    /* SMOVL runs as MOVL (a warning) */
+    { "rpiRobotics__dx200_motion_progam_exec__R1-S1-SAMPLE.JBI", "DX200", 1, 0, NULL, 0, NULL },
+    /* POSTYPE USER, ////FRAME USER, SMOVL, ARCON/ARCOF load */
+    { "rpiRobotics__dx200_motion_progam_exec__TEST_FIRST_LAYER_ARC.JBI", "DX200", 1, 0, NULL, 0,
+      NULL },
+    /* OT#(4095): in range from the DX200 on */
+    { "rpiRobotics__dx200_motion_progam_exec__WIRE-CUT_R1.JBI", "DX200", 1, 0, NULL, 0, NULL },
+    /* //ARGINFO, IMOV, IFTHENEXP/ELSEIFEXP load; TIMER T=LI005 names a
+     * local the job's ///LVARS does not declare (0 LI) */
+    { "tshikina__YaskawaInformSupport__TEST1.JBI", "YRC1000", 0, 40,
+      "LI005 is outside the ///LVARS count (0 LI variables)", 0, NULL },
+    /* a leading digit is allowed from the DX100 on: the junk lines remain */
+    { "modified/andyprv__yaskawa-inform__947334-U.JBI", "DX100", 0, 280,
+      "non-ASCII byte 0xEF; the job must be plain ASCII", 0, NULL },
 };
+
+/* The first error of d (warnings skipped): its line and text. */
+static int first_error(const diag_t *d, const char **m)
+{
+    for (int k = 0; k < d->n; k++)
+        if (strstr(d->msg[k], ": error: "))
+            return diag_line(d, k, m);
+    *m = "";
+    return -1;
+}
 
 /* Load a corpus file converted to CRLF with its profile. */
 static int load_corpus(const corpus_case_t *c, diag_t *d, emu_prog_t **p)
@@ -429,9 +523,9 @@ static int test_corpus_table(void)
         int ok;
         const char *m0 = "";
         if (c->loads) {
-            ok = r == 0 && d.n == 0 && p != NULL;
+            ok = r == 0 && d.nerr == 0 && p != NULL;
         } else {
-            ok = r == -1 && p == NULL && d.n > 0 && diag_line(&d, 0, &m0) == c->line &&
+            ok = r == -1 && p == NULL && d.n > 0 && first_error(&d, &m0) == c->line &&
                  strcmp(m0, c->msg) == 0;
             if (ok && c->unsup_line) {
                 /* the first unsupported instruction: no earlier line has one */
@@ -582,6 +676,8 @@ int main(void)
     RUN(test_call_errors);
     RUN(test_profiles);
     RUN(test_limits);
+    RUN(test_arginfo_auto);
+    RUN(test_angle_data);
     RUN(test_corpus_table);
     RUN(test_corpus_lf);
     RUN(test_corpus_junk);

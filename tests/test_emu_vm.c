@@ -3,7 +3,9 @@
  * call), so that no motion, press or gripper model is involved. */
 #include "emu_job.h"
 #include "test.h"
+#include "vmath.h"    /* vm_xf_from_pose, vm_xf_apply */
 
+#include <math.h>     /* fabs, sqrt */
 #include <stdarg.h>   /* va_list */
 #include <stdlib.h>   /* malloc, free */
 #include <string.h>   /* strcmp, strstr */
@@ -39,6 +41,7 @@ struct emu_cell {
     emu_act_t act;
     int act_arg, act_line, nact[4];
     const char *job_file;       /* emu_cell_job: the called job running */
+    double pose[6];             /* TCP: the last Cartesian target */
 };
 
 /* Reset the cell: t = 0, period 4 ms, moves of 0.2 s. */
@@ -82,6 +85,42 @@ static int move(emu_cell_t *c, int kind, const emu_target_t *t, const emu_target
         m->t0 = c->t;
     }
     c->busy_until = c->t + c->move_time;
+    if (t->rectan)
+        memcpy(c->pose, (e ? e : t)->v, sizeof c->pose);
+    return 0;
+}
+
+void emu_cell_pose(const emu_cell_t *c, double pose[6])
+{
+    memcpy(pose, c->pose, sizeof c->pose);
+}
+
+/* The fake cell: positions keep their values; the robot now is c->pose;
+ * tool 1 is [0,0,200,0,0,0]. */
+int emu_cell_convert(emu_cell_t *c, const emu_target_t *in, int to, int user,
+                     emu_target_t *out, int line)
+{
+    (void)line;
+    memset(out, 0, sizeof *out);
+    if (in)
+        *out = *in;
+    else
+        memcpy(out->v, c->pose, sizeof c->pose);
+    out->type = (emu_postype_t)to;
+    out->rectan = to != EMU_POS_PULSE;
+    out->user = user;
+    return 0;
+}
+
+int emu_cell_tool(emu_cell_t *c, int n, double v[6], int set, int line)
+{
+    static const double tool[6] = { 0, 0, 200, 0, 0, 0 };
+    if (n != 1) {
+        emu_cell_alarm(c, line, "A_TOOL", "TL#(%d)", n);
+        return -1;
+    }
+    if (!set)
+        memcpy(v, tool, sizeof tool);
     return 0;
 }
 
@@ -196,6 +235,35 @@ static emu_prog_t *load(const char *body)
     emu_prog_t *p;
     if (emu_job_load_buf(&p, "vm.jbi", b, n, NULL, NULL, &d) != 0)
         diag_print(&d, stderr);
+    free(b);
+    return p;
+}
+
+/* The same under a named profile, with the messages into *d (may be NULL). */
+static emu_prog_t *load_prof(const char *body, const char *prof, diag_t *dout)
+{
+    size_t hl = strlen(header), bl = strlen(body);
+    char *b = malloc(2 * (hl + bl) + 8);
+    if (!b)
+        return NULL;
+    size_t n = 0;
+    for (const char *s = header; *s; s++) {
+        if (*s == '\n')
+            b[n++] = '\r';
+        b[n++] = *s;
+    }
+    for (const char *s = body; *s; s++) {
+        if (*s == '\n')
+            b[n++] = '\r';
+        b[n++] = *s;
+    }
+    diag_t d;
+    diag_init(&d);
+    emu_prog_t *p;
+    if (emu_job_load_buf(&p, "vm.jbi", b, n, NULL, jbi_profile(prof), &d) != 0 && !dout)
+        diag_print(&d, stderr);
+    if (dout)
+        *dout = d;
     free(b);
     return p;
 }
@@ -599,6 +667,323 @@ static int test_corpus_run(void)
     return 0;
 }
 
+
+/* Structured blocks as the DX100 exports write them (andyprv MASTER and
+ * STEUERN, tshikina TEST1: a TAB and a space before each body line, a
+ * TAB before comments): the first true branch runs, then its ENDIF. */
+static int test_blocks(void)
+{
+    emu_prog_t *p = load_prof(
+        "NOP\n"
+        "SET I000 2\n"
+        "IFTHEN I000=1\n\t SET B001 1\nELSEIF I000=2\n\t'second\n\t SET B001 2\n"
+        "ELSE\n\t SET B001 3\nENDIF\n"
+        "IFTHENEXP I000>5 OREXP IN#(5)=ON\n\t SET B002 1\nELSE\n\t SET B002 2\nENDIF\n"
+        "IFTHEN I000=2 ANDIF IN#(6)=ON\n\t SET B003 1\nENDIF\n"
+        "SET D000 0\n"
+        "WHILEEXP D000<4\n\t INC D000\n\t IFTHENEXP D000=2\n\t\t SET B004 D000\n\t ENDIF\n"
+        "ENDWHILE\n"
+        "SET R000 0\n"
+        "FOR I001 START= 1 TO 10 STEP=3\n\t ADD R000 I001\nNEXT I001\n"
+        "FOR I002 START= 5 TO 1\n\t SET B005 1\nNEXT I002\n"
+        "SET I003  EXPRESS I000 * (3 + 4) - 10 / 4\n"
+        "SET B006 1\nJUMP *SKIP IFEXPRESS I003>=11 ANDEXP (I000+1)=3\nSET B006 0\n*SKIP\n"
+        "END\n", "DX100", NULL);
+    CHECK(p != NULL);
+    emu_cell_t c;
+    emu_vm_t vm;
+    cell_reset(&c);
+    c.in[5] = 1;
+    emu_vm_init(&vm, p, NULL);
+    CHECK(run(&vm, &c, 1.0) == EMU_VM_END);
+    CHECK(vm.b[1] == 2);            /* ELSEIF taken, not the ELSE */
+    CHECK(vm.b[2] == 1);            /* OREXP */
+    CHECK(vm.b[3] == 0);            /* ANDIF with IN#(6) off */
+    CHECK(vm.d[0] == 4 && vm.b[4] == 2);
+    CHECK(vm.i[1] == 13);           /* 1, 4, 7, 10, then 13 ends the loop */
+    CHECK_NEAR((double)vm.r[0], 22.0, 1e-6);
+    CHECK(vm.b[5] == 0);            /* FOR 5 TO 1 with step 1: no pass */
+    CHECK(vm.i[3] == 11);           /* 2 * 7 - 2.5 = 11.5, truncated into an I */
+    CHECK(vm.b[6] == 1);
+    emu_job_free(p);
+    return 0;
+}
+
+/* Local variables (///LVARS; andyprv HANDLING-TOOL-CALIBRATION uses LB,
+ * LD, LP and LP[LD000]); SETE/GETE in um and 0.0001 deg (the same job:
+ * GETE LD000 P0123 (1), ADD LD000 5000 moves 5 mm); SETREG/GETREG. */
+static int test_locals_elements(void)
+{
+    emu_prog_t *p = load_prof(
+        "///LVARS 2,1,3,0,1,4,0,0\n"
+        "NOP\n"
+        "SET LB001 7\nSET LD002 2\nSET LP002 P0010\n"
+        "GETE LD000 LP[LD002] (1)\nADD LD000 5000\nSETE LP002 (1) LD000\n"
+        "GETE D001 P0010 (4)\nSETE LP002 (6) -900000\n"
+        "SET P0013 LP002\nSET LS000 \"LOCAL\"\nSET S001 LS000\n"
+        "SETREG MREG#(12) LB001\nGETREG I004 MREG#(12)\n"
+        "MOVL LP002 V=100.0\n"
+        "END\n", "DX100", NULL);
+    CHECK(p != NULL);
+    emu_cell_t c;
+    emu_vm_t vm;
+    cell_reset(&c);
+    emu_vm_init(&vm, p, NULL);
+    CHECK(run(&vm, &c, 1.0) == EMU_VM_END);
+    CHECK(vm.loc[0].b[1] == 7 && vm.b[1] == 0);      /* local, not global */
+    CHECK(vm.loc[0].d[0] == 805000);                  /* 800 mm + 5 mm in um */
+    CHECK(vm.d[1] == 1800000);                        /* 180.00 deg in 0.0001 deg */
+    CHECK_NEAR(vm.p[13].t.v[0], 805.0, 1e-9);
+    CHECK_NEAR(vm.p[13].t.v[5], -90.0, 1e-9);
+    CHECK_NEAR(vm.p[10].t.v[0], 800.0, 1e-9);         /* P0010 untouched */
+    CHECK(strcmp(vm.s[1].s, "LOCAL") == 0 && vm.i[4] == 7);
+    CHECK(c.nmv == 1 && c.mv[0].kind == 'L');
+    CHECK_NEAR(c.mv[0].t.v[0], 805.0, 1e-9);
+    emu_job_free(p);
+    /* a local index beyond the ///LVARS count is a load error */
+    diag_t d;
+    p = load_prof("///LVARS 2,0,0,0,0,0,0,0\nNOP\nSET LB002 1\nEND\n", "DX100", &d);
+    CHECK(p == NULL && d.nerr == 1);
+    CHECK(strstr(d.msg[0], "vm.jbi:24:5: error: LB002 is outside the ///LVARS count "
+                           "(2 LB variables)") != NULL);
+    return 0;
+}
+
+/* SETUALM is an alarm (the job stops there, A_USER with code and text). */
+static int test_user_alarm(void)
+{
+    emu_prog_t *p = load_prof("NOP\nSET B000 3\nSETUALM 8100 \"CYL FAULT\" B000\nSET B001 1\n"
+                              "END\n", "DX100", NULL);
+    CHECK(p != NULL);
+    emu_cell_t c;
+    emu_vm_t vm;
+    cell_reset(&c);
+    emu_vm_init(&vm, p, NULL);
+    CHECK(run(&vm, &c, 1.0) == EMU_VM_ALARM);
+    CHECK(strcmp(c.alarm_code, "A_USER") == 0 && c.alarm_line == HDR + 3);
+    CHECK(strcmp(c.alarm_msg, "user alarm 8100: CYL FAULT (3)") == 0);
+    CHECK(vm.b[1] == 0);
+    emu_job_free(p);
+    return 0;
+}
+
+/* Block structure and profile errors, with their lines. */
+static int test_block_errors(void)
+{
+    diag_t d;
+    emu_prog_t *p;
+    p = load_prof("NOP\nENDIF\nIFTHEN B000=1\nELSE\nELSE\nENDIF\nWHILEEXP B000=0\n"
+                  "FOR I000 START= 1 TO 3\nNEXT I001\nEND\n", "DX100", &d);
+    CHECK(p == NULL);
+    CHECK(strstr(d.msg[0], "vm.jbi:23:1: error: ENDIF without IFTHEN") != NULL);
+    CHECK(strstr(d.msg[1], "vm.jbi:26:1: error: ELSE after the ELSE of line 25") != NULL);
+    CHECK(strstr(d.msg[2], "vm.jbi:30:6: error: NEXT names another variable than the FOR of "
+                           "line 29") != NULL);
+    CHECK(strstr(d.msg[3], "vm.jbi:29:1: error: FOR has no NEXT") != NULL);
+    CHECK(strstr(d.msg[4], "vm.jbi:28:1: error: WHILEEXP has no ENDWHILE") != NULL);
+    CHECK(d.nerr == 5);
+    /* the NX100 stays strict: no expanded language level */
+    p = load_prof("NOP\nIFTHEN B000=1\nENDIF\nSET I000  EXPRESS I001 * 2\nEND\n", "NX100", &d);
+    CHECK(p == NULL);
+    CHECK(strstr(d.msg[0], "vm.jbi:23:1: error: IFTHEN needs the expanded language level "
+                           "(DX100 and later, not NX100)") != NULL);
+    CHECK(strstr(d.msg[2], "vm.jbi:25:11: error: EXPRESS arithmetic in SET needs the expanded "
+                           "language level (DX100 and later, not NX100)") != NULL);
+    /* expression errors name the construct and the column */
+    p = load_prof("NOP\nSET I000 EXPRESS (I001 + 2\nSET I000 EXPRESS I001 +\nEND\n", "DX100",
+                  &d);
+    CHECK(p == NULL && d.nerr == 2);
+    CHECK(strstr(d.msg[0], "vm.jbi:23:18: error: '(' without ')' in the expression") != NULL);
+    CHECK(strstr(d.msg[1], "vm.jbi:24:24: error: expression ends where an operand is "
+                           "expected") != NULL);
+    /* TIMER decimals by profile: 3 on the FS100 (MotoROS2 writes T=0.050) */
+    p = load_prof("NOP\nTIMER T=0.050\nEND\n", "DX100", &d);
+    CHECK(p == NULL && strstr(d.msg[0], "vm.jbi:23:9: error: T=0.050 has 3 decimals (DX100 "
+                                        "stores 2)") != NULL);
+    p = load_prof("NOP\nTIMER T=0.050\nEND\n", "FS100", &d);
+    CHECK(p != NULL);
+    emu_job_free(p);
+    return 0;
+}
+
+/* A called job found by its //NAME (file grip_sub_v2.jbi holds GRIPSUB),
+ * CALL arguments read with GETARG, OG#/IG# groups of 8, WAIT on a group,
+ * locals per activation, JUMP JOB: without return
+ * (tests/fixtures/jbi/dx, DX200). */
+static int test_call_args_groups(void)
+{
+    diag_t d;
+    diag_init(&d);
+    emu_prog_t *p;
+    CHECK(emu_job_load(&p, "tests/fixtures/jbi/dx/MACMAIN.JBI", jbi_profile("DX200"), &d) == 0);
+    CHECK(p->njobs == 3 && strstr(p->jobs[1]->file, "grip_sub_v2.jbi") != NULL);
+    emu_cell_t c;
+    emu_vm_t vm;
+    cell_reset(&c);
+    c.in[1] = 1;
+    c.in[2] = 1;                                 /* IG#(1) = 3 */
+    emu_vm_init(&vm, p, NULL);
+    CHECK(run(&vm, &c, 2.0) == EMU_VM_END);
+    CHECK(vm.b[0] == 3);                         /* GETARG IARG#(1) */
+    CHECK(vm.b[2] == 9);                         /* the caller's LB000 survived the CALL */
+    CHECK(vm.b[3] == 0 && vm.b[4] == 1);         /* JUMP JOB: does not return */
+    /* DOUT OG#(2) 250: OT#(9) is bit 0 of the group */
+    static const int bits[8] = { 0, 1, 0, 1, 1, 1, 1, 1 };
+    for (int k = 0; k < 8; k++)
+        CHECK(c.out[9 + k] == bits[k]);
+    CHECK(c.out[8] == 0 && c.out[17] == 0);
+    CHECK(c.t < 0.01);                           /* the WAIT on IG#(1) held at once */
+    /* DIN reads a group or a signal into a variable */
+    emu_job_free(p);
+    p = load_prof("NOP\nDIN B010 IG#(1)\nDIN B011 IN#(2)\nDIN B012 IN#(9)\nAOUT AO#(1) 2.5\n"
+                  "END\n", "DX100", &d);
+    CHECK(p != NULL && d.n == 1 && strstr(d.msg[0], "warning: not modelled: AOUT") != NULL);
+    cell_reset(&c);
+    c.in[1] = 1;
+    c.in[3] = 1;
+    emu_vm_init(&vm, p, NULL);
+    CHECK(run(&vm, &c, 1.0) == EMU_VM_END);
+    CHECK(vm.b[10] == 5 && vm.b[11] == 0 && vm.b[12] == 0);
+    emu_job_free(p);
+    /* PSTART runs the sub task as a CALL (a warning says so); PWAIT then
+     * finds it done */
+    diag_init(&d);
+    CHECK(emu_job_load(&p, "tests/fixtures/jbi/dx/PSTMAIN.JBI", jbi_profile("DX200"), &d) == 0);
+    CHECK(d.n == 1 && strstr(d.msg[0], "PSTMAIN.JBI:9:1: warning: not modelled: PSTART") != NULL);
+    cell_reset(&c);
+    emu_vm_init(&vm, p, NULL);
+    CHECK(run(&vm, &c, 1.0) == EMU_VM_END);
+    CHECK(vm.b[4] == 1 && vm.b[5] == 1);
+    emu_job_free(p);
+    /* under DX100 the CALL arguments are refused by name */
+    diag_init(&d);
+    CHECK(emu_job_load(&p, "tests/fixtures/jbi/dx/MACMAIN.JBI", jbi_profile("DX100"), &d) == -1);
+    CHECK(strstr(d.msg[0], "MACMAIN.JBI:13:18: error: CALL arguments are DX200 and later, not "
+                           "DX100") != NULL);
+    return 0;
+}
+
+/* A missing job: a warning at load (DX100 and later), alarm A_NO_JOB when
+ * the CALL runs; JUMP LABEL: to the label named by a variable; SPEED for
+ * moves without a speed tag; MSG of an S variable; WAIT on a variable. */
+static int test_jumps_speed(void)
+{
+    diag_t d;
+    emu_prog_t *p = load_prof("NOP\nSET B000 2\nJUMP LABEL: B000\n*1\nSET B001 1\n*2\n"
+                              "SET S000 \"HELLO\"\nMSG S000\nSPEED VJ=12.50 V=80.0\n"
+                              "MOVJ C00001\nMOVL P0010\nWAIT B000=2\n"
+                              "CALL JOB:NOSUCH IF B000=3\nCALL JOB:NOSUCH\nEND\n", "DX100", &d);
+    CHECK(p != NULL && d.nerr == 0);
+    CHECK(d.n == 1 && strstr(d.msg[0], "vm.jbi:34:10: warning: called job 'NOSUCH' not found") !=
+          NULL);                                 /* once per name */
+    emu_cell_t c;
+    emu_vm_t vm;
+    cell_reset(&c);
+    emu_vm_init(&vm, p, NULL);
+    CHECK(run(&vm, &c, 2.0) == EMU_VM_ALARM);
+    CHECK(strcmp(c.alarm_code, "A_NO_JOB") == 0 && c.alarm_line == HDR + 14);
+    CHECK(vm.b[1] == 0);                         /* *1 skipped */
+    CHECK(c.nmsgs == 1 && strcmp(c.msgs[0], "HELLO") == 0);
+    CHECK(c.nmv == 2 && c.mv[0].kind == 'J' && c.mv[1].kind == 'L');
+    CHECK_NEAR(c.mv[0].v, 12.5, 1e-9);
+    CHECK_NEAR(c.mv[1].v, 80.0, 1e-9);
+    emu_job_free(p);
+    /* a move without a speed and no SPEED before it: alarm A_SPEED */
+    p = load_prof("NOP\nMOVJ C00001\nEND\n", "DX100", NULL);
+    CHECK(p != NULL);
+    cell_reset(&c);
+    emu_vm_init(&vm, p, NULL);
+    CHECK(run(&vm, &c, 1.0) == EMU_VM_ALARM && strcmp(c.alarm_code, "A_SPEED") == 0);
+    emu_job_free(p);
+    /* NX100 keeps the speed tag and the call target mandatory */
+    p = load_prof("NOP\nMOVJ C00001\nCALL JOB:NOSUCH\nEND\n", "NX100", &d);
+    CHECK(p == NULL && d.nerr == 2);
+    return 0;
+}
+
+/* IMOV by an offset in the robot frame and in the tool frame (the DX100
+ * export HANDLING-TOOL-CALIBRATION probes with IMOV LP001 ... TF SRCH);
+ * SMOVL runs as MOVL; ARCON/ARCOF load as no-ops; TIMER T= from a
+ * variable. P0010 is x 800, rz -30; P0011 the offset (1.5, 2, -3, ...). */
+static int test_imov_app(void)
+{
+    diag_t d;
+    emu_prog_t *p = load_prof(
+        "///LVARS 0,0,0,1,0,1,0,0\n"
+        "NOP\nMOVL P0010 V=100.0\nSET LP000 P0012\nSETE LP000 (1) 10000\n"
+        "IMOV LP000 V=50.0 BF\nIMOV LP000 V=50.0 TF SRCH RIN#(1)=ON T=0.30 DIS=5.0\n"
+        "ARCON ASF#(5)\nSMOVL P0010 V=25.0 +MOVJ EC00003\nARCOF AEF#(1)\n"
+        "SET LR000 0.75\nTIMER T=LR000\nEND\n", "DX200", &d);
+    CHECK(p != NULL && d.nerr == 0);
+    int arc = 0, smov = 0, srch = 0;
+    for (int k = 0; k < d.n; k++) {
+        arc += strstr(d.msg[k], "warning: not modelled: ARCON") != NULL;
+        smov += strstr(d.msg[k], "warning: not modelled: SMOVL") != NULL;
+        srch += strstr(d.msg[k], "warning: not modelled: SRCH") != NULL;
+    }
+    CHECK(arc == 1 && smov == 1 && srch == 1);
+    emu_cell_t c;
+    emu_vm_t vm;
+    cell_reset(&c);
+    emu_vm_init(&vm, p, NULL);
+    CHECK(run(&vm, &c, 5.0) == EMU_VM_END);
+    CHECK(c.nmv == 4);
+    /* BF: +10 mm along the robot's x */
+    CHECK_NEAR(c.mv[1].t.v[0], 810.0, 1e-6);
+    CHECK_NEAR(c.mv[1].t.v[1], -20.0, 1e-6);
+    CHECK_NEAR(c.mv[1].t.v[2], 500.0, 1e-6);
+    /* TF: +10 mm along the tool's x, turned by rx 180, ry 10, rz -30 */
+    xform_t x = vm_xf_from_pose(c.mv[1].t.v);
+    vec3_t want = vm_xf_apply(&x, vm_v3(10.0, 0.0, 0.0));
+    CHECK_NEAR(c.mv[2].t.v[0], want.x, 1e-6);
+    CHECK_NEAR(c.mv[2].t.v[1], want.y, 1e-6);
+    CHECK_NEAR(c.mv[2].t.v[2], want.z, 1e-6);
+    CHECK(fabs(c.mv[2].t.v[0] - 810.0) > 1.0);     /* not the robot-frame offset */
+    CHECK(c.mv[3].kind == 'L' && c.mv[3].v == 25.0);   /* SMOVL as MOVL */
+    CHECK_NEAR(c.t, 4 * 0.2 + 0.75, 0.02);
+    emu_job_free(p);
+    return 0;
+}
+
+/* Position data through the cell (the fake cell: the robot now is its
+ * last Cartesian target, tool 1 is 200 mm along z): GETS $PX001, CNVRT,
+ * GETTOOL/SETTOOL, MSHIFT in BF and TF (HANDLING-TOOL-CALIBRATION). */
+static int test_posdata(void)
+{
+    emu_prog_t *p = load_prof(
+        "NOP\nMOVL P0010 V=100.0\nGETS P0020 $PX001\nCNVRT P0021 P0010 UF#(2)\n"
+        "GETTOOL P0022 TL#(1)\nSETTOOL TL#(1) P0022\n"
+        "SET P0023 P0010\nSETE P0023 (1) 830000\nMSHIFT P0024 BF P0010 P0023\n"
+        "MSHIFT P0025 TF P0010 P0023\nGETTOOL P0026 TL#(4)\nEND\n", "DX100", NULL);
+    CHECK(p != NULL);
+    emu_cell_t c;
+    emu_vm_t vm;
+    cell_reset(&c);
+    emu_vm_init(&vm, p, NULL);
+    CHECK(run(&vm, &c, 2.0) == EMU_VM_ALARM);
+    CHECK(strcmp(c.alarm_code, "A_TOOL") == 0 && c.alarm_line == HDR + 11);
+    CHECK(vm.p[20].defined && vm.p[20].t.type == EMU_POS_BASE);
+    CHECK_NEAR(vm.p[20].t.v[0], 800.0, 1e-9);
+    CHECK(vm.p[21].t.type == EMU_POS_USER && vm.p[21].t.user == 2);
+    CHECK_NEAR(vm.p[22].t.v[2], 200.0, 1e-9);
+    CHECK_NEAR(vm.p[24].t.v[0], 30.0, 1e-9);            /* 830 - 800 mm */
+    CHECK_NEAR(vm.p[24].t.v[1], 0.0, 1e-9);
+    /* TF: the same 30 mm seen from P0010's tool frame */
+    xform_t a = vm_xf_from_pose(vm.p[10].t.v), r = vm_xf_from_pose(vm.p[25].t.v);
+    xform_t b = vm_xf_mul(&a, &r);
+    CHECK_NEAR(b.p.x, 830.0, 1e-6);
+    CHECK_NEAR(b.p.y, -20.0, 1e-6);
+    CHECK_NEAR(sqrt(r.p.x * r.p.x + r.p.y * r.p.y + r.p.z * r.p.z), 30.0, 1e-6);
+    CHECK(vm.p[25].t.type == EMU_POS_TOOL);
+    emu_job_free(p);
+    /* system variables other than $PX000/$PX001 are refused by name */
+    diag_t d;
+    p = load_prof("NOP\nGETS P0020 $B002\nEND\n", "DX100", &d);
+    CHECK(p == NULL && strstr(d.msg[0], "vm.jbi:23:12: error: system variable '$B002' is not "
+                                        "modelled") != NULL);
+    return 0;
+}
+
 int main(void)
 {
     RUN(test_jump_loop);
@@ -614,5 +999,13 @@ int main(void)
     RUN(test_movc);
     RUN(test_runtime_alarms);
     RUN(test_corpus_run);
+    RUN(test_blocks);
+    RUN(test_locals_elements);
+    RUN(test_user_alarm);
+    RUN(test_block_errors);
+    RUN(test_call_args_groups);
+    RUN(test_jumps_speed);
+    RUN(test_imov_app);
+    RUN(test_posdata);
     return TEST_END();
 }
