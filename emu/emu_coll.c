@@ -1066,6 +1066,20 @@ static int allowed(emu_coll_t *w, const span_t *sp, int ia, int ib)
     int ip = w->b[ia].kind == K_PART ? ia : ib, io = ip == ia ? ib : ia;
     body_t *a = &w->b[ip];
     const body_t *b = &w->b[io];
+    const body_t *k = &w->b[ia == w->stack_body ? ib : ia];
+    if ((ia == w->stack_body || ib == w->stack_body) && k->kind == K_LINK &&
+        k->index == L_GRIPPER) {
+        /* the cup coming down on the top sheet of the stack (the next part
+         * is still part of the stack until it is gripped) */
+        const body_t *st = &w->b[w->stack_body];
+        double reach = w->cell->grip_reach + w->pad;
+        for (int e = 0; e < 2; e++) {
+            xform_t tcp = tcp_at(w, e ? sp->q1 : sp->q0);
+            if (emu_geom_point_box(tcp.p, &st->cur, st->h) > reach)
+                return 0;
+        }
+        return 1;
+    }
     if (a->kind != K_PART)
         return 0;
     if (b->role == R_DIE || b->role == R_SUPPORT) {

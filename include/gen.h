@@ -80,6 +80,21 @@ typedef struct {
  * steps. The cell's poses must be numeric. */
 void gen_part_dirs(const cell_t *c, const gen_part_step_t *st, int n, int *dir);
 
+/* How far the part reaches at a bend step, in the die frame (press axes,
+ * origin on the real bending line at the die top): below_a, how far its
+ * lowest corner lies below the die top at A (formed flanges hanging below
+ * the sheet; 0 when none); behind_b, how far it reaches past the bending
+ * line, away from the TCP's side, at the end of the bend (0 when it does
+ * not); swing_b, how far past the line the part could reach turning about
+ * the TCP at B in any way (its farthest corner from the TCP, less the
+ * TCP's distance from the line). All 0 for the other steps. */
+typedef struct {
+    double below_a, behind_b, swing_b;
+} gen_part_reach_t;
+
+/* The same walk as gen_part_dirs, giving reach[s] for every step. */
+void gen_part_reach(const cell_t *c, const gen_part_step_t *st, int n, gen_part_reach_t *reach);
+
 /* ---------- the job ---------- */
 
 /* Where the P variables and the steps of a job come from, for messages

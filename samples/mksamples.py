@@ -227,6 +227,7 @@ STATIONS = [{"name": "T1", "x": [-750.0, -350.0]},
             {"name": "T2", "x": [-200.0, 200.0]},
             {"name": "T3", "x": [350.0, 750.0]}]
 DIE_V = 16.0
+BEAM_DEPTH = 60.0                # the upper beam (ram) and the lower beam: y +-30 around the line
 STACK = xf(rotz(rad(15)), (-918.0, 904.0, 900.0))   # input stack, robot left (S = -75)
 STACK_COUNT = 10
 REGRASP = xf(rotz(rad(-30)), (-425.0, 414.0, 950.0))   # re-grasp table, front left (S = -30)
@@ -234,6 +235,7 @@ PALLET = xf(I3, (890.0, 550.0, 900.0))             # output pallet, front right,
 PALLET_PITCH = [0.0, 400.0, 0.0]
 VIA_TURN = -150.0
 APPROACH, LIFT = 100.0, 80.0                       # process defaults (doc/cell-file.md)
+APPROACH_UP = 22.0   # the approach above A: collision.padding 2 + the generator's 20 mm margin
 CLEAR = 50.0       # up from A after the release (see README: the flange sweep)
 MIN_MARGIN = 15.0  # deg every joint keeps from its limits (and B from 0)
 
@@ -290,9 +292,9 @@ def paper_cell():
     the right lip (860) and wall (760). Lips before walls, so that every
     bend has the gripped web flat on the die next to it."""
     L, W = 900.0, 300.0
-    bends = [(40.0, 90.0), (140.0, 90.0), (860.0, 90.0), (760.0, 90.0)]
-    g1 = grip_neg_x(190.0)           # web at pos 640: 600 / 500 mm from 40 / 140
-    g2 = grip_pos_x(-190.0)          # web at pos 260: 600 / 500 mm from 860 / 760
+    bends = [(30.0, 90.0), (90.0, 90.0), (870.0, 90.0), (810.0, 90.0)]
+    g1 = grip_neg_x(140.0)           # web at pos 590: 560 / 500 mm from 30 / 90
+    g2 = grip_pos_x(-140.0)          # web at pos 310: 560 / 500 mm from 870 / 810
     # (bend index, step, ladder line drawn on, station x centre, robot side high?, grip)
     plan = [(0, "2", 1, -550.0, True, g1), (1, "3", 2, 0.0, True, g1),
             (2, "6", 3, 550.0, False, g2), (3, "7", 0, 0.0, False, g2)]
@@ -308,8 +310,11 @@ def paper_cell():
     steps.append(("step_4G", "G", xmul(REGRASP, g2), None))
     # Free move: a via point in front of the press, web level, tool down,
     # turned half way from the re-grasp to the next bend (the wrist unwinds
-    # there instead of winding on through T = 360).
-    via = xf(mmul(rotz(rad(-90 + VIA_TURN)), rotx(math.pi)), (0.0, 650.0, 1250.0))
+    # there instead of winding on through T = 360). The turn swings the
+    # part's long side (590 mm from G2) toward the robot, so the via lies
+    # to the left and far out (850 mm from the robot's axis), and the part's
+    # short side stays in front of the press's upper tools.
+    via = xf(mmul(rotz(rad(-90 + VIA_TURN)), rotx(math.pi)), (-350.0, 330.0, 1250.0))
     steps.append(("step_5F", "F", via, None))
     for k, st, line, cx, high, g in plan[2:]:
         a = xmul(part_on_die(L, bends[k][0], high, cx), g)
@@ -330,9 +335,10 @@ def paper_cell():
 
 
 def minimal_cell():
-    """One 90-degree bend 100 mm from the edge of a 600 x 200 blank."""
-    L, W = 600.0, 200.0
-    g = grip_neg_x(250.0)            # pos 550: 450 mm from the bend line
+    """One 90-degree bend 100 mm from the edge of a 700 x 200 blank."""
+    L, W = 700.0, 200.0
+    g = grip_neg_x(250.0)            # pos 600: 500 mm from the bend line (nearer,
+                                     # the wrist at B leans over the upper beam)
     steps = []
     stack_top = xmul(STACK, trans(0.0, 0.0, (STACK_COUNT - 1) * THICK))
     steps.append(("step_1", "pick", xmul(stack_top, g), None))
@@ -363,15 +369,10 @@ def base_cell():
         "robot": {"model": "HP6", "base": "robot_base", "tool": [0.0, 0.0, TOOL_LEN, 0.0, 0.0, 0.0],
                   "tool_no": 1, "home": HOME},
         "press": {"frame": "press_brake", "ladder": dict(LADDER), "stations": STATIONS,
-                  "die_v": DIE_V},
+                  "die_v": DIE_V, "beam": {"depth": BEAM_DEPTH}},
         "stack": {"pose": "stack", "count": STACK_COUNT},
         "regrasp": {"pose": "regrasp"},
         "obstacles": [
-            # punch holder above the punch at UDP (tip at pbh + udp_open)
-            box("upper_beam", [3000.0, 120.0, 500.0], (0.0, 0.0, pbh + 150.0 + 100.0 + 250.0)),
-            # die holder and bed; the die itself (20 mm) is left out so the
-            # part lying on it or formed into its V touches nothing
-            box("lower_beam", [3000.0, 120.0, pbh - 20.0], (0.0, 0.0, (pbh - 20.0) / 2.0)),
             box("stack_table", [1000.0, 400.0, STACK[1][2]],
                 (STACK[1][0], STACK[1][1], STACK[1][2] / 2.0), 15.0),
             box("regrasp_table", [600.0, 300.0, REGRASP[1][2]],
@@ -396,18 +397,21 @@ def flange_of(tcp):
 
 def derived(name, kind, tcp):
     """The step pose and the poses the generator derives from it
-    (doc/generator.md 3, default distances): A approach along press +y, A
-    clear up, B approach backed off along the tool axis by clear, B retract
-    along press +y, pick/place/R/G lift up."""
+    (doc/generator.md 3, default distances): A approach along press +y and
+    up (the samples' parts hang nothing below the sheet: padding + margin),
+    A clear up, B approach backed off along the tool axis by clear, B
+    retract up and along press +y (the generator goes farther when the part
+    reaches past the line; the emulator checks those), pick/place/R/G lift
+    up."""
     r, p = tcp
     out = [(name, tcp)]
     if kind == "A":
-        out.append((name + "+approach", (r, [p[0], p[1] + APPROACH, p[2]])))
+        out.append((name + "+approach", (r, [p[0], p[1] + APPROACH, p[2] + APPROACH_UP])))
         out.append((name + "+clear", (r, [p[0], p[1], p[2] + CLEAR])))
     elif kind == "B":
         tz = [r[0][2], r[1][2], r[2][2]]
         out.append((name + "-clear*z", (r, [p[i] - CLEAR * tz[i] for i in range(3)])))
-        out.append((name + "+approach", (r, [p[0], p[1] + APPROACH, p[2]])))
+        out.append((name + "+approach", (r, [p[0], p[1] + APPROACH, p[2] + CLEAR])))
     elif kind in ("pick", "place", "R", "G"):
         out.append((name + "+lift", (r, [p[0], p[1], p[2] + LIFT])))
     return out
@@ -473,9 +477,12 @@ def check_ladder(steps):
 def check_beam(steps, cell):
     """Flange clearance to the upper beam at the B poses (the gripper, normal
     to the rising flange, leans toward the punch)."""
-    ob = cell["obstacles"][0]["box"]
-    half_y = ob["size"][1] / 2.0
-    low = ob["pose"][2] - ob["size"][2] / 2.0
+    pr = cell["press"]
+    half_y = pr.get("beam", {}).get("depth", 120.0) / 2.0
+    # the press's own upper beam (doc/emulator-models.md "Collisions"): above
+    # the punch (tip at udp_open over the die top) and the holder
+    low = LADDER["pbh"] + 150.0 + pr.get("punch", {}).get("height", 100.0) + \
+        pr.get("holder", {}).get("height", 60.0)
     for name, kind, tcp, _ in steps:
         if kind != "B":
             continue

@@ -8,7 +8,7 @@
  * in [-L/2, L/2], y across, lower face at z = 0 on the stack. */
 #include "gen.h"
 
-#include <math.h>     /* tan, fabs, cos */
+#include <math.h>     /* tan, fabs, cos, INFINITY */
 #include <string.h>   /* memset */
 
 #define FACE_COS 0.866             /* a segment lies flat: normal within 30 deg of press z */
@@ -114,15 +114,57 @@ static void form(part_t *p, int k, const xform_t *die)
         p->seg[i] = vm_xf_mul(&w[i <= s ? low : 1 - low], &p->seg[i]);
 }
 
-/* The steps in order (see gen.h). */
-void gen_part_dirs(const cell_t *c, const gen_part_step_t *st, int n, int *dir)
+/* The part's corners in the die frame: the lowest z and the y farthest
+ * on the side opposite to sgn (-sgn * y, the part past the bending line). */
+static void extent(const part_t *p, const xform_t *dinv, double sgn, double *zlo, double *yfar)
+{
+    const cell_t *c = p->c;
+    *zlo = INFINITY;
+    *yfar = -INFINITY;
+    for (int i = 0; i < p->nseg; i++) {
+        xform_t m = vm_xf_mul(dinv, &p->seg[i]);
+        for (int k = 0; k < 8; k++) {
+            vec3_t q = vm_v3(k & 1 ? p->x1[i] : p->x0[i], (k & 2 ? 0.5 : -0.5) * c->blank[1],
+                             k & 4 ? c->thickness : 0.0);
+            vec3_t w = vm_xf_apply(&m, q);
+            if (w.z < *zlo)
+                *zlo = w.z;
+            if (-sgn * w.y > *yfar)
+                *yfar = -sgn * w.y;
+        }
+    }
+}
+
+/* The distance of the part's farthest corner from the point o. */
+static double radius(const part_t *p, vec3_t o)
+{
+    const cell_t *c = p->c;
+    double r = 0.0;
+    for (int i = 0; i < p->nseg; i++)
+        for (int k = 0; k < 8; k++) {
+            vec3_t q = vm_v3(k & 1 ? p->x1[i] : p->x0[i], (k & 2 ? 0.5 : -0.5) * c->blank[1],
+                             k & 4 ? c->thickness : 0.0);
+            double d = vm_norm(vm_sub(vm_xf_apply(&p->seg[i], q), o));
+            if (d > r)
+                r = d;
+        }
+    return r;
+}
+
+/* The steps in order (see gen.h); dir and reach may be NULL. */
+static void walk(const cell_t *c, const gen_part_step_t *st, int n, int *dir,
+                 gen_part_reach_t *reach)
 {
     part_t p;
     xform_t die;
     build(&p, c);
     cell_die_frame(c, &die);
+    xform_t dinv = vm_xf_inv(&die);
     for (int s = 0; s < n; s++) {
-        dir[s] = 0;
+        if (dir)
+            dir[s] = 0;
+        if (reach)
+            reach[s].below_a = reach[s].behind_b = reach[s].swing_b = 0.0;
         switch (st[s].kind) {
         case GEN_PICK: {
             /* the top face is the one the tool z points into at the pick */
@@ -139,8 +181,25 @@ void gen_part_dirs(const cell_t *c, const gen_part_step_t *st, int n, int *dir)
             else
                 carry(&p, &st[s].t1);
             if (st[s].bend >= 0 && st[s].bend < p.nseg - 1) {
-                dir[s] = face_up(&p, st[s].bend, &die);
+                vec3_t tcp = vm_xf_apply(&dinv, st[s].t1.p);
+                double sgn = tcp.y >= 0.0 ? 1.0 : -1.0, zlo, yfar;
+                if (reach) {
+                    extent(&p, &dinv, sgn, &zlo, &yfar);
+                    reach[s].below_a = zlo < 0.0 ? -zlo : 0.0;
+                }
+                if (dir)
+                    dir[s] = face_up(&p, st[s].bend, &die);
                 form(&p, st[s].bend, &die);
+                if (reach) {
+                    extent(&p, &dinv, sgn, &zlo, &yfar);
+                    reach[s].behind_b = yfar > 0.0 ? yfar : 0.0;
+                    if (st[s].has2) {
+                        double rho = radius(&p, st[s].t2.p);
+                        vec3_t tb = vm_xf_apply(&dinv, st[s].t2.p);
+                        double sw = rho - sgn * tb.y;
+                        reach[s].swing_b = sw > 0.0 ? sw : 0.0;
+                    }
+                }
             }
             if (st[s].has2)
                 grip(&p, &st[s].t2);
@@ -155,4 +214,14 @@ void gen_part_dirs(const cell_t *c, const gen_part_step_t *st, int n, int *dir)
             break;
         }
     }
+}
+
+void gen_part_dirs(const cell_t *c, const gen_part_step_t *st, int n, int *dir)
+{
+    walk(c, st, n, dir, NULL);
+}
+
+void gen_part_reach(const cell_t *c, const gen_part_step_t *st, int n, gen_part_reach_t *reach)
+{
+    walk(c, st, n, NULL, reach);
 }

@@ -27,6 +27,7 @@
 #define GEN_PERIOD 0.004           /* interpolation period: a move ends on a tick */
 #define GEN_FOLLOW_TOL_MM 5.0      /* bend following: B this close to the path end */
 #define GEN_FOLLOW_TOL_DEG 5.0
+#define GEN_CLEAR_MARGIN 20.0      /* approach above / retract past the press, beyond padding */
 
 /* ==== context ==== */
 
@@ -50,11 +51,13 @@ typedef struct {
     int follow, grasp;             /* bend following; grip in the press first */
     int p1, p2;                    /* main and second pose (pvar index) */
     int app, clr, bapp, bup, bret, rtr; /* bend derived poses */
+    int bhi;                       /* above the retract pose, before leaving the press */
     int ab1, ab2;                  /* above poses (pick/place/regrasp) */
     int arc0, narc;                /* bend following points */
     int copy;                      /* paper form: pristine copy of p1 */
     int paper;                     /* this bend is written in the paper form */
     int lag_warned;                /* bend following too fast: warned once */
+    gen_part_reach_t reach;        /* the part at A and B (gen_part_reach) */
     double arc_v[64];              /* MOVL speeds of the arc points and B */
 } stp_t;
 
@@ -540,23 +543,65 @@ static xform_t a_in_forming(const gen_t *g, int s, xform_t *af)
     return vm_xf_mul(&ifr, &ta);
 }
 
-/* How high the robot-side flange of step s's bend rises, at the end of
- * forming, above the point where the TCP released it: a straight flange at
- * phi = (180 - a)/2 over the horizontal distance Lg from the bending line
- * reaches Lg * tan(phi). The clear pose goes that much (plus process.clear)
- * straight up, so the rising flange passes under the gripper, and the move
- * from there to B starts above the formed flange. 0 without bend data. */
-static double flange_rise(const gen_t *g, int s)
+/* The gripper body's radius about the tool z (gripper.body, or the 8th
+ * robot.link_radius). */
+static double grip_radius(const cell_t *c)
+{
+    if (c->grip_cyl[1] > 0.0)
+        return c->grip_cyl[0];
+    if (c->grip_box[2] > 0.0)
+        return hypot(c->grip_box[0], c->grip_box[1]) / 2.0;
+    return c->link_radius[7];
+}
+
+/* The clear pose of step s (released at A, no bend following): A's
+ * orientation over the TCP of B (of A when the part stays in the press),
+ * so high that the robot-side flange rising to the end of the bend passes
+ * under the gripper body's far edge: a straight flange at phi = (180 - a)/2
+ * reaches u * tan(phi) at the horizontal distance u from the bending line,
+ * and the edge is the gripper radius farther out than the TCP; then
+ * process.clear more. The move on to B starts above the formed flange. */
+static xform_t clear_pose(const gen_t *g, int s)
 {
     const cell_t *c = g->c;
     const stp_t *st = &g->st[s];
-    if (st->bend < 0)
-        return 0.0;
-    double phi = (180.0 - c->bends[st->bend].angle) / 2.0;
-    if (phi <= 0.0)
-        return 0.0;
     xform_t af, xf0 = a_in_forming(g, s, &af);
-    return fabs(xf0.p.y) * tan(phi * VM_DEG);
+    xform_t x = xf0;
+    double zmin = xf0.p.z;
+    if (st->bend >= 0) {
+        double phi = (180.0 - c->bends[st->bend].angle) / 2.0;
+        if (phi > 0.0) {
+            if (g->steps[s].f2) {
+                xform_t ifr = vm_xf_inv(&af), tb = vm_xf_mul(&g->a_r, &st->t2);
+                xform_t xb = vm_xf_mul(&ifr, &tb);
+                x.p.x = xb.p.x;
+                x.p.y = xb.p.y;
+            }
+            double rise = (fabs(x.p.y) + grip_radius(c)) * tan(phi * VM_DEG) + c->thickness;
+            if (rise > zmin)
+                zmin = rise;
+        }
+    }
+    x.p.z = zmin + c->clear;
+    xform_t ira = vm_xf_inv(&g->a_r), xa = vm_xf_mul(&af, &x);
+    return vm_xf_mul(&ira, &xa);
+}
+
+/* How far a retract pose goes along press y: process.approach, or farther,
+ * until a part reaching `behind` past the bending line (reach.behind_b at
+ * B; reach.swing_b for the pose the joint move leaves from, as the part
+ * may turn about the TCP) is clear of the widest press body by the padding
+ * and a margin. */
+static double retract_dist(const gen_t *g, double behind)
+{
+    const cell_t *c = g->c;
+    double w = c->beam[1];
+    const cell_tool_body_t *tb[4] = { &c->punch, &c->holder, &c->die_body, &c->lower_tool };
+    for (int k = 0; k < 4; k++)
+        if (tb[k]->width > w)
+            w = tb[k]->width;
+    double need = behind + w / 2.0 + c->coll_padding + GEN_CLEAR_MARGIN;
+    return need > c->approach ? need : c->approach;
 }
 
 /* The bend-following points between A and B (doc/program.md, doc/conventions.md):
@@ -655,12 +700,12 @@ static void plan_vars(gen_t *g)
             g->pv[st->p2].second = 1;
     }
     /* derived poses, step by step */
-    vec3_t front = vm_add(vm_scale(g->yp, c->approach), vm_scale(g->zp, c->approach_z));
     vec3_t lift = vm_scale(g->za, c->lift);
     for (int s = 0; s < g->nsteps; s++) {
         stp_t *st = &g->st[s];
         xform_t x;
         st->app = st->clr = st->bapp = st->bup = st->bret = st->rtr = st->ab1 = st->ab2 = -1;
+        st->bhi = -1;
         st->arc0 = -1;
         st->copy = -1;
         switch (g->steps[s].kind) {
@@ -681,13 +726,19 @@ static void plan_vars(gen_t *g)
             break;
         case GEN_BEND:
             if (!st->paper) {
+                /* from the front and above: the part's lowest corner (a formed
+                 * flange hanging below the sheet) over the die top */
+                double az = st->reach.below_a + c->coll_padding + GEN_CLEAR_MARGIN;
+                if (c->approach_z > az)
+                    az = c->approach_z;
+                vec3_t front = vm_add(vm_scale(g->yp, c->approach), vm_scale(g->zp, az));
                 x = shifted(&st->t1, front);
                 st->app = pv_pose(g, &x, "approach pose", s);
             }
             if (st->follow) {
                 plan_arc(g, s);
             } else {
-                x = shifted(&st->t1, vm_scale(g->zp, flange_rise(g, s) + c->clear));
+                x = clear_pose(g, s);
                 st->clr = pv_pose(g, &x, "clear pose", s);
             }
             if (g->steps[s].f2) {
@@ -705,10 +756,20 @@ static void plan_vars(gen_t *g)
                 st->bup = pv_pose(g, &x, "lift out of the die", s);
                 if (st->bup >= 0)
                     g->pv[st->bup].second = 1;
-                x = shifted(&st->t2, vm_add(up, front));
+                x = shifted(&st->t2, vm_add(up, vm_scale(g->yp, retract_dist(g, st->reach.behind_b))));
                 st->bret = pv_pose(g, &x, "retract pose", s);
                 if (st->bret >= 0)
                     g->pv[st->bret].second = 1;
+                /* leaving the press (not for the next bend): process.lift
+                 * straight up first, so the joint move away starts above the
+                 * die tops of the other stations */
+                if (s + 1 >= g->nsteps || g->steps[s + 1].kind != GEN_BEND) {
+                    x = shifted(&st->t2, vm_add(vm_add(up, vm_scale(g->zp, c->lift)),
+                                                vm_scale(g->yp, retract_dist(g, fmax(st->reach.behind_b, st->reach.swing_b)))));
+                    st->bhi = pv_pose(g, &x, "pose above the retract", s);
+                    if (st->bhi >= 0)
+                        g->pv[st->bhi].second = 1;
+                }
             } else {
                 x = shifted(&st->t1, vm_add(vm_scale(g->zp, c->clear), vm_scale(g->yp, c->approach)));
                 st->rtr = pv_pose(g, &x, "retract pose", s);
@@ -953,6 +1014,8 @@ static void emit_bend_end(gen_t *g, int s)
     if (g->steps[s].f2) {
         movl(g, st->bup, V0, c->v_slow);          /* the bend up out of the V */
         movl(g, st->bret, V0, c->v_slow);         /* out with the part */
+        if (st->bhi >= 0)
+            movl(g, st->bhi, V0, c->v_slow);      /* up, clear of the dies */
     }
     else
         movl(g, st->rtr, V0, c->v_fast);          /* out empty, part stays */
@@ -1455,24 +1518,15 @@ static void plan_steps(gen_t *g)
                   c->nbends, stroke);
 }
 
-/* Bend directions (doc/generator.md): every part.bends[k].dir given must
- * be the way the poses form the bend, followed on the part from step_1. */
-static void check_dirs(gen_t *g)
+/* The steps as the part model sees them (gen.h), NULL when out of memory
+ * (reported). The caller frees. */
+static gen_part_step_t *part_steps(gen_t *g)
 {
-    const cell_t *c = g->c;
-    int any = 0;
-    for (int k = 0; k < c->nbends; k++)
-        any |= c->bends[k].dir != 0;
-    if (!any)
-        return;
     gen_part_step_t *ps = calloc((size_t)g->nsteps, sizeof *ps);
-    int *dir = calloc((size_t)g->nsteps, sizeof *dir);
-    if (!ps || !dir) {
+    if (!ps) {
         g->bad = 1;
         diag_error(g->d, g->file, 0, 0, "out of memory");
-        free(ps);
-        free(dir);
-        return;
+        return NULL;
     }
     for (int s = 0; s < g->nsteps; s++) {
         const gen_step_t *gs = &g->steps[s];
@@ -1491,6 +1545,29 @@ static void check_dirs(gen_t *g)
                 ps[s].t2 = gs->f2->xf;
         }
     }
+    return ps;
+}
+
+/* Bend directions (doc/generator.md): every part.bends[k].dir given must
+ * be the way the poses form the bend, followed on the part from step_1. */
+static void check_dirs(gen_t *g)
+{
+    const cell_t *c = g->c;
+    int any = 0;
+    for (int k = 0; k < c->nbends; k++)
+        any |= c->bends[k].dir != 0;
+    if (!any)
+        return;
+    gen_part_step_t *ps = part_steps(g);
+    int *dir = calloc((size_t)g->nsteps, sizeof *dir);
+    if (!ps || !dir) {
+        if (ps)
+            diag_error(g->d, g->file, 0, 0, "out of memory");
+        g->bad = 1;
+        free(ps);
+        free(dir);
+        return;
+    }
     gen_part_dirs(c, ps, g->nsteps, dir);
     for (int s = 0; s < g->nsteps; s++) {
         int k = ps[s].bend;
@@ -1502,6 +1579,27 @@ static void check_dirs(gen_t *g)
     }
     free(ps);
     free(dir);
+}
+
+/* How far the part hangs below the die top at A and reaches past the
+ * bending line at B, for every bend step (the approach and retract poses). */
+static void plan_reach(gen_t *g)
+{
+    gen_part_step_t *ps = part_steps(g);
+    gen_part_reach_t *r = calloc((size_t)g->nsteps, sizeof *r);
+    if (!ps || !r) {
+        if (ps)
+            diag_error(g->d, g->file, 0, 0, "out of memory");
+        g->bad = 1;
+        free(ps);
+        free(r);
+        return;
+    }
+    gen_part_reach(g->c, ps, g->nsteps, r);
+    for (int s = 0; s < g->nsteps; s++)
+        g->st[s].reach = r[s];
+    free(ps);
+    free(r);
 }
 
 /* The frames each P variable and each step come from (gen_map_t). */
@@ -1551,6 +1649,9 @@ int gen_job(const cell_t *c, const frames_t *fr, const gen_opts_t *o,
     if (g->bad)
         goto done;
     check_dirs(g);
+    if (g->bad)
+        goto done;
+    plan_reach(g);
     if (g->bad)
         goto done;
     plan_vars(g);
