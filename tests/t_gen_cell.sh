@@ -67,11 +67,11 @@ c["io"] = {"gripper": "OT#(9)", "beam_down": "OT#(10)", "beam_up": "OT#(11)",
            "udp": "IN#(24)", "end_bend": "IN#(25)", "gauge_ok": "IN#(26)"}
 c["part"]["batch"] = 4
 # rows along the pallet's x (assembly y), columns along its y (assembly -x);
-# the formed part is 500 x 200 x 100 mm on it
-c["pallet"].update({"rows": 2, "cols": 2, "layers": 1, "pitch": [520.0, 230.0, 0.0]})
+# the formed part is 600 x 200 x 70 mm on it
+c["pallet"].update({"rows": 2, "cols": 2, "layers": 1, "pitch": [620.0, 230.0, 0.0]})
 for o in c["obstacles"]:
     if o["name"] == "pallet":                # under the four places
-        o["box"] = {"size": [500.0, 1100.0, 900.0], "pose": [685.0, 760.0, 450.0, 0, 0, 0]}
+        o["box"] = {"size": [500.0, 1300.0, 900.0], "pose": [685.0, 810.0, 450.0, 0, 0, 0]}
 c["process"].update({"job": "OWNCELL", "comment": "TURNED PALLET SLOW PRESS"})
 json.dump(d, open(out + "/own.json", "w"), indent=1)
 
@@ -112,7 +112,7 @@ def variant(name, **kw):
 variant("short", process__wait_timeout=10.0)
 variant("long_enough", process__wait_timeout=21.15)
 variant("zero_pitch", pallet__pitch=[0.0, 230.0, 0.0])
-variant("small_pitch", pallet__pitch=[520.0, 150.0, 0.0])
+variant("small_pitch", pallet__pitch=[620.0, 150.0, 0.0])
 PY
 t_check "the own cells are written" "$?"
 
@@ -131,7 +131,7 @@ ok "the job walks the 2 x 2 pattern" grep -q '^JUMP \*PLNEXT IF I001<2' "$T/own.
 # the row pitch along the pallet's x is assembly +y, which the robot frame
 # (robot_base turned -90 degrees) sees as -x; the column pitch along the
 # pallet's y is assembly -x, robot -y
-ok "row pitch along the pallet frame's x" grep -q '^P[0-9]*=-520.000,0.000,0.000,0.00,0.00,0.00' "$T/own.jbi"
+ok "row pitch along the pallet frame's x" grep -q '^P[0-9]*=-620.000,0.000,0.000,0.00,0.00,0.00' "$T/own.jbi"
 ok "column pitch along the pallet frame's y" grep -q '^P[0-9]*=0.000,-230.000,0.000,0.00,0.00,0.00' "$T/own.jbi"
 
 # ---- both run on nx100emu to the end: four parts on the pallet, no WAIT times out ----

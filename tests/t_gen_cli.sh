@@ -121,31 +121,34 @@ ok "lint: default job" "$L" "$T/a.jbi"
 ok "lint: -o - job" "$L" "$T/dash.jbi"
 ok "lint: paper handshake job" "$L" --paper "$T/p.jbi"
 # the paper sample with a pallet pattern and a larger batch (layers one
-# channel height apart: the formed part is 100 mm tall)
+# channel height apart: the formed part is 60 mm tall)
 python3 - samples/paper/frames.json "$T/pal.json" <<'PY'
 import json, sys
 d = json.load(open(sys.argv[1]))
 d["cell"]["part"]["batch"] = 6
-d["cell"].setdefault("pallet", {}).update({"rows": 1, "cols": 2, "layers": 3, "pitch": [0, 400, 100]})
+d["cell"].setdefault("pallet", {}).update({"rows": 1, "cols": 2, "layers": 3, "pitch": [0, 400, 60]})
 json.dump(d, open(sys.argv[2], "w"))
 PY
 "$C" --date "2026/12/12 10:30" "$T/pal.json" > "$T/pal.jbi" 2> "$T/pal.err"
 t_check "batch 6 on a 1x2x3 pallet generates" "$?"
 ok "lint: pallet pattern job" "$L" "$T/pal.jbi"
 ok "pallet job counts rows and columns" grep -q '^JUMP \*PART IF I000<6' "$T/pal.jbi"
-# after the release the gripper goes straight up above where the formed
-# flange will be: |y of A from the bending line| * tan(phi) + process.clear
-# (minimal sample: A at press y = 450 mm, a 90-degree bend, clear 50 -> 500)
+# after the release the gripper goes over B's TCP (press x and y), above
+# where the formed flange will be at the gripper body's far edge:
+# (|y of B from the bending line| + gripper radius) * tan(phi) + process.clear
+# over A (minimal sample: the default gripper radius 60 mm, a 90-degree bend)
 "$C" --date "2026/12/12 10:30" samples/minimal/frames.json > "$T/min.jbi" 2>/dev/null
 python3 - samples/minimal/frames.json "$T/min.jbi" <<'PY'
 import json, math, sys
 d = json.load(open(sys.argv[1]))
 unit = {"mm": 1.0, "cm": 10.0, "m": 1000.0, "in": 25.4}[d["units"]]
-a = [f for f in d["frames"] if f["name"].lower().startswith("step_2a")][0]
-y = (a.get("workpoint") or [a["matrix"][3], a["matrix"][7], a["matrix"][11]])[1] * unit
+def y_of(name):
+    f = [f for f in d["frames"] if f["name"].lower().startswith(name)][0]
+    return (f.get("workpoint") or [f["matrix"][3], f["matrix"][7], f["matrix"][11]])[1] * unit
+ya, yb = y_of("step_2a"), y_of("step_2b")
 phi = math.radians((180 - d["cell"]["part"]["bends"][0]["angle"]) / 2)
 clear = d["cell"].get("process", {}).get("clear", 50.0)
-want = abs(y) * math.tan(phi) + clear
+want = (abs(yb) + 60.0) * math.tan(phi) + clear
 lines = open(sys.argv[2], newline="").read().split("\r\n")
 pos = {l.split("=")[0]: [float(v) for v in l.split("=")[1].split(",")] for l in lines if l[:1] == "P" and "=" in l}
 body = lines[lines.index("NOP"):]
@@ -154,7 +157,9 @@ assert body[k + 1].startswith("TIMER") and body[k + 2].startswith("MOVL"), body[
 clr = pos[body[k + 2].split()[1]]
 apose = pos[[l for l in body[:k] if l.startswith("MOVL")][-1].split()[1]]
 dz = clr[2] - apose[2]
-assert abs(dz - want) < 0.01 and clr[:2] == apose[:2], (dz, want, clr, apose)
+# robot x points at the press: x_R = -y_A + const
+assert abs(dz - want) < 0.01 and abs((clr[0] - apose[0]) - (ya - yb)) < 0.01 \
+    and clr[1] == apose[1] and clr[3:] == apose[3:], (dz, want, clr, apose)
 PY
 t_check "clear pose rises above the formed flange" $?
 # no sample stands in for a missing cell: the paper export without its

@@ -26,7 +26,9 @@ keep = [f for f in d["frames"]
 c = d["cell"]
 seed = {"format": d["format"], "units": d["units"], "source": "seed.iam", "frames": keep,
         "cell": {"robot": {"tool": c["robot"]["tool"]},
-                 "press": {"ladder": c["press"]["ladder"]},
+                 # the beam's depth decides how far the retracts go (the
+                 # part clear of the press), as in the full export
+                 "press": {"ladder": c["press"]["ladder"], "beam": c["press"]["beam"]},
                  "part": c["part"],
                  "pallet": {"cols": 2, "pitch": [0, 400, 0]},
                  "process": {"job": "SEEDJOB"}}}
@@ -37,13 +39,13 @@ mkdir -p "$T/seed"
 t_check "seed: cadolp exits 0, nothing on stdout" "$([ $? -eq 0 ] && [ ! -s "$T/o" ]; echo $?)"
 pos() { sed -n '/^\/\/POS/,/^\/\/INST/p' "$1"; }
 t_check "seed: the poses of the full export" "$(pos "$T/seed/SEEDJOB.JBI" > "$T/p1"; pos tests/expected/paper.jbi > "$T/p2"; [ -s "$T/p1" ] && cmp -s "$T/p1" "$T/p2"; echo $?)"
-t_check "seed: the same P count" "$([ "$(grep -c '^P[0-9]*=' "$T/p1")" -eq 44 ]; echo $?)"
+t_check "seed: the same P count" "$([ "$(grep -c '^P[0-9]*=' "$T/p1")" -eq 46 ]; echo $?)"
 for want in \
-    "$T/seed.json:48:3: note: stack.pose derived from step_1:1: 2 sheet(s) of 2 mm, gripped 640.0 mm from the blank's x = 0 edge (from the A poses) and centred across it; table top at z = 916.000" \
+    "$T/seed.json:48:3: note: stack.pose derived from step_1:1: 2 sheet(s) of 2 mm, gripped 590.0 mm from the blank's x = 0 edge (from the A poses) and centred across it; table top at z = 916.000" \
     "$T/seed.json:163:3: note: regrasp.pose derived from step_4R:1: the station top is where the part rests when it is released there" \
     "$T/seed.json:315:3: note: pallet.pose derived from step_8:1: the pallet top is where the first part rests when it is released there" \
     "$T/seed.json: note: press.stations not given: one station over the whole bending line" \
-    "cadolp: SEEDJOB: 8 steps (4 bends, 1 re-grasps, 1 free moves), P000..P043, batch 2; verified on the emulator: END after 177.160 s, 2 parts; cell $T/seed/SEEDJOB.cell.json"; do
+    "cadolp: SEEDJOB: 8 steps (4 bends, 1 re-grasps, 1 free moves), P000..P045, batch 2; verified on the emulator: END after 163.696 s, 2 parts; cell $T/seed/SEEDJOB.cell.json"; do
     ok "seed: says '$(printf '%.60s' "$want" | sed "s|$T/||")...'" grep -qxF "$want" "$T/seed.err"
 done
 t_check "seed: notes only" "$(! grep -q ': error: \|: warning: ' "$T/seed.err"; echo $?)"

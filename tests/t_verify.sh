@@ -118,7 +118,7 @@ t_check "three alarm kinds or more among them" "$([ "$(grep -o 'cadolp 2 A_[A-Z_
 "$GEN" --date "$DATE" "$D/good.json" > "$T/v.jbi" 2>/dev/null
 "$GEN" --date "$DATE" --no-verify -o "$T/nv.jbi" "$D/good.json" 2> "$T/e"
 ok "--no-verify -o writes the same job" cmp -s "$T/v.jbi" "$T/nv.jbi"
-ok "--no-verify -o: the summary says so, and names the cell beside the file" grep -qx "cadolp: VERIFY: 3 steps (1 bends, 0 re-grasps, 0 free moves), P000..P011, batch 1; not verified (--no-verify); cell $T/nv.cell.json" "$T/e"
+ok "--no-verify -o: the summary says so, and names the cell beside the file" grep -qx "cadolp: VERIFY: 3 steps (1 bends, 0 re-grasps, 0 free moves), P000..P012, batch 1; not verified (--no-verify); cell $T/nv.cell.json" "$T/e"
 "$GEN" --date "$DATE" -o "$T/v2.jbi" "$D/good.json" 2> "$T/e"
 ok "-o: the summary says verified, and names the cell beside the file" grep -q "^cadolp: VERIFY: .*; verified on the emulator: END after .*; cell $T/v2.cell.json$" "$T/e"
 ok "the verified job loads in nx100emu and runs to END" "$B/nx100emu" -q --cell "$D/good.json" "$T/v.jbi"

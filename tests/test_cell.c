@@ -357,8 +357,8 @@ static int t_canonical(void)
     /* in the ROBOT frame: the base is the identity, pbh moved with it */
     CHECK(back.base.v[0] == 0.0 && back.base.v[2] == 0.0 && back.base.v[5] == 0.0);
     CHECK_NEAR(back.pbh, cell.pbh - cell.base.v[2], 1e-9);
-    CHECK(back.nbends == 4 && back.bends[3].pos == 760.0 && back.nstations == 3);
-    CHECK(back.nobstacles == 5 && back.thickness == 2.0 && back.batch == 2);
+    CHECK(back.nbends == 4 && back.bends[3].pos == 810.0 && back.nstations == 3);
+    CHECK(back.nobstacles == 3 && back.thickness == 2.0 && back.batch == 2);
     CHECK(back.sig_gauge_ok.n == cell.sig_gauge_ok.n && back.pallet_cols == 2);
     /* a buffer without room for the NUL is refused, with the length */
     size_t need = 0;

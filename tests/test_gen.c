@@ -219,8 +219,9 @@ static int test_pose_lines(void)
     CHECK(strstr(job, "\r\nP0000=785.000,0.000,380.000,180.00,0.00,0.00\r\n") != NULL);
     /* poses in front, tool down, nearest to home: no-flip, upper arm, front */
     CHECK(strstr(job, "///RECTAN\r\n///RCONF 1,0,0,0,0,0,0,0\r\nP0000=") != NULL);
-    /* approach: 100 mm along press y (= -A y = -R x) */
-    CHECK(strstr(job, "=600.000,0.000,400.000,180.00,0.00,-90.00\r\n") != NULL);
+    /* approach: 100 mm along press y (= -A y = -R x) and 22 mm up (the
+     * padding 2 + 20 mm: nothing of the flat blank hangs below the sheet) */
+    CHECK(strstr(job, "=600.000,0.000,422.000,180.00,0.00,-90.00\r\n") != NULL);
     return 0;
 }
 
@@ -479,17 +480,17 @@ static int test_p_range(void)
     c.p_max = 12;
     CHECK(run(&c, &x.fr, &d, &len) == -1);
     CHECK(len == 0);
-    /* 0..11 steps, 12 B, 13 above pick, 14..17 bend (clear, B approach,
-     * lift out of the die, retract), 18 above place, 19..20 offsets, 21
-     * the copy of P0010 */
-    CHECK(has_msg(&d, "t.json: error: too many P variables: the job needs P0000..P0021 (22), "
+    /* 0..11 steps, 12 B, 13 above pick, 14..18 bend (clear, B approach,
+     * lift out of the die, retract, above the retract before the place),
+     * 19 above place, 20..21 offsets, 22 the copy of P0010 */
+    CHECK(has_msg(&d, "t.json: error: too many P variables: the job needs P0000..P0022 (23), "
                       "process.p_max is 12"));
-    c.p_max = 21;
+    c.p_max = 22;
     CHECK(run(&c, &x.fr, &d, &len) == 0);
     paper_cell(&c);
     c.p_offsets = 5;                               /* inside the pose block */
     CHECK(run(&c, &x.fr, &d, &len) == -1);
-    CHECK(has_msg(&d, "t.json: error: process.p_offsets P0005 overlaps the pose variables P0000..P0018"));
+    CHECK(has_msg(&d, "t.json: error: process.p_offsets P0005 overlaps the pose variables P0000..P0019"));
     return 0;
 }
 
