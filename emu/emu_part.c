@@ -874,6 +874,8 @@ int emu_part_boxes(const emu_part_t *pt, emu_box_t *out, int max)
 {
     const cell_t *c = pt->cell;
     int n = 0;
+    if (!c)
+        return 0;                  /* a robot-only cell: no part, stack or pallet */
     if (pt->state != EMU_PART_NONE) {
         for (int i = 0; i < pt->nseg; i++, n++) {
             if (n >= max)

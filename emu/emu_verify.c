@@ -3,12 +3,12 @@
  * messages are listed in doc/generator.md "Verification"). */
 #include "emu_verify.h"
 
-#include "emu_coll.h"   /* emu_coll_create, emu_coll_install, emu_coll_finish */
+#include "emu_coll.h"   /* emu_coll_create, emu_coll_install, emu_coll_finish, emu_coll_contact */
 
-#include <math.h>     /* fabs, hypot, atan2 */
+#include <math.h>     /* fabs, hypot, atan2, sqrt */
 #include <stdio.h>    /* snprintf */
 #include <stdlib.h>   /* malloc, free, strtod */
-#include <string.h>   /* memset, strcmp */
+#include <string.h>   /* memset, strcmp, strncmp, strchr, strlen */
 
 #include "emu_report.h"   /* emu_report_src_line */
 #include "vmath.h"        /* vec3_t, xform_t */
@@ -403,6 +403,82 @@ static void hint_wait(const emu_cell_t *c, const emu_alarm_t *a, char *out, size
     }
 }
 
+/* What kind of body a collision body is (its name, doc/emulator-models.md
+ * "Collisions"). */
+enum { B_OTHER = 0, B_GRIPPER, B_LINK, B_UPPER, B_LOWER, B_PART, B_SUPPORT };
+static int body_kind(const char *n)
+{
+    static const char *const links[] = { "base", "S column", "lower arm", "U housing",
+                                         "forearm", "wrist", "flange" };
+    if (!strcmp(n, "gripper"))
+        return B_GRIPPER;
+    for (size_t i = 0; i < sizeof links / sizeof links[0]; i++)
+        if (!strcmp(n, links[i]))
+            return B_LINK;
+    if (!strncmp(n, "punch ", 6) || !strncmp(n, "holder ", 7) || !strcmp(n, "upper beam"))
+        return B_UPPER;
+    if (!strncmp(n, "die ", 4) || !strncmp(n, "lower tool ", 11) || !strcmp(n, "lower beam"))
+        return B_LOWER;
+    if (!strncmp(n, "part ", 5))
+        return B_PART;
+    if (!strcmp(n, "stack") || !strncmp(n, "pallet part ", 12))
+        return B_SUPPORT;
+    return B_OTHER;
+}
+
+/* The hint of A_COLLISION from its first contact k: what to change for
+ * the two bodies met. */
+static void hint_collision(const cell_t *c, const emu_coll_contact_t *k, const char *frame,
+                           char *out, size_t cap)
+{
+    const char *a = k->a, *b = k->b;
+    int ka = body_kind(a), kb = body_kind(b);
+    if (kb == B_GRIPPER || (kb == B_LINK && ka != B_GRIPPER)) {   /* the robot's body first */
+        const char *t = a; a = b; b = t;
+        int u = ka; ka = kb; kb = u;
+    }
+    double glen = c->grip_cyl[1] > 0.0 ? c->grip_cyl[1] : c->grip_box[2] > 0.0 ? c->grip_box[2]
+                : sqrt(c->tool[0] * c->tool[0] + c->tool[1] * c->tool[1] + c->tool[2] * c->tool[2]);
+    /* the TCP's distance from the bending line, across it (die frame y) */
+    xform_t die;
+    cell_die_frame(c, &die);
+    xform_t dinv = vm_xf_inv(&die);
+    vec3_t tcp = vm_xf_apply(&dinv, vm_v3(k->tcp[0], k->tcp[1], k->tcp[2]));
+    double u = fabs(tcp.y);
+    const char *colon = frame ? strchr(frame, ':') : NULL;
+    size_t fl = frame ? (colon ? (size_t)(colon - frame) : strlen(frame)) : 0;
+    const char *when = fl > 0 && (frame[fl - 1] == 'B' || frame[fl - 1] == 'b') ? " at the re-grip" : "";
+    if (ka == B_GRIPPER && kb == B_UPPER)
+        snprintf(out, cap, "the gripper (%.0f mm) passes through %s%s: grip at least "
+                 "%.0f mm from the bend line, or use a shorter gripper", glen, b, when, glen);
+    else if (ka == B_LINK && kb == B_UPPER && u < glen)
+        snprintf(out, cap, "the %s passes through %s%s: the gripper (%.0f mm) holds the part "
+                 "%.0f mm from the bend line; grip at least %.0f mm from it, or use a shorter "
+                 "gripper", a, b, when, glen, u, glen);
+    else if (ka == B_LINK && kb == B_UPPER)
+        snprintf(out, cap, "the %s reaches over the press into %s: grip farther from the "
+                 "bend line (the wrist in front of the press at B), or size press.beam, "
+                 "press.holder, press.punch as your press", a, b);
+    else if (ka == B_GRIPPER && kb == B_PART)
+        snprintf(out, cap, "the gripper passes through the part's own %s: grip farther from "
+                 "the formed flanges, or re-grasp before this bend", b + 5);
+    else if (ka == B_LINK && kb == B_PART)
+        snprintf(out, cap, "the part swings through the robot's %s: move %s (or the via "
+                 "point before it) farther from the robot, or turn the part so that its long "
+                 "side points away from the robot", a, frame);
+    else if ((ka == B_PART && (kb == B_LOWER || kb == B_UPPER)) ||
+             (kb == B_PART && (ka == B_LOWER || ka == B_UPPER)))
+        snprintf(out, cap, "the part meets %s on the move at %s: raise process.approach_z or "
+                 "process.lift, or move %s farther from the press",
+                 ka == B_PART ? b : a, frame, frame);
+    else if (ka == B_PART || kb == B_PART)
+        snprintf(out, cap, "the part meets %s: move %s, or the %s", ka == B_PART ? b : a,
+                 frame, ka == B_PART ? b : a);
+    else
+        snprintf(out, cap, "the robot's %s meets %s: move %s, or the %s in the cell",
+                 a, b, frame, b);
+}
+
 /* The fixed hints of the other alarms. */
 static const struct { char code[24]; char text[160]; } fixed[] = {
     { "A_FORM_HELD", "release the gripper before the press forms, or mark the bend "
@@ -473,7 +549,11 @@ int emu_verify_explain(const emu_verify_t *v, const emu_verify_src_t *src, diag_
     else
         snprintf(where, sizeof where, "the start of the job");
     char hint[DIAG_MSG_LEN];
-    emu_verify_hint(v->cell, v->vm, a, f ? f->raw : NULL, pnum, hint, sizeof hint);
+    const emu_coll_contact_t *k = v->coll ? emu_coll_contact(v->coll, 0) : NULL;
+    if (!strcmp(a->code, "A_COLLISION") && k)
+        hint_collision(v->cell->cell, k, f ? f->raw : "the pose", hint, sizeof hint);
+    else
+        emu_verify_hint(v->cell, v->vm, a, f ? f->raw : NULL, pnum, hint, sizeof hint);
     char ins[JBI_LINE_MAX + 1] = "";
     if (!a->file)
         emu_report_src_line(v->text, v->len, a->line, ins, sizeof ins);

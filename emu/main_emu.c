@@ -39,7 +39,8 @@ static const char usage[] =
     "                      (controller behaviour) instead of alarm A_WAIT_TIMEOUT\n"
     "  --no-skip           tick every period even while only waiting\n"
     "  --collisions        check gross-motion collisions (ODE): the first is the alarm\n"
-    "  --no-collisions     do not (the default)\n"
+    "                      (the default)\n"
+    "  --no-collisions     do not\n"
     "  --all-collisions    record every contact and run on (--json lists them);\n"
     "                      the first is the alarm\n"
     "  --json              print one JSON object instead of the report\n"
@@ -381,8 +382,9 @@ int main(int argc, char **argv)
         vo.vm.wait_mode = EMU_WAIT_TIMEOUT_CONTINUE;
     vo.install = install_trace;
     vo.install_ctx = &tr;
-    vo.collisions = coll_on <= 0 ? EMU_VERIFY_COLL_OFF : coll_all ? EMU_VERIFY_COLL_ALL
-                                                              : EMU_VERIFY_COLL_FIRST;
+    /* on unless --no-collisions (doc/emulator.md) */
+    vo.collisions = coll_on == 0 ? EMU_VERIFY_COLL_OFF : coll_all ? EMU_VERIFY_COLL_ALL
+                                                               : EMU_VERIFY_COLL_FIRST;
     int r = emu_verify_run(&v, cell, job_path, src, len, &vo, d);
     if (r == EMU_VERIFY_NOMEM || tr.failed) {
         diag_print(d, stderr);

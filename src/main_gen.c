@@ -36,8 +36,8 @@ static const char usage[] =
     "  -o FILE                write the job to FILE (only on success)\n"
     "  -v                     list ignored frames on stderr\n"
     "  --no-verify            write the job without running it on the emulator first\n"
-    "  --collisions           the verification checks collisions too (ODE)\n"
-    "  --no-collisions        ... or not (the default)\n"
+    "  --collisions           the verification checks collisions too (ODE; the default)\n"
+    "  --no-collisions        ... or not\n"
     "  --fk S,L,U,R,B,T       print the pose for joints\n"
     "  --ik x,y,z,rx,ry,rz    print the joint solutions for a pose\n"
     "  --tool x,y,z,rx,ry,rz  TCP for --fk/--ik (default: the flange, or robot.tool)\n"
@@ -50,7 +50,7 @@ typedef struct {
     const char *cell, *format, *units, *handshake, *date, *profile, *out;
     const char *fk, *ik, *tool, *input;
     int verbose, no_verify;
-    int coll;                  /* --collisions 1, --no-collisions 0, -1: the default */
+    int coll;                  /* --collisions 1, --no-collisions 0, -1: the default (on) */
 } opts_t;
 
 /* Command-line error in diag format; returns the exit code 2. */
@@ -293,7 +293,7 @@ static int verify_job(const cell_t *c, const gen_map_t *map, const char *file, c
             if (v.cell->steps[i].part > np)
                 np = v.cell->steps[i].part;
         snprintf(summary, cap, "verified on the emulator%s: END after %.3f s, %d part%s",
-                 coll ? " with collisions" : "", v.cell->t_end, np, np == 1 ? "" : "s");
+                 coll ? "" : " (no collision check)", v.cell->t_end, np, np == 1 ? "" : "s");
     }
     emu_verify_free(&v);
     return rc;
@@ -525,7 +525,7 @@ int main(int argc, char **argv)
     snprintf(job, sizeof job, "%s.JBI", c->job);
     if (!o.no_verify) {
         rc = verify_job(c, &map, file, o.out && strcmp(o.out, "-") ? o.out : job, out, olen,
-                        go.prof, o.coll > 0, d, vsum, sizeof vsum);
+                        go.prof, o.coll != 0, d, vsum, sizeof vsum);
         if (rc != 0) {
             rc = finish(d, rc);
             goto out;

@@ -200,7 +200,9 @@ d["cell"]["part"]["batch"] = 2
 d["cell"]["pallet"].update(rows=1, cols=2, layers=1, pitch=[0.0, 400.0, 0.0])
 json.dump(d, open(sys.argv[2], "w"))
 PY
-"$B/cadolp" -o "$T/pitch400.jbi" "$T/pitch0_x.json" 2> /dev/null
+# (--no-collisions: the second part's joint move to the pallet swings its
+# flange under the punch in this batch-2 variant; the test is the overlap)
+"$B/cadolp" --no-collisions -o "$T/pitch400.jbi" "$T/pitch0_x.json" 2> /dev/null
 python3 - "$T/pitch400.jbi" "$T/pitch0.jbi" <<'PY'
 import sys
 lines = open(sys.argv[1], newline="").read().split("\r\n")

@@ -16,8 +16,16 @@
 # 4. A bad part.bends[k].dir is an error at its location.
 . "$(dirname "$0")/lib.sh"
 
-GEN=$B/cadolp
-EMU=$B/nx100emu
+# The Z and U cells run without the collision checks: their grips lie
+# 150 mm from the bend lines, nearer than the 200 mm gripper is long, so
+# at every B the gripper is under the punch holder (a collision, as it
+# should be); these tests are about the part's faces and the die height.
+# The minimal sample with its press moved (2.) runs with them.
+printf '#!/bin/sh\nexec "%s" --no-collisions "$@"\n' "$B/cadolp" > "$T/cadolp"
+printf '#!/bin/sh\nexec "%s" --no-collisions "$@"\n' "$B/nx100emu" > "$T/nx100emu"
+chmod +x "$T/cadolp" "$T/nx100emu"
+GEN=$T/cadolp
+EMU=$T/nx100emu
 D=$T/faces
 
 ok "mkfaces.py writes the cells" python3 tests/mkfaces.py "$D"
@@ -93,10 +101,12 @@ assert n == 1, n
 json.dump(d, open(sys.argv[2], "w"), indent=1)
 ' samples/minimal/frames.json "$T/min_up.json"
 t_check "press +500: export written" "$?"
-"$GEN" "$T/min_up.json" > "$T/min_up.jbi" 2> "$T/err"; rc=$?
+"$B/cadolp" "$T/min_up.json" > "$T/min_up.jbi" 2> "$T/err"; rc=$?
 t_check "press +500: cadolp accepts (pbh is an assembly z)" "$([ $rc -eq 0 ]; echo $?)"
 if [ $rc -eq 0 ]; then
+    EMU=$B/nx100emu
     runs "press +500" "$T/min_up.jbi" "$T/min_up.json"
+    EMU=$T/nx100emu
 fi
 
 # ---------------------------------------------------------------- 3. the hint

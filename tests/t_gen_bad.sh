@@ -6,6 +6,8 @@
 # NAME.args (optional) extra arguments, one per line. For each case cadolp
 # must exit 2, write nothing to stdout, print that line first on stderr,
 # and with -o FILE leave no file (nor a temporary one) behind.
+# movl_singularity.args gives --no-collisions: the case is the singular
+# MOVL path, which also runs the gripper down through the stack table.
 . "$(dirname "$0")/lib.sh"
 
 GEN=$B/cadolp

@@ -8,8 +8,15 @@
 # the margin, and agree with what nx100emu measures; the pallet pitch and
 # wait_timeout errors, exactly.
 . "$(dirname "$0")/lib.sh"
-C="$B/cadolp"
-E="$B/nx100emu"
+# Without the collision checks: the joint move from the press to the
+# turned pallet swings the formed flange under the punch (the verification
+# refuses the job, as it should); these tests are about the frames, the
+# pallet pattern and the WAIT timeouts.
+printf '#!/bin/sh\nexec "%s" --no-collisions "$@"\n' "$B/cadolp" > "$T/cadolp"
+printf '#!/bin/sh\nexec "%s" --no-collisions "$@"\n' "$B/nx100emu" > "$T/nx100emu"
+chmod +x "$T/cadolp" "$T/nx100emu"
+C="$T/cadolp"
+E="$T/nx100emu"
 DATE="2026/12/12 10:30"
 unset SOURCE_DATE_EPOCH
 

@@ -2,7 +2,13 @@
 # t_gen_cli.sh - the cadolp command line: exit codes, nothing on stdout on
 # error, -o atomicity, --date and SOURCE_DATE_EPOCH, determinism, -v.
 . "$(dirname "$0")/lib.sh"
-C="$B/cadolp"
+# Without the collision checks: the small cell below has its press 800 mm
+# in front of the robot, where the home pose reaches into the upper beam;
+# these tests are about the command line (t_verify.sh and t_coll.sh check
+# the collisions of the verification).
+printf '#!/bin/sh\nexec "%s" --no-collisions "$@"\n' "$B/cadolp" > "$T/cadolp"
+chmod +x "$T/cadolp"
+C="$T/cadolp"
 unset SOURCE_DATE_EPOCH
 
 # A small export with its own cell: robot at the origin, press in front
