@@ -1133,6 +1133,23 @@ static void record(emu_coll_t *w, const emu_cell_t *c, int ia, int ib, double u,
     k->tcp[2] = tw.p.z;
 }
 
+/* Contacts from..ncon in time order, the deeper first at the same time
+ * (stable: one call of the check may record a later pair before an
+ * earlier one). */
+static void sort_contacts(emu_coll_t *w, int from)
+{
+    for (int i = from + 1; i < w->ncon; i++) {
+        emu_coll_contact_t k = w->con[i];
+        int j = i;
+        while (j > from && (w->con[j - 1].t > k.t ||
+                            (w->con[j - 1].t == k.t && w->con[j - 1].depth < k.depth))) {
+            w->con[j] = w->con[j - 1];
+            j--;
+        }
+        w->con[j] = k;
+    }
+}
+
 /* Raise A_COLLISION for contact k (its own line, time and TCP); extra:
  * appended to the message. */
 static void raise_contact(emu_coll_t *w, emu_cell_t *c, const emu_coll_contact_t *k,
@@ -1385,13 +1402,10 @@ static int check(void *ctx, emu_cell_t *c, const double q0[ROBOT_NJ], const doub
         w->hot[i].tr += w->b[i].move;
     if (hits == 0 || w->opt.all || w->ncon == first)
         return 0;
-    /* the first colliding tick: the deepest contact is the alarm */
-    int best = first;
-    for (int i = first + 1; i < w->ncon; i++)
-        if (w->con[i].t < w->con[best].t ||
-            (w->con[i].t == w->con[best].t && w->con[i].depth > w->con[best].depth))
-            best = i;
-    raise_contact(w, c, &w->con[best], "");
+    /* the first colliding tick: its earliest (then deepest) contact is the
+     * alarm, and the first listed */
+    sort_contacts(w, first);
+    raise_contact(w, c, &w->con[first], "");
     return -1;
 }
 
@@ -1411,6 +1425,8 @@ void emu_coll_install(emu_coll_t *w, emu_cell_t *c)
 /* After the run: "all" mode raises the first contact. */
 int emu_coll_finish(emu_coll_t *w, emu_cell_t *c)
 {
+    if (w->opt.all)
+        sort_contacts(w, 0);
     if (w->opt.all && w->ncon > 0 && !w->raised && !c->alarmed) {
         char extra[48];
         snprintf(extra, sizeof extra, " (%d contacts in all)", w->ncon + w->dropped);

@@ -320,12 +320,13 @@ ok "SOURCE_DATE_EPOCH gives the golden ///DATE" cmp "$T/epoch.jbi" tests/expecte
 
 # The samples are consistent with the cell model: the golden jobs run to
 # the end on the emulator without an alarm (pick within reach, bend lines
-# on the die line, grips on the formed flanges, parts on the supports).
+# on the die line, grips on the formed flanges, parts on the supports, no
+# collision: the checks are on by default).
 EMU=$B/nx100emu
 if [ -x "$EMU" ]; then
     for g in paper minimal paper_handshake; do
         s=${g%_handshake}
-        "$EMU" -q --no-collisions --cell samples/$s/frames.json tests/expected/$g.jbi > "$T/emu.out" 2>&1; rc=$?
+        "$EMU" -q --cell samples/$s/frames.json tests/expected/$g.jbi > "$T/emu.out" 2>&1; rc=$?
         t_check "$g runs on nx100emu without an alarm (exit $rc)" "$rc"
         [ "$rc" -ne 0 ] && head -3 "$T/emu.out" >&2
     done
