@@ -282,15 +282,24 @@ static int aabb_hit(const double a[6], const double b[6])
 }
 
 /* Create the ODE geom of a body, inflated by half the padding. */
+/* ODE aborts on a size that is not positive: a body whose size is not
+ * (a gripper with no length, a link of radius 0) gets a token size here and
+ * stays inactive (emu_coll_create). */
+static double geom_len(double v)
+{
+    return v > 0.0 && isfinite(v) ? v : 1e-3;
+}
+
 static dGeomID make_geom(emu_coll_shape_t s, const double h[3], double e)
 {
     switch (s) {
     case EMU_COLL_BOX:
-        return dCreateBox(0, 2 * h[0] + 2 * e, 2 * h[1] + 2 * e, 2 * h[2] + 2 * e);
+        return dCreateBox(0, geom_len(2 * h[0] + 2 * e), geom_len(2 * h[1] + 2 * e),
+                          geom_len(2 * h[2] + 2 * e));
     case EMU_COLL_CAPSULE:
-        return dCreateCapsule(0, h[0] + e, 2 * h[1]);
+        return dCreateCapsule(0, geom_len(h[0] + e), h[1] > 0.0 ? 2 * h[1] : 0.0);
     default:
-        return dCreateCylinder(0, h[0] + e, 2 * h[1] + 2 * e);
+        return dCreateCylinder(0, geom_len(h[0] + e), geom_len(2 * h[1] + 2 * e));
     }
 }
 
@@ -695,7 +704,7 @@ emu_coll_t *emu_coll_create(const cell_t *k, const emu_coll_opts_t *o, diag_t *d
     for (int l = 0; l < L_GRIPPER; l++) {       /* rigid links: their lengths */
         body_t *b = &w->b[l];
         b->h[1] = vm_norm(vm_sub(ch.end[l][1], ch.end[l][0])) / 2;
-        dGeomCapsuleSetParams(b->g, b->h[0] + w->pad / 2, 2 * b->h[1]);
+        dGeomCapsuleSetParams(b->g, geom_len(b->h[0] + w->pad / 2), 2 * b->h[1]);
     }
     place_robot(w, q0);
     for (int j = 0; j + 1 < ROBOT_NJ; j++)
@@ -752,7 +761,8 @@ static void update_part_bodies(emu_coll_t *w, const emu_part_t *pt)
         double h[3] = { bx[i].size[0] / 2, bx[i].size[1] / 2, bx[i].size[2] / 2 };
         if (memcmp(h, b->h, sizeof h) != 0) {
             memcpy(b->h, h, sizeof h);
-            dGeomBoxSetLengths(b->g, 2 * h[0] + w->pad, 2 * h[1] + w->pad, 2 * h[2] + w->pad);
+            dGeomBoxSetLengths(b->g, geom_len(2 * h[0] + w->pad), geom_len(2 * h[1] + w->pad),
+                               geom_len(2 * h[2] + w->pad));
             b->gen++;
         }
         if (!was[j] || (b->kind == K_FIXED && memcmp(&b->rel, &bx[i].pose, sizeof b->rel) != 0))

@@ -92,7 +92,8 @@ ok "the macro writes cell.frames.json beside the document, the export of the com
 # moving and turning the whole assembly in FreeCAD about z: every pose is
 # relative to robot_base, so the job is the golden one but for the 'CELL
 # fingerprint (a move in z would need the cell's pbh, the assembly z of the
-# die top, moved with it)
+# die top, moved with it; and the cell's obstacles, numbers in the
+# assembly frame, stay where they were: so without the collision check)
 mkdir -p "$T/moved"
 cp samples/paper/cell.FCStd "$T/moved/"
 cat > "$T/move.py" <<EOF
@@ -107,7 +108,7 @@ EOF
 "$X" "$T/moved/cell.FCStd" > "$T/moved.json" 2>/dev/null
 t_check "moved assembly: robot_base moved with it" \
     "$(! grep -q '"name": "robot_base:1", "matrix": \[0, 1, 0, 0, -1, 0, 0, 1150,' "$T/moved.json"; echo $?)"
-"$GEN" --date "$DATE" "$T/moved.json" 2>/dev/null | grep -v "^'CELL " > "$T/moved.jbi"
+"$GEN" --date "$DATE" --no-collisions "$T/moved.json" 2>/dev/null | grep -v "^'CELL " > "$T/moved.jbi"
 grep -v "^'CELL " tests/expected/paper.jbi > "$T/golden.jbi"
 ok "moved assembly: the golden job but for 'CELL" cmp "$T/moved.jbi" "$T/golden.jbi"
 ok "moved assembly: a job was written" grep -q '^//NAME PAPERJOB' "$T/moved.jbi"

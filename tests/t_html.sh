@@ -173,7 +173,7 @@ EOF
 }
 "$E" -q --svg "$T/paper.svg" "$T/PAPERJOB.JBI" 2> /dev/null; t_check "svg: paper written" $?
 svg_check "$T/paper.svg" 8; t_check "svg: paper labels apart, scale bars, arm at 8 key poses" $?
-for n in "STEP 1" "STEP 4" "STEP 8" "upper_beam" "lower_beam" "T1" "pick" "re-grasp"; do
+for n in "STEP 1" "STEP 4" "STEP 8" "stack_table" "regrasp_table" "T1" "pick" "re-grasp"; do
     grep -q ">$n[<;]\|>$n \|; $n \| $n;" "$T/paper.svg"; t_check "svg: paper shows '$n'" $?
 done
 rsvg-convert -f png -w 900 -o "$T/paper.png" "$T/paper.svg"; t_check "svg: paper renders" $?
