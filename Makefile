@@ -2,6 +2,8 @@
 #   make            build cadolp, nx100emu and the tests (build/)
 #   make test       run every test, plain and under ASan+UBSan (build/san/)
 #   make bench      print benchmark figures ("bench: NAME VALUE UNIT")
+#   make mutate     the mutation score of the plain suite (tests/mutants.txt;
+#                   slow, not part of make test; QUICK=1 runs each aimed test first)
 #   make fuzz       build libFuzzer targets (clang) into build/fuzz/
 #   make clean
 -include config.mk
@@ -112,6 +114,12 @@ fuzz:
 	$(Q)for f in $(filter-out tests/fuzz_replay.c,$(FUZZ_SRC)); do n=$$(basename $$f .c); \
 	  clang -std=c11 -g -O1 -fsanitize=fuzzer,address,undefined -D_POSIX_C_SOURCE=200809L -Iinclude -Iemu \
 	    $$f $(LIB_SRC) $(EMU_SRC) -lm -o $(BUILD)/fuzz/$$n || exit 1; done
+
+# Each mutant of tests/mutants.txt on a scratch copy of the tree, against
+# the plain suite: "bench: mutation_score N %" and the survivors.
+mutate:
+	$(Q)python3 tests/mutate.py $(if $(QUICK),--quick) $(foreach m,$(ONLY),--only $(m))
+.PHONY: mutate
 
 clean:
 	rm -rf build

@@ -306,6 +306,58 @@ static int test_profiles(void)
     return 0;
 }
 
+/* Load job (NUL-terminated) under NX100: 0 when it loads (want NULL) or
+ * is refused with want as its first diagnostic. */
+static int load_one(const char *job, const char *want)
+{
+    diag_t d;
+    diag_init(&d);
+    emu_prog_t *p = NULL;
+    int r = emu_job_load_buf(&p, "b.jbi", job, strlen(job), NULL, jbi_profile("NX100"), &d);
+    emu_job_free(p);
+    if (!want)
+        return r == 0 && d.n == 0 ? 0 : (fprintf(stderr, "  refused: %s\n", d.n ? d.msg[0] : "?"), -1);
+    if (r != -1 || d.n < 1 || strcmp(d.msg[0], want) != 0) {
+        fprintf(stderr, "  want: %s\n  got:  %s (%d)\n", want, d.n ? d.msg[0] : "(none)", d.n);
+        return -1;
+    }
+    return 0;
+}
+
+/* The NX100's name and label lengths bracketed: 8 characters load, 9 are
+ * refused with the exact message (doc/jbi-format.md). */
+#define NL_JOB(name, label) "/JOB\r\n//NAME " name "\r\n//POS\r\n///NPOS 0,0,0,0,0,0\r\n//INST\r\n" \
+    "///DATE 2026/12/12 10:30\r\n///ATTR SC,RW\r\nNOP\r\n*" label "\r\n" \
+    "JUMP *" label " IF IN#(1)=ON\r\nEND\r\n"
+static int test_name_label_bracket(void)
+{
+    CHECK(load_one(NL_JOB("ABCDEFGH", "L2345678"), NULL) == 0);
+    CHECK(load_one(NL_JOB("ABCDEFGHI", "L2345678"),
+                   "b.jbi:2:8: error: job name 'ABCDEFGHI' has 9 characters (NX100 allows 8)") == 0);
+    CHECK(load_one(NL_JOB("ABCDEFGH", "L23456789"),
+                   "b.jbi:9:2: error: label '*L23456789' has 9 characters (NX100 allows 8)") == 0);
+    return 0;
+}
+
+/* P variables and IO numbers bracketed at the NX100's ends: P0127 and
+ * IN#(1024) load, P0128 and IN#(1025) are refused with the exact message. */
+#define PR_JOB(p, in, ot) "/JOB\r\n//NAME RANGE\r\n//POS\r\n///NPOS 0,0,0,1,0,0\r\n///TOOL 1\r\n" \
+    "///POSTYPE ROBOT\r\n///RECTAN\r\n///RCONF 1,0,0,0,0,0,0,0\r\n" \
+    "P" p "=785.000,0.000,430.000,180.00,0.00,0.00\r\n//INST\r\n" \
+    "///DATE 2026/12/12 10:30\r\n///ATTR SC,RW\r\n///GROUP1 RB1\r\nNOP\r\n" \
+    "MOVJ P" p " VJ=25.00\r\nWAIT IN#(" in ")=ON T=1.00\r\nDOUT OT#(" ot ") ON\r\nEND\r\n"
+static int test_range_bracket(void)
+{
+    CHECK(load_one(PR_JOB("0127", "1024", "1024"), NULL) == 0);
+    CHECK(load_one(PR_JOB("0128", "1024", "1024"),
+                   "b.jbi:9:1: error: P0128 is outside P000..P127 (NX100)") == 0);
+    CHECK(load_one(PR_JOB("0127", "1025", "1024"),
+                   "b.jbi:16:10: error: IN#(1025) is outside 1..1024 (NX100)") == 0);
+    CHECK(load_one(PR_JOB("0127", "1024", "1025"),
+                   "b.jbi:17:10: error: OT#(1025) is outside 1..1024 (NX100)") == 0);
+    return 0;
+}
+
 /* Capacities: too many lines and the error cap. */
 static int test_limits(void)
 {
@@ -581,6 +633,8 @@ int main(void)
     RUN(test_good_call);
     RUN(test_call_errors);
     RUN(test_profiles);
+    RUN(test_name_label_bracket);
+    RUN(test_range_bracket);
     RUN(test_limits);
     RUN(test_corpus_table);
     RUN(test_corpus_lf);

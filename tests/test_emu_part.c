@@ -746,6 +746,89 @@ static int test_bend_line(void)
     return 0;
 }
 
+/* The bend-line tolerance bracketed (EMU_PART_LINE_TOL 0.5 mm,
+ * doc/emulator-models.md): 0.49 mm off the die line forms, 0.51 mm is
+ * A_BEND_LINE with the distance and the tolerance in the message. */
+static int line_off(double off, int *alarm, char *msg, size_t cap)
+{
+    world_t *w = mkworld(NULL);
+    if (!w)
+        return -1;
+    w->tcp = tcp_on(w, 1, 0, 0);
+    xform_t dp = die_pose(w, 0);
+    int r = grip(w);
+    dp.p.y += off;
+    w->tcp = tcp_for(w, 1, &dp);
+    if (!r)
+        r = run(w, 0.004);
+    if (!r && emu_part_on_die(&w->pt))
+        r = release(w);
+    else
+        r = -1;
+    if (!r) {
+        w->o = (emu_press_cmd_t){ .beam_down = 1, .reset_cp = 1 };
+        *alarm = run(w, 3.0) != 0;
+        snprintf(msg, cap, "%s: %s", *alarm ? w->f.code : "-", *alarm ? w->f.msg : "");
+    }
+    free(w);
+    return r;
+}
+
+static int test_bend_line_bracket(void)
+{
+    int alarm = -1;
+    char msg[256];
+    CHECK(line_off(0.49, &alarm, msg, sizeof msg) == 0);
+    CHECK(alarm == 0);
+    CHECK(line_off(-0.49, &alarm, msg, sizeof msg) == 0);
+    CHECK(alarm == 0);
+    CHECK(line_off(0.51, &alarm, msg, sizeof msg) == 0);
+    CHECK(alarm == 1);
+    CHECK(strcmp(msg, "A_BEND_LINE: bend 1 line is 0.51 mm and 0.00 deg off the die line at "
+                      "forming start (tolerance 0.50 mm, 0.50 deg)") == 0);
+    CHECK(line_off(-0.51, &alarm, msg, sizeof msg) == 0);
+    CHECK(alarm == 1);
+    CHECK(strstr(msg, "A_BEND_LINE: bend 1 line is 0.51 mm") == msg);
+    return 0;
+}
+
+/* The rest tolerance bracketed (EMU_PART_REST_TOL 1.0 mm): released 0.99 mm
+ * above the re-grasp station the part drops onto it; 1.01 mm above it is
+ * A_RELEASE_MIDAIR with the exact message. */
+static int rest_above(double dz, char *code, char *msg, size_t cap)
+{
+    world_t *w = mkworld(NULL);
+    if (!w)
+        return -1;
+    w->tcp = tcp_on(w, 1, 0, 0);
+    int r = grip(w);
+    xform_t rg = xf(-800, 500, 800 + dz, 30);   /* the re-grasp station, dz above */
+    w->tcp = tcp_for(w, 1, &rg);
+    if (!r)
+        r = run(w, 0.004);
+    if (!r) {
+        w->grip = 0;
+        int a = run(w, 0.3);
+        snprintf(code, 32, "%s", a ? w->f.code : (w->pt.state == EMU_PART_REGRASP ? "REGRASP" : "?"));
+        snprintf(msg, cap, "%s", a ? w->f.msg : "");
+    }
+    free(w);
+    return r;
+}
+
+static int test_rest_bracket(void)
+{
+    char code[32], msg[256];
+    CHECK(rest_above(0.99, code, msg, sizeof msg) == 0);
+    CHECK(strcmp(code, "REGRASP") == 0);
+    CHECK(rest_above(1.01, code, msg, sizeof msg) == 0);
+    CHECK(strcmp(code, "A_RELEASE_MIDAIR") == 0);
+    CHECK(strcmp(msg, "part 1 released in mid-air: lowest point (-923.2, 313.4, 801.0) "
+                      "rests on no support (nearest: re-grasp station, 1.0 mm away: "
+                      "0.0 mm beside it, 1.0 mm above it)") == 0);
+    return 0;
+}
+
 /* The die is at assembly z = pbh whatever the press frame's z (the press
  * frame gives the axes and the place along x and y only). */
 static int test_die_frame(void)
@@ -996,6 +1079,8 @@ int main(void)
     RUN(test_boxes);
     RUN(test_form_held);
     RUN(test_bend_line);
+    RUN(test_bend_line_bracket);
+    RUN(test_rest_bracket);
     RUN(test_die_frame);
     RUN(test_flipped);
     RUN(test_no_part_at_cp);
