@@ -1,0 +1,86 @@
+#!/bin/sh
+# t_oracle.sh BUILD - every sample and golden job against tests/oracle.py,
+# a check that links none of our C (its own HP6 model, ladder, frames and
+# handshake, from doc/), and the time breakdown of a run: per step and per
+# part the categories add up to the time, and a part's categories are the
+# sums of its steps'.
+. "$(dirname "$0")/lib.sh"
+GEN=$B/cadolp
+EMU=$B/nx100emu
+PY=
+for p in python3 /usr/bin/python3; do
+    if command -v "$p" >/dev/null 2>&1 && "$p" -c 'import numpy' 2>/dev/null; then PY=$p; break; fi
+done
+if [ -z "$PY" ]; then
+    echo "FAILED: no python3 with numpy (install python3-numpy: sh scripts/deps.sh)" >&2
+    t_check "python3 with numpy" 1
+    t_end; exit 1
+fi
+for p in "$GEN" "$EMU"; do
+    [ -x "$p" ] || { echo "FAILED: $p is missing (run make first)" >&2; t_check "$p exists" 1; t_end; exit 1; }
+done
+DATE="2026/12/12 10:30"
+n=0
+# oracle NAME EXPORT JOB [--paper]
+oracle() {
+    nm=$1; shift
+    "$PY" tests/oracle.py "$@" > "$T/oracle.out" 2>&1
+    rc=$?
+    for what in "P variables" RCONF handshake; do
+        if [ "$rc" -ne 0 ] && grep -q "^oracle: $what: [^0-9]" "$T/oracle.out"; then
+            t_check "$nm: oracle $what" 1
+        else
+            t_check "$nm: oracle $what" "$([ "$rc" -eq 0 ] || ! grep -q "^oracle: $what: [^0-9]" "$T/oracle.out"; echo $?)"
+        fi
+    done
+    [ "$rc" -ne 0 ] && { t_check "$nm: oracle agrees (exit $rc)" 1; head -8 "$T/oracle.out" >&2; }
+    n=$((n + 1))
+}
+for s in minimal paper; do
+    oracle "golden $s" samples/$s/frames.json tests/expected/$s.jbi
+    "$GEN" --date "$DATE" samples/$s/frames.json > "$T/$s.jbi" 2>/dev/null
+    t_check "$s: cadolp generates" "$?"
+    oracle "$s (generated)" samples/$s/frames.json "$T/$s.jbi"
+done
+oracle "golden paper_handshake" samples/paper/frames.json tests/expected/paper_handshake.jbi --paper
+"$GEN" --date "$DATE" --handshake paper samples/paper/frames.json > "$T/ph.jbi" 2>/dev/null
+oracle "paper handshake (generated)" samples/paper/frames.json "$T/ph.jbi" --paper
+t_check "the oracle ran on 6 jobs (ran $n)" "$([ "$n" -eq 6 ]; echo $?)"
+
+# the time breakdown of the generated minimal job with a batch of 3
+python3 - samples/minimal/frames.json "$T/b3.json" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+d["cell"]["part"]["batch"] = 3
+d["cell"]["pallet"] = {"pose": "pallet", "rows": 1, "cols": 3, "layers": 1, "pitch": [0, 260, 0]}
+json.dump(d, open(sys.argv[2], "w"))
+PY
+"$GEN" --date "$DATE" -o "$T/b3.jbi" "$T/b3.json" 2>/dev/null
+t_check "batch of 3 generates" "$?"
+"$EMU" --json "$T/b3.jbi" > "$T/b3.out" 2>/dev/null
+t_check "batch of 3 runs" "$?"
+python3 - "$T/b3.out" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+cats = ["motion", "wait_press", "press", "gripper", "timer", "other"]
+bad = []
+if len(d["parts"]) != 3 or len(d["steps"]) != 9:
+    bad.append("%d parts, %d steps (want 3, 9)" % (len(d["parts"]), len(d["steps"])))
+for s in d["steps"]:
+    if abs(sum(s[c] for c in cats) - s["time_s"]) > 1e-3:
+        bad.append("step %s of part %d: categories %.4f, time %.4f" % (s["name"], s["part"], sum(s[c] for c in cats), s["time_s"]))
+for p in d["parts"]:
+    if abs(sum(p[c] for c in cats) - p["cycle_time_s"]) > 1e-3:
+        bad.append("per-part breakdown: part %d: categories %.4f, cycle %.4f" % (p["part"], sum(p[c] for c in cats), p["cycle_time_s"]))
+    for c in cats:
+        st = sum(s[c] for s in d["steps"] if s["part"] == p["part"])
+        if abs(st - p[c]) > 1e-3:
+            bad.append("per-part breakdown: part %d %s %.4f, its steps %.4f" % (p["part"], c, p[c], st))
+if abs(sum(d["breakdown"][c] for c in cats) - d["cycle_time_s"]) > 1e-3:
+    bad.append("breakdown: categories %.4f, cycle %.4f" % (sum(d["breakdown"][c] for c in cats), d["cycle_time_s"]))
+for b in bad:
+    print("FAILED: " + b, file=sys.stderr)
+sys.exit(1 if bad else 0)
+PY
+t_check "per-part breakdown: categories add up per step, per part and in total" "$?"
+t_end
