@@ -8,13 +8,26 @@ cd "$top" || exit 3
 [ $# -eq 0 ] && set -- build
 pass=0; fail=0
 for b in "$@"; do
+    ran=0; want=0
+    for c in tests/test_*.c tests/t_*.sh; do [ -f "$c" ] && want=$((want + 1)); done
+    # every tests/test_*.c has its program (a missing one fails, never skipped)
+    for c in tests/test_*.c; do
+        [ -f "$c" ] || continue
+        n=$(basename "$c" .c)
+        if [ ! -x "$b/tests/$n" ]; then
+            echo "FAILED: $b: $b/tests/$n is missing (build it: make -j2 all)"
+            fail=$((fail + 1))
+        fi
+    done
     for t in "$b"/tests/test_* tests/t_*.sh; do
         [ -f "$t" ] || continue
         case "$t" in *.d|*.o) continue ;; esac
         case "$t" in
             *.sh) out=$(sh "$t" "$b" 2>&1); rc=$? ;;
-            *) [ -x "$t" ] || continue; out=$("$t" 2>&1); rc=$? ;;
+            *) [ -f "tests/$(basename "$t").c" ] || continue
+               [ -x "$t" ] || continue; out=$("$t" 2>&1); rc=$? ;;
         esac
+        ran=$((ran + 1))
         line=$(printf '%s\n' "$out" | grep -E '^[0-9]+ passed, [0-9]+ failed$' | tail -n 1)
         if [ -z "$line" ]; then
             printf '%s\n' "$out"
@@ -27,6 +40,10 @@ for b in "$@"; do
         echo "$b: $t: $line"
         pass=$((pass + p)); fail=$((fail + f))
     done
+    if [ "$ran" -ne "$want" ]; then
+        echo "FAILED: $b: ran $ran test programs and scripts, expected $want"
+        fail=$((fail + 1))
+    fi
 done
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

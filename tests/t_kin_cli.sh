@@ -14,7 +14,12 @@ fi
 
 # --fk on every 10th row: position within 2e-6 mm (6 printed decimals),
 # angles equal modulo 360 within 2e-5 deg, flags equal.
+for f in "$FK" "$IK"; do
+    [ -f "$f" ] || echo "FAILED: $f is missing (the shared HP6 vectors: ../shared/kinematics)" >&2
+done
 grep -v '^#' "$FK" | sed 1d | awk -F, 'NR % 10 == 1' > "$T/fk_rows"
+nfk=$(wc -l < "$T/fk_rows")
+t_check "fk: 20 rows read from $FK (read $nfk)" "$([ "$nfk" -eq 20 ]; echo $?)"
 while IFS=, read -r id s l u r b t x y z r11 r12 r13 r21 r22 r23 r31 r32 r33 rx ry rz fl fm fn fo fp fq; do
     out=$("$B/cadolp" --fk "$s,$l,$u,$r,$b,$t"); rc=$?
     printf '%s\n' "$out" | awk -v want="$x $y $z $rx $ry $rz $fl,$fm,$fn,$fo,$fp,$fq" -v rc=$rc '
@@ -33,6 +38,8 @@ done < "$T/fk_rows"
 # the file's solutions printed within 1e-3 deg (the pose is given with 6
 # decimals) with its flags.
 grep -v '^#' "$IK" | sed 1d > "$T/ik_rows"
+nik=$(awk -F, '$18 == 0 && $1 % 9 == 0 { print $1 }' "$T/ik_rows" | wc -l)
+t_check "ik: 12 poses read from $IK (read $nik)" "$([ "$nik" -eq 12 ]; echo $?)"
 for p in $(awk -F, '$18 == 0 && $1 % 9 == 0 { print $1 }' "$T/ik_rows"); do
     awk -F, -v p="$p" '$1 == p' "$T/ik_rows" > "$T/want"
     pose=$(awk -F, 'NR == 1 { printf "%s,%s,%s,%s,%s,%s", $2, $3, $4, $14, $15, $16 }' "$T/want")

@@ -322,7 +322,10 @@ ok "SOURCE_DATE_EPOCH gives the golden ///DATE" cmp "$T/epoch.jbi" tests/expecte
 # the end on the emulator without an alarm (pick within reach, bend lines
 # on the die line, grips on the formed flanges, parts on the supports).
 EMU=$B/nx100emu
-if [ -x "$EMU" ]; then
+if [ ! -x "$EMU" ]; then
+    echo "FAILED: $EMU is missing (build it: make -j2 all)" >&2
+    t_check "nx100emu exists" 1
+else
     for g in paper minimal paper_handshake; do
         s=${g%_handshake}
         "$EMU" -q --cell samples/$s/frames.json tests/expected/$g.jbi > "$T/emu.out" 2>&1; rc=$?
@@ -332,7 +335,10 @@ if [ -x "$EMU" ]; then
 fi
 
 # The samples are what mksamples.py builds (nobody edited them by hand).
-if command -v python3 >/dev/null 2>&1; then
+if ! command -v python3 >/dev/null 2>&1; then
+    echo "FAILED: python3 is missing (install it: sh scripts/deps.sh)" >&2
+    t_check "python3 exists" 1
+else
     mkdir -p "$T/s"
     cp samples/mksamples.py "$T/s/"
     CADOLP_SHARED=$SHARED python3 "$T/s/mksamples.py" --check > "$T/s/check.out" 2>&1

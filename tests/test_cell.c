@@ -231,6 +231,42 @@ static int t_errors(void)
     return 0;
 }
 
+/* Speeds and the ladder band bracketed, each with its exact message
+ * (doc/cell-file.md): one value on the limit passes, one just past fails. */
+static int check_one(void (*set)(cell_t *, double), double v, const char *want)
+{
+    diag_t d;
+    diag_init(&d);
+    cell_defaults(&cell);
+    set(&cell, v);
+    int r = cell_check(&cell, NULL, &d);
+    if (!want)
+        return r == 0 && d.n == 0 ? 0 : (fprintf(stderr, "  %g: %s\n", v, d.n ? d.msg[0] : "?"), -1);
+    if (r != -1 || d.n != 1 || strcmp(d.msg[0], want) != 0) {
+        fprintf(stderr, "  %g: want %s\n  got %s\n", v, want, d.n ? d.msg[0] : "(none)");
+        return -1;
+    }
+    return 0;
+}
+static void set_vj(cell_t *c, double v) { c->vj = v; }
+static void set_vfast(cell_t *c, double v) { c->v_fast = v; }
+static void set_vslow(cell_t *c, double v) { c->v_slow = v; }
+static void set_band(cell_t *c, double v) { c->nl = 3; c->dbl = 550; c->lwa = -60; c->uwa = -60 + v; }
+
+static int t_bracket(void)
+{
+    CHECK(check_one(set_vj, 100.0, NULL) == 0);
+    CHECK(check_one(set_vj, 100.01, "cell: error: process.vj: 100.01 is outside (0, 100] %") == 0);
+    CHECK(check_one(set_vfast, 1500.0, NULL) == 0);
+    CHECK(check_one(set_vfast, 1500.1, "cell: error: process.v_fast: 1500.1 is outside 0.1..1500 mm/s") == 0);
+    CHECK(check_one(set_vslow, 0.1, NULL) == 0);
+    CHECK(check_one(set_vslow, 0.09, "cell: error: process.v_slow: 0.09 is outside 0.1..1500 mm/s") == 0);
+    CHECK(check_one(set_band, 550.0, NULL) == 0);
+    CHECK(check_one(set_band, 550.5, "cell: error: press.ladder: band uwa-lwa = 550.5 is wider than "
+                                     "dbl = 550 (ambiguous ladder)") == 0);
+    return 0;
+}
+
 /* cell_resolve and cell_check on their own: no locations, file "cell". */
 static int t_resolve_check(void)
 {
@@ -378,6 +414,7 @@ int main(void)
     RUN(t_embedded);
     RUN(t_errors);
     RUN(t_resolve_check);
+    RUN(t_bracket);
     RUN(t_signals);
     RUN(t_slice);
     RUN(t_two_sources);
