@@ -14,9 +14,9 @@ doc/conventions.md and doc/steps.md, the signals from doc/signals.md.
 2. RCONF: every P variable's flags l, m, n (no-flip, lower arm, rear) are
    those of a joint solution of its flange pose inside the joint limits,
    solved here by damped least squares from many starts.
-3. Handshake: the IO instructions of every bend section, in order, match
-   the sequence written out below by hand (doc/program.md); --paper: the
-   end of the stroke after the paper's listing.
+3. Handshake: the IO instructions of every step section, in order, match
+   the sequence written out below by hand for its role (doc/program.md);
+   --paper: for a bend, the end of the stroke after the paper's listing.
 
 Prints "oracle: ..." lines and exits 1 on the first kind of mismatch
 (all mismatches are listed), 2 on unreadable input.
@@ -310,7 +310,27 @@ def main():
         if not ok:
             print("oracle: handshake: STEP %d: %s" % (n, tok))
             bad = 1
-    print("oracle: handshake: %d bend steps" % nb)
+    # the other roles (doc/steps.md), by hand: pick, place, re-grasp, free move
+    kinds = {}
+    for name, _ in steps:
+        m = re.match(r"^step_0*(\d+)([abfrg]?)$", name)
+        kinds.setdefault(int(m.group(1)), set()).add(m.group(2))
+    last = max(kinds)
+    tail = r"(WAIT gauge_ok;)?" if paper else ""     # the paper's form waits for the gauge early
+    role = {"pick": r"DOUT gripper ON;WAIT vacuum_ok;", "place": r"DOUT gripper OFF;TIMER;",
+            "re-grasp": r"DOUT gripper OFF;TIMER;DOUT gripper ON;WAIT vacuum_ok;", "free move": r""}
+    nother = 0
+    for n, k in sorted(kinds.items()):
+        r = ("pick" if n == 1 else "place" if n == last else None) if k == {""} else \
+            "re-grasp" if "r" in k else "free move" if "f" in k else None
+        if r is None:
+            continue
+        nother += 1
+        tok = io_tokens(secs.get(n, []), names)
+        if not re.match("^" + role[r] + tail + "$", tok):
+            print("oracle: handshake: STEP %d (%s): %s" % (n, r, tok))
+            bad = 1
+    print("oracle: handshake: %d bend steps, %d other steps" % (nb, nother))
     if nb == 0 or nrc == 0:
         print("oracle: nothing checked")
         bad = 1

@@ -24,8 +24,16 @@ n=0
 # oracle NAME EXPORT JOB [--paper]
 oracle() {
     nm=$1; shift
-    "$PY" tests/oracle.py "$@" > "$T/oracle.out" 2>&1
-    rc=$?
+    # the same export, job bytes and options give the same verdict: a job
+    # identical to one already checked reuses its result
+    key=$(cat "$1" "$2" | cksum | tr ' ' _)_$3
+    if [ -f "$T/seen.$key" ]; then
+        cp "$T/seen.$key" "$T/oracle.out"; rc=$(cat "$T/seen.$key.rc")
+    else
+        "$PY" tests/oracle.py "$@" > "$T/oracle.out" 2>&1
+        rc=$?
+        cp "$T/oracle.out" "$T/seen.$key"; echo "$rc" > "$T/seen.$key.rc"
+    fi
     for what in "P variables" RCONF handshake; do
         if [ "$rc" -ne 0 ] && grep -q "^oracle: $what: [^0-9]" "$T/oracle.out"; then
             t_check "$nm: oracle $what" 1
@@ -45,6 +53,19 @@ done
 oracle "golden paper_handshake" samples/paper/frames.json tests/expected/paper_handshake.jbi --paper
 "$GEN" --date "$DATE" --handshake paper samples/paper/frames.json > "$T/ph.jbi" 2>/dev/null
 oracle "paper handshake (generated)" samples/paper/frames.json "$T/ph.jbi" --paper
+# the oracle itself fails on hand-broken copies of the minimal golden job:
+# the stroke's end swapped (reset_eob ON before beam_down OFF), the A pose
+# 1 mm off, the pick's RCONF turned to the rear
+G=tests/expected/minimal.jbi
+awk '{ if ($0 ~ /^DOUT OT#\(2\) OFF\r$/ && !d && NR > 30) { h = $0; getline x; print x; print h; d = 1 } else print }' "$G" > "$T/swap.jbi"
+sed 's/^P0002=700.000,/P0002=701.000,/' "$G" > "$T/moved.jbi"
+awk '{ if ($0 ~ /^\/\/\/RCONF/ && !d) { sub(/^\/\/\/RCONF 1,0,0/, "///RCONF 1,0,1"); d = 1 } print }' "$G" > "$T/rear.jbi"
+for c in "swap:handshake: STEP 2" "moved:P variables: step_2a" "rear:RCONF: P0000"; do
+    f=${c%%:*}; want=${c#*:}
+    "$PY" tests/oracle.py samples/minimal/frames.json "$T/$f.jbi" > "$T/$f.out" 2>&1; rc=$?
+    t_check "the oracle refuses the $f job with 'oracle: $want'" \
+        "$([ "$rc" -eq 1 ] && ! cmp -s "$T/$f.jbi" "$G" && grep -q "^oracle: $want" "$T/$f.out"; echo $?)"
+done
 t_check "the oracle ran on 6 jobs (ran $n)" "$([ "$n" -eq 6 ]; echo $?)"
 
 # the time breakdown of the generated minimal job with a batch of 3

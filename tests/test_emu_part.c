@@ -268,6 +268,40 @@ static int test_grip_reach(void)
     return 0;
 }
 
+/* The grip tolerances bracketed: the tool z 9.9 degrees off the face
+ * normal grips, 10.1 degrees is A_GRIP_NO_PART (EMU_PART_GRIP_ANG_DEG);
+ * the TCP 4.99 mm above the face grips, 5.01 mm does not (gripper.reach). */
+static int grip_try(double tilt_deg, double dz, char *msg, size_t cap)
+{
+    world_t *w = mkworld(NULL);
+    if (!w)
+        return -1;
+    w->tcp = tcp_on(w, 1, 0, 0);
+    w->tcp.r = vm_rotx((180.0 - tilt_deg) * VM_DEG);
+    w->tcp.p.z += dz;
+    w->grip = 1;
+    int r = run(w, 0.304);
+    snprintf(msg, cap, "%s: %s", r ? w->f.code : (w->pt.vacuum_ok ? "GRIPPED" : "-"), r ? w->f.msg : "");
+    free(w);
+    return 0;
+}
+
+static int test_grip_bracket(void)
+{
+    char msg[256];
+    CHECK(grip_try(9.9, 0, msg, sizeof msg) == 0);
+    CHECK(strcmp(msg, "GRIPPED: ") == 0);
+    CHECK(grip_try(10.1, 0, msg, sizeof msg) == 0);
+    CHECK(strcmp(msg, "A_GRIP_NO_PART: gripper on: no part within 5.0 mm of the TCP (part 1 on "
+                      "the stack, 0.0 mm away, tool z 10.1 deg off the face normal)") == 0);
+    CHECK(grip_try(0, 4.99, msg, sizeof msg) == 0);
+    CHECK(strcmp(msg, "GRIPPED: ") == 0);
+    CHECK(grip_try(0, 5.01, msg, sizeof msg) == 0);
+    CHECK(strcmp(msg, "A_GRIP_NO_PART: gripper on: no part within 5.0 mm of the TCP (part 1 on "
+                      "the stack, 5.0 mm away, tool z 0.0 deg off the face normal)") == 0);
+    return 0;
+}
+
 /* Release on the die, on the station, on the pallet, in mid-air. */
 static int test_release(void)
 {
@@ -1070,6 +1104,7 @@ int main(void)
     RUN(test_stack_pick);
     RUN(test_long_tick);
     RUN(test_grip_reach);
+    RUN(test_grip_bracket);
     RUN(test_release);
     RUN(test_pallet);
     RUN(test_pallet_one_layer);
