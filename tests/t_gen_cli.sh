@@ -133,6 +133,10 @@ PY
 t_check "batch 6 on a 1x2x3 pallet generates" "$?"
 ok "lint: pallet pattern job" "$L" "$T/pal.jbi"
 ok "pallet job counts rows and columns" grep -q '^JUMP \*PART IF I000<6' "$T/pal.jbi"
+"$B/nx100emu" --json --cell "$T/pal.json" "$T/pal.jbi" > "$T/pal.emu" 2>&1
+python3 -c 'import json, sys; d = json.load(open(sys.argv[1]))
+sys.exit(not (d["result"] == "ok" and len(d["parts"]) == 6 and not d["alarms"]))' "$T/pal.emu"
+t_check "pallet pattern job runs on nx100emu: 6 parts, no alarm" "$?"
 # after the release the gripper goes straight up above where the formed
 # flange will be: |y of A from the bending line| * tan(phi) + process.clear
 # (minimal sample: A at press y = 450 mm, a 90-degree bend, clear 50 -> 500)

@@ -97,6 +97,18 @@ for p in d["parts"]:
         st = sum(s[c] for s in d["steps"] if s["part"] == p["part"])
         if abs(st - p[c]) > 1e-3:
             bad.append("per-part breakdown: part %d %s %.4f, its steps %.4f" % (p["part"], c, p[c], st))
+# by hand (the minimal sample's cell: gripper.grip_time 0.3 s, release_time
+# 0.2 s): STEP 1 grips once (0.3), STEP 2 lets go on the die and grips at B
+# (0.2 + 0.3), STEP 3 lets go on the pallet (0.2): 1.0 s of gripper a part;
+# no TIMER of its own and nothing else
+hand = {"STEP 1": 0.3, "STEP 2": 0.5, "STEP 3": 0.2}
+for s in d["steps"]:
+    if abs(s["gripper"] - hand.get(s["name"], -1)) > 1e-9 or s["timer"] != 0 or s["other"] != 0:
+        bad.append("step %s of part %d: gripper %.4f (by hand %s), timer %.4f, other %.4f"
+                   % (s["name"], s["part"], s["gripper"], hand.get(s["name"]), s["timer"], s["other"]))
+for p in d["parts"]:
+    if abs(p["gripper"] - 1.0) > 1e-9:
+        bad.append("per-part breakdown: part %d gripper %.4f, by hand 1.0" % (p["part"], p["gripper"]))
 if abs(sum(d["breakdown"][c] for c in cats) - d["cycle_time_s"]) > 1e-3:
     bad.append("breakdown: categories %.4f, cycle %.4f" % (sum(d["breakdown"][c] for c in cats), d["cycle_time_s"]))
 for b in bad:

@@ -132,6 +132,11 @@ static int test_steps(void)
     emu_part_sum_t p;
     CHECK(emu_report_part(c, 1, &p) == 0);
     CHECK_NEAR(p.end - p.start, 0.34, 1e-9);
+    /* part 1 by hand: STEP 1 is 25 + 50 timer ticks = 0.3 s of timer, STEP
+     * 2A 10 ticks = 0.04 s of press wait; the rest is 0 */
+    CHECK_NEAR(p.tb[EMU_TB_TIMER], 0.3, 1e-9);
+    CHECK_NEAR(p.tb[EMU_TB_WAIT_PRESS], 0.04, 1e-9);
+    CHECK_NEAR(p.tb[EMU_TB_MOTION] + p.tb[EMU_TB_PRESS] + p.tb[EMU_TB_GRIPPER] + p.tb[EMU_TB_OTHER], 0.0, 1e-12);
     emu_cell_destroy(c);
     return 0;
 }
