@@ -34,12 +34,10 @@ oracle() {
         rc=$?
         cp "$T/oracle.out" "$T/seen.$key"; echo "$rc" > "$T/seen.$key.rc"
     fi
+    # each part passes when it ran (its count line) and found nothing wrong
     for what in "P variables" RCONF handshake; do
-        if [ "$rc" -ne 0 ] && grep -q "^oracle: $what: [^0-9]" "$T/oracle.out"; then
-            t_check "$nm: oracle $what" 1
-        else
-            t_check "$nm: oracle $what" "$([ "$rc" -eq 0 ] || ! grep -q "^oracle: $what: [^0-9]" "$T/oracle.out"; echo $?)"
-        fi
+        t_check "$nm: oracle $what" "$(grep -q "^oracle: $what: [0-9]" "$T/oracle.out" \
+            && ! grep -q "^oracle: $what: [^0-9]" "$T/oracle.out"; echo $?)"
     done
     [ "$rc" -ne 0 ] && { t_check "$nm: oracle agrees (exit $rc)" 1; head -8 "$T/oracle.out" >&2; }
     n=$((n + 1))
