@@ -279,16 +279,12 @@ def main():
         if p not in moved or p in changed:
             continue                             # offsets, and poses the job shifts at run time
         rc = rconf[p]
-        if rc is None or sum(abs(x) for x in t[:3, 3]) == 0.0 and p > 0 and rot_err(t[:3, :3], np.eye(3)) < 1e-9:
-            continue                             # an offset variable (P127 style): no pose
-        if np.linalg.norm(t[:3, 3]) < 1e-9 or np.linalg.norm(t[:3, 3]) > 3000:
+        found, _ = ik_flags(t @ inv(tool))
+        if rc is None or not found:
+            print("oracle: RCONF: P%04d (moved to) has %s" % (p, "no RCONF" if rc is None else
+                  "no joint solution inside the limits"))
+            bad = 1
             continue
-        fl = t @ inv(tool)
-        if np.linalg.norm(fl[:3, 3]) > 1500:     # an offset or shift, not a pose of the arm
-            continue
-        found, _ = ik_flags(fl)
-        if not found:
-            continue                             # offsets (pallet pitch, approach) have no solution
         nrc += 1
         if tuple(rc[:3]) not in found:
             print("oracle: RCONF: P%04d has RCONF %s, its pose solves to l,m,n in %s"
