@@ -88,6 +88,8 @@ def copy_tree(dst):
         shutil.copytree(os.path.join(TOP, "build"), os.path.join(dst, "build"),
                         ignore=shutil.ignore_patterns("san", "fuzz", "demo", "lint"),
                         symlinks=True)
+    if os.path.isdir(os.path.join(TOP, ".venv")):  # the Python lcm package (scripts/deps.sh)
+        os.symlink(os.path.join(TOP, ".venv"), os.path.join(dst, ".venv"))
     return n
 
 
