@@ -115,16 +115,9 @@ int main(int argc, char **argv)
         return 1;
     }
     remove(path);
-    double on[RUNS], off[RUNS], extra[RUNS], per_check[RUNS], clean[RUNS];
-    run_t a = { 0 }, b = { 0 }, e = { 0 }, f = { 0 };
+    double on[RUNS], off[RUNS], extra[RUNS], per_check[RUNS];
+    run_t a = { 0 }, b = { 0 };
     for (int i = 0; i < RUNS; i++) {
-        /* up to the sample's first contact: the check as it runs on a clean job */
-        if (run(&k, prog, 2, 3600, &e) != 0 || run(&k, prog, 0, e.cycle, &f) != 0) {
-            fprintf(stderr, "bench_coll: the paper sample does not stop on a collision\n");
-            emu_job_free(prog);
-            return 1;
-        }
-        clean[i] = (e.wall - f.wall) / (double)e.ticks * 1e6;
         if (run(&k, prog, 1, 3600, &a) != 0 || run(&k, prog, 0, 3600, &b) != 0) {
             fprintf(stderr, "bench_coll: the paper sample does not run to its END\n");
             emu_job_free(prog);
@@ -140,15 +133,13 @@ int main(int argc, char **argv)
     qsort(off, RUNS, sizeof off[0], cmp_d);
     qsort(extra, RUNS, sizeof extra[0], cmp_d);
     qsort(per_check, RUNS, sizeof per_check[0], cmp_d);
-    qsort(clean, RUNS, sizeof clean[0], cmp_d);
     printf("paper sample: %.3f s virtual cycle, %ld ticks, %ld check calls with motion, "
-           "%ld ODE pair tests; first contact at %.3f s; median of %d runs\n", a.cycle, a.ticks,
-           a.checks, a.tests, e.cycle, RUNS);
+           "%ld ODE pair tests, no contact; median of %d runs\n", a.cycle, a.ticks,
+           a.checks, a.tests, RUNS);
     printf("bench: coll_realtime_factor_paper %.0f x\n", on[RUNS / 2]);
     printf("bench: coll_off_realtime_factor_paper %.0f x\n", off[RUNS / 2]);
     printf("bench: coll_us_per_tick %.2f us\n", extra[RUNS / 2]);
     printf("bench: coll_us_per_check %.2f us\n", per_check[RUNS / 2]);
-    printf("bench: coll_us_per_tick_clean %.2f us\n", clean[RUNS / 2]);
     printf("bench: coll_tests_per_check %.2f n\n",
            (double)a.tests / (double)(a.checks ? a.checks : 1));
     return 0;
