@@ -326,6 +326,15 @@ static int target(emu_vm_t *vm, emu_cell_t *cell, const emu_arg_t *a, emu_target
     return 0;
 }
 
+/* The path speed of a MOVL/MOVC/IMOV: its V= (VR= as a negative value),
+ * or with no speed tag the last SPEED's (DX100 and later); 0: none. */
+static double path_speed(const emu_vm_t *vm, const emu_insn_t *in)
+{
+    if (in->speed >= 0)
+        return in->speed_vr ? -in->speed : in->speed;
+    return vm->speed_v > 0 ? vm->speed_v : -vm->speed_vr;
+}
+
 /* ACC/DEC default to 100 %. The cell's movl takes one speed: V= in mm/s,
  * or VR= as a negative value (|v| deg/s, the posture speed). PL is not
  * passed: PL>0 is emulated as an exact stop (doc/conventions.md). */
@@ -336,12 +345,11 @@ static int start_move(emu_vm_t *vm, emu_cell_t *cell, const emu_insn_t *in)
 {
     emu_target_t t;
     int acc = in->acc > 0 ? in->acc : 100, dec = in->dec > 0 ? in->dec : 100;
-    double v = in->speed_vr ? -in->speed : in->speed;   /* v < 0: VR= deg/s */
+    double v = path_speed(vm, in);                      /* v < 0: VR= deg/s */
     double vj = in->speed;
     if (in->speed < 0) {
         /* no speed tag: the last SPEED (DX100 and later) */
         vj = vm->speed_vj;
-        v = vm->speed_v > 0 ? vm->speed_v : -vm->speed_vr;
         if (in->op == EMU_OP_MOVJ ? !(vj > 0) : v == 0)
             return raise_alarm(vm, cell, "A_SPEED", in->op == EMU_OP_MOVJ ?
                                "MOVJ without VJ= and no SPEED VJ= before it" :
@@ -397,13 +405,10 @@ static int start_imov(emu_vm_t *vm, emu_cell_t *cell, const emu_insn_t *in)
     t.tool = p->t.tool;
     t.conf = p->t.conf;
     vm_pose_from_xf(&xt, t.v);
-    double v = in->speed_vr ? -in->speed : in->speed;
-    if (in->speed < 0) {
-        v = vm->speed_v > 0 ? vm->speed_v : -vm->speed_vr;
-        if (v == 0)
-            return raise_alarm(vm, cell, "A_SPEED", "IMOV without V= and no SPEED V= or VR= "
-                               "before it"), -1;
-    }
+    double v = path_speed(vm, in);
+    if (v == 0)
+        return raise_alarm(vm, cell, "A_SPEED", "IMOV without V= and no SPEED V= or VR= "
+                           "before it"), -1;
     int r = emu_cell_movl(cell, &t, v, in->acc > 0 ? in->acc : 100, in->dec > 0 ? in->dec : 100,
                           in->line);
     if (r != 0 || emu_cell_alarmed(cell)) {
